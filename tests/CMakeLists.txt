@@ -1,1 +1,3 @@
-
+# Unit tests (Catch2, one folder per library) and multi-process tests over real DDS.
+add_subdirectory(unit)
+add_subdirectory(e2e)
