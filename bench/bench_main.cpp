@@ -1,0 +1,81 @@
+// `fais bench [map|graph|all] [--maps DIR]`: speed figures, printed, never asserted.
+//   map    load + validate + summarise each bundled map folder (what `fais map` does)
+//   graph  road-graph construction, BFS and Dijkstra between random area pairs
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "fais/core/road_graph.hpp"
+#include "fais/gis/map_loader.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+struct Stats {
+  double min, median, max;
+};
+Stats stats(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return {v.front(), v[v.size() / 2], v.back()};
+}
+
+void bench_map(const std::filesystem::path& dir, int repeats) {
+  std::vector<double> t;
+  for (int i = 0; i < repeats; ++i) {
+    const auto t0 = Clock::now();
+    const fais::World w = fais::gis::load_map_folder(dir);
+    (void)fais::gis::summarise(w);
+    t.push_back(ms_since(t0));
+  }
+  const Stats s = stats(t);
+  std::printf("map   %-6s load+validate+summary  min %7.1f ms  median %7.1f ms  max %7.1f ms  (%d runs)\n",
+              dir.filename().c_str(), s.min, s.median, s.max, repeats);
+}
+
+void bench_graph(const std::filesystem::path& dir, int queries) {
+  const fais::World w = fais::gis::load_map_folder(dir);
+  auto t0 = Clock::now();
+  const fais::RoadGraph g(w.map);
+  const double build_ms = ms_since(t0);
+  std::mt19937 rng(42);  // fixed seed: the same pairs every run
+  std::uniform_int_distribution<std::size_t> pick(0, g.node_count() - 1);
+  std::vector<std::pair<fais::EntityId, fais::EntityId>> pairs;
+  for (int i = 0; i < queries; ++i) pairs.emplace_back(g.id_of(static_cast<fais::RoadGraph::Node>(pick(rng))), g.id_of(static_cast<fais::RoadGraph::Node>(pick(rng))));
+  std::size_t hops = 0;
+  t0 = Clock::now();
+  for (auto [a, b] : pairs) hops += g.bfs_path(a, b).value_or(fais::RoadGraph::Path{}).areas.size();
+  const double bfs_us = ms_since(t0) * 1000 / queries;
+  t0 = Clock::now();
+  for (auto [a, b] : pairs) hops += g.shortest_path(a, b).value_or(fais::RoadGraph::Path{}).areas.size();
+  const double dij_us = ms_since(t0) * 1000 / queries;
+  std::printf("graph %-6s %zu nodes %zu arcs  build %.2f ms  bfs_path %.1f us  shortest_path %.1f us  (%d pairs, %zu hops)\n",
+              dir.filename().c_str(), g.node_count(), g.arc_count(), build_ms, bfs_us, dij_us, queries, hops);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string what = argc > 1 ? argv[1] : "all";
+  std::filesystem::path maps = std::filesystem::path(FAIS_SOURCE_DIR) / "maps";
+  for (int i = 2; i + 1 < argc; ++i) {
+    if (std::string(argv[i]) == "--maps") maps = argv[i + 1];
+  }
+  if (what != "all" && what != "map" && what != "graph") {
+    std::fprintf(stderr, "usage: fais bench [map|graph|all] [--maps DIR]\n");
+    return 2;
+  }
+  const std::vector<std::string> names = {"test", "sakae", "kobe", "paris"};
+  for (const auto& n : names) {
+    if (!std::filesystem::exists(maps / n)) continue;
+    if (what == "all" || what == "map") bench_map(maps / n, 5);
+    if (what == "all" || what == "graph") bench_graph(maps / n, 200);
+  }
+  return 0;
+}

@@ -1,0 +1,59 @@
+#pragma once
+// Child processes of a run: start each FAIS process with its output in a log file, wait for
+// exits against a deadline, and stop them all (SIGTERM, then SIGKILL after a grace period).
+// Used by `fais run` and by the multi-process tests, so both start processes the same way.
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace fais::launch {
+
+/// How a child ended: its exit code, or the signal that killed it.
+struct ExitStatus {
+  int code = -1;   ///< exit code when exited normally, else -1
+  int signal = 0;  ///< terminating signal, else 0
+  bool ok() const { return signal == 0 && code == 0; }
+  std::string describe() const;
+};
+
+/// One started process. Not copyable; the destructor kills a child still running.
+class Process {
+public:
+  /// Starts `argv[0]` with `argv`; stdout and stderr go to `log` (appended) when given, else
+  /// are inherited. `env` entries ("K=V") are added to the parent's environment.
+  Process(std::string name, std::vector<std::string> argv, const std::optional<std::filesystem::path>& log = {},
+          const std::vector<std::string>& env = {});
+  ~Process();
+  Process(const Process&) = delete;
+  Process& operator=(const Process&) = delete;
+  Process(Process&& other) noexcept;
+  Process& operator=(Process&&) = delete;
+
+  const std::string& name() const { return name_; }
+  pid_t pid() const { return pid_; }
+  /// Non-blocking: the exit status once the child has ended.
+  std::optional<ExitStatus> poll();
+  /// Waits until the child ends or the deadline passes.
+  std::optional<ExitStatus> wait_until(std::chrono::steady_clock::time_point deadline);
+  /// Sends a signal if still running.
+  void signal(int sig);
+  /// SIGTERM, then SIGKILL if it has not ended after `grace`. Returns how it ended.
+  ExitStatus stop(std::chrono::milliseconds grace = std::chrono::milliseconds(3000));
+
+private:
+  std::string name_;
+  pid_t pid_ = -1;
+  int pidfd_ = -1;
+  std::optional<ExitStatus> status_;
+};
+
+/// Resolves a FAIS executable next to the running one (build/bin), so the launcher and the tests
+/// start the binaries of the same build.
+std::filesystem::path sibling_executable(const std::string& name);
+
+}  // namespace fais::launch

@@ -1,0 +1,123 @@
+#include "fais/launch/process.hpp"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <poll.h>
+#include <sys/syscall.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstring>
+
+#include "fais/core/error.hpp"
+
+extern char** environ;
+
+namespace fais::launch {
+namespace {
+
+ExitStatus decode(int raw) {
+  ExitStatus s;
+  if (WIFEXITED(raw)) s.code = WEXITSTATUS(raw);
+  if (WIFSIGNALED(raw)) s.signal = WTERMSIG(raw);
+  return s;
+}
+
+}  // namespace
+
+std::string ExitStatus::describe() const {
+  if (signal != 0) return std::string("killed by signal ") + std::to_string(signal) + " (" + strsignal(signal) + ")";
+  return "exit code " + std::to_string(code);
+}
+
+Process::Process(std::string name, std::vector<std::string> argv, const std::optional<std::filesystem::path>& log,
+                 const std::vector<std::string>& env)
+    : name_(std::move(name)) {
+  if (argv.empty()) throw Error("cannot start " + name_ + ": no command");
+  std::vector<char*> args;
+  for (std::string& a : argv) args.push_back(a.data());
+  args.push_back(nullptr);
+  std::vector<std::string> env_store;
+  for (char** e = environ; *e != nullptr; ++e) env_store.emplace_back(*e);
+  env_store.insert(env_store.end(), env.begin(), env.end());
+  std::vector<char*> envp;
+  for (std::string& e : env_store) envp.push_back(e.data());
+  envp.push_back(nullptr);
+
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  if (log) {
+    const std::string path = log->string();
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+    posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  }
+  // The child gets its own process group, so a Ctrl-C in the terminal reaches the launcher only,
+  // and the launcher decides the order in which processes stop.
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attr, 0);
+  const int rc = posix_spawn(&pid_, args[0], &actions, &attr, args.data(), envp.data());
+  posix_spawnattr_destroy(&attr);
+  posix_spawn_file_actions_destroy(&actions);
+  if (rc != 0) throw Error("cannot start " + name_ + " (" + argv[0] + "): " + std::strerror(rc));
+  // A pidfd becomes readable when the child ends, so waits block on the event itself.
+  pidfd_ = static_cast<int>(::syscall(SYS_pidfd_open, pid_, 0));
+}
+
+Process::Process(Process&& other) noexcept
+    : name_(std::move(other.name_)), pid_(other.pid_), pidfd_(other.pidfd_), status_(other.status_) {
+  other.pid_ = -1;
+  other.pidfd_ = -1;
+}
+
+Process::~Process() {
+  if (pid_ > 0 && !status_) stop(std::chrono::milliseconds(1000));
+  if (pidfd_ >= 0) ::close(pidfd_);
+}
+
+std::optional<ExitStatus> Process::poll() {
+  if (status_ || pid_ <= 0) return status_;
+  int raw = 0;
+  if (waitpid(pid_, &raw, WNOHANG) == pid_) status_ = decode(raw);
+  return status_;
+}
+
+std::optional<ExitStatus> Process::wait_until(std::chrono::steady_clock::time_point deadline) {
+  while (!poll()) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) return std::nullopt;
+    if (pidfd_ < 0) {  // no pidfd (old kernel): block in waitpid, the deadline cannot be kept
+      int raw = 0;
+      if (::waitpid(pid_, &raw, 0) == pid_) status_ = decode(raw);
+      break;
+    }
+    pollfd pfd{pidfd_, POLLIN, 0};
+    ::poll(&pfd, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
+  }
+  return status_;
+}
+
+void Process::signal(int sig) {
+  if (pid_ > 0 && !poll()) ::kill(pid_, sig);
+}
+
+ExitStatus Process::stop(std::chrono::milliseconds grace) {
+  if (poll()) return *status_;
+  signal(SIGTERM);
+  if (auto s = wait_until(std::chrono::steady_clock::now() + grace)) return *s;
+  signal(SIGKILL);
+  return wait_until(std::chrono::steady_clock::now() + std::chrono::seconds(5)).value_or(ExitStatus{});
+}
+
+std::filesystem::path sibling_executable(const std::string& name) {
+  std::error_code ec;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) throw Error("cannot find the running executable: " + ec.message());
+  const auto path = self.parent_path() / name;
+  if (!std::filesystem::exists(path)) throw Error("cannot find " + path.string() + "; is the build complete?");
+  return path;
+}
+
+}  // namespace fais::launch
