@@ -32,6 +32,9 @@ find_package(PkgConfig REQUIRED)
 # pugixml: a fast DOM parser with byte offsets, which is what error messages need to name the
 # line of a fault in a 9 MB GML file; Debian ships it as libpugixml-dev.
 find_package(pugixml REQUIRED)
+# nlohmann-json: run records (run.json) and JSON lines; a correct, well-kept JSON writer beats
+# hand-escaping strings (Debian: nlohmann-json3-dev).
+find_package(nlohmann_json 3 REQUIRED)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FaisHelpers)

@@ -1,5 +1,7 @@
-# fais::core: ids, geometry, the world model, the road graph and config. Pure C++, no DDS.
+# fais::core: ids, geometry, the world model, the road graph, config, logging and stop signals.
+# Pure C++, no DDS.
 fais_add_library(NAME fais_core ALIAS fais::core
-  SOURCES src/geometry.cpp src/world.cpp src/config.cpp src/road_graph.cpp)
+  SOURCES src/geometry.cpp src/world.cpp src/config.cpp src/road_graph.cpp src/log.cpp src/stop_signal.cpp
+  PRIVATE_LIBS spdlog::spdlog)
 
 add_subdirectory(transport)

@@ -12,7 +12,7 @@ FAIS_PACKAGES=(
   cmake ninja-build g++ pkg-config ccache
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libcgal-dev coinor-libipopt-dev libfann-dev
-  libspdlog-dev catch2 libcli11-dev libpugixml-dev libsqlite3-dev sqlite3
+  libspdlog-dev catch2 libcli11-dev libpugixml-dev nlohmann-json3-dev libsqlite3-dev sqlite3 strace
 )
 
 fais_log() { printf '[fais] %s\n' "$*" >&2; }

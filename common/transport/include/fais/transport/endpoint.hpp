@@ -1,0 +1,119 @@
+#pragma once
+// Typed writers and readers over the topic table. The DDS work happens in type-erased bases
+// (endpoint.cpp), so this header pulls in no Fast DDS header and each typed endpoint costs a few
+// lines of template code.
+
+#include <chrono>
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "fais/transport/participant.hpp"
+#include "fais/transport/topics.hpp"
+
+namespace fais::transport {
+
+using Clock = std::chrono::steady_clock;
+using Deadline = Clock::time_point;
+
+/// A deadline `d` from now.
+inline Deadline deadline_in(Clock::duration d) { return Clock::now() + d; }
+
+namespace detail {
+
+/// A sample owned through a type-erased pointer.
+using SamplePtr = std::unique_ptr<void, void (*)(void*)>;
+
+class WriterBase {
+public:
+  WriterBase(Participant& participant, const TopicSpec& spec);
+  ~WriterBase();
+  WriterBase(const WriterBase&) = delete;
+  WriterBase& operator=(const WriterBase&) = delete;
+  bool write(const void* sample);
+  std::size_t matched_readers() const;
+  bool wait_for_readers(std::size_t count, Deadline deadline);
+  bool wait_for_acknowledgments(Deadline deadline);
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+class ReaderBase {
+public:
+  using MakeSample = SamplePtr (*)();
+  ReaderBase(Participant& participant, const TopicSpec& spec, MakeSample make_sample, std::function<void()> on_arrival);
+  ~ReaderBase();
+  ReaderBase(const ReaderBase&) = delete;
+  ReaderBase& operator=(const ReaderBase&) = delete;
+  std::vector<SamplePtr> take_all();
+  bool wait_for_data(Deadline deadline);
+  std::size_t matched_writers() const;
+  bool wait_for_writers(std::size_t count, Deadline deadline);
+  void interrupt();
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace detail
+
+/// Writes samples of T on TopicTraits<T>::kName with TopicTraits<T>::kQos. Thread-safe.
+template <HasTopic T>
+class Writer {
+public:
+  explicit Writer(Participant& participant) : base_(participant, topic_spec<T>()) {}
+
+  /// Publishes one sample; false if DDS refused it or a KEEP_ALL history stayed full for the
+  /// reliability's max_blocking_time.
+  bool write(const T& sample) { return base_.write(&sample); }
+  /// Readers matched right now.
+  std::size_t matched_readers() const { return base_.matched_readers(); }
+  /// Blocks until at least `count` readers matched, or the deadline; true if they did.
+  bool wait_for_readers(std::size_t count, Deadline deadline) { return base_.wait_for_readers(count, deadline); }
+  /// Blocks until every matched reliable reader acknowledged every sample, or the deadline.
+  bool wait_for_acknowledgments(Deadline deadline) { return base_.wait_for_acknowledgments(deadline); }
+
+private:
+  detail::WriterBase base_;
+};
+
+/// Receives samples of T. The DDS listener only moves arriving samples into a mailbox; the
+/// owner's thread takes them with take(), after wait() if it has nothing else to do. Thread-safe.
+template <HasTopic T>
+class Reader {
+public:
+  /// `on_arrival`, if given, runs on a DDS thread after samples entered the mailbox: it lets one
+  /// thread wait for several readers on one condition variable. It must not block or throw.
+  explicit Reader(Participant& participant, std::function<void()> on_arrival = {})
+      : base_(participant, topic_spec<T>(), &make_sample, std::move(on_arrival)) {}
+
+  /// Every sample received since the last take, oldest first (disposals are dropped).
+  std::vector<T> take() {
+    std::vector<T> out;
+    auto samples = base_.take_all();
+    out.reserve(samples.size());
+    for (auto& s : samples) out.push_back(std::move(*static_cast<T*>(s.get())));
+    return out;
+  }
+  /// Blocks until a sample is waiting, interrupt() is called, or the deadline; true if a sample waits.
+  bool wait(Deadline deadline) { return base_.wait_for_data(deadline); }
+  /// Writers matched right now.
+  std::size_t matched_writers() const { return base_.matched_writers(); }
+  /// Blocks until at least `count` writers matched, or the deadline; true if they did.
+  bool wait_for_writers(std::size_t count, Deadline deadline) { return base_.wait_for_writers(count, deadline); }
+  /// Wakes every wait() (for a node's stop()); later waits return at once.
+  void interrupt() { base_.interrupt(); }
+
+private:
+  static detail::SamplePtr make_sample() {
+    return detail::SamplePtr(new T(), [](void* p) { delete static_cast<T*>(p); });
+  }
+  detail::ReaderBase base_;
+};
+
+}  // namespace fais::transport

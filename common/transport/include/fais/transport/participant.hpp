@@ -1,0 +1,71 @@
+#pragma once
+// A DDS domain participant made from an XML profile file that is loaded explicitly. No Fast DDS
+// header here: processes include this without paying for the DDS headers (G17).
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace fais::transport {
+
+namespace detail {
+class ParticipantImpl;
+}
+
+/// The loopback-only profile file of this source tree (launch/qos/localhost.xml), the default of
+/// every process's --qos flag.
+std::filesystem::path default_qos_file();
+
+/// The DDS domain of a run: `requested` (a --domain flag) if given, else $FAIS_DOMAIN, else
+/// 1 + pid % 200, so that parallel test runs never share a domain. Throws fais::InputError when
+/// the value is outside 0..232 (Fast DDS port arithmetic caps domain ids).
+int domain_for_run(std::optional<int> requested = std::nullopt);
+
+/// How to make a participant.
+struct ParticipantOptions {
+  std::filesystem::path qos_file = default_qos_file(); ///< XML profiles, loaded explicitly
+  std::string profile = "fais_participant";            ///< participant profile in qos_file
+  int domain = 0;
+  std::string name;                                    ///< participant name, e.g. "gis"
+};
+
+/// A writer someone else announced, as discovery saw it.
+struct DiscoveredWriter {
+  std::string topic;
+  std::string type_name;
+  bool announces_type_information = false; ///< XTypes TypeInformation in SEDP (G13: we must not)
+};
+
+/// One DDS domain participant with one publisher and one subscriber.
+///
+/// The constructor neutralises Fast DDS's hidden configuration before the factory first runs: it
+/// sets SKIP_DEFAULT_XML_FILE=1 and unsets FASTRTPS_DEFAULT_PROFILES_FILE, FASTDDS_ENVIRONMENT_FILE
+/// and ROS_DISCOVERY_SERVER, so neither ./DEFAULT_FASTRTPS_PROFILES.xml nor the environment can
+/// change transports or discovery (STYLE pitfall 5, G4). It then loads `qos_file` and refuses a
+/// profile that uses the built-in transports (they send multicast on every interface, G2).
+/// Writers and readers must be destroyed before their participant. Thread-safe.
+/// Throws fais::TransportError on failure, fais::InputError when the profile file is unusable.
+class Participant {
+public:
+  explicit Participant(const ParticipantOptions& options);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+
+  /// The domain id this participant joined.
+  int domain() const;
+  /// The participant's name.
+  const std::string& name() const;
+  /// Writers of other participants discovered so far.
+  std::vector<DiscoveredWriter> discovered_writers() const;
+
+  /// For Writer/Reader only.
+  detail::ParticipantImpl& impl() { return *impl_; }
+
+private:
+  std::unique_ptr<detail::ParticipantImpl> impl_;
+};
+
+}  // namespace fais::transport

@@ -1,0 +1,52 @@
+#pragma once
+// The static world (fais::core, no DDS) to and from its wire types (idl/gis.idl). The GIS
+// encodes; every other process decodes with WorldAssembler, which collects the gis/* samples
+// and says when it holds the whole map. Decoding checks what a forged or corrupt sample could
+// break (enum ranges, ids, edge counts) and throws fais::InputError naming the sample.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "fais/core/world.hpp"
+#include "fais/msg/gis.h"
+
+namespace fais::transport {
+
+msg::Building to_wire(const Building& building, const std::string& sender);
+msg::Road to_wire(const Road& road, const std::string& sender);
+msg::MapInfo map_info_to_wire(const World& world, const std::string& sender);
+msg::Scenario scenario_to_wire(const Scenario& scenario, const std::string& sender);
+msg::GisStatus ready_status(const World& world, const std::string& sender);
+
+Building from_wire(const msg::Building& sample);
+Road from_wire(const msg::Road& sample);
+Scenario from_wire(const msg::Scenario& sample);
+
+/// Collects the GIS's samples in any order, with duplicates (a restarted GIS, a late join).
+class WorldAssembler {
+public:
+  void add(const msg::GisStatus& status);
+  void add(const msg::MapInfo& info);
+  void add(const msg::Building& building);
+  void add(const msg::Road& road);
+  void add(const msg::Scenario& scenario);
+
+  /// The GIS said READY, and every building and road it announced has arrived.
+  bool complete() const;
+  /// One line: what has arrived so far, for progress output and timeouts.
+  std::string progress() const;
+  /// The world; only when complete(). Throws fais::InputError if the samples contradict each
+  /// other (a building id that is also a road id, a scenario location that is not on the map).
+  World world() const;
+
+private:
+  std::optional<msg::GisStatus> status_;
+  std::optional<msg::MapInfo> info_;
+  std::optional<msg::Scenario> scenario_;
+  std::map<EntityId, Building> buildings_;
+  std::map<EntityId, Road> roads_;
+};
+
+}  // namespace fais::transport

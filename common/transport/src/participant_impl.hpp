@@ -1,0 +1,55 @@
+#pragma once
+// Private to fais::transport: the Fast DDS side of Participant, shared by the endpoints.
+
+#include <fastdds/dds/domain/DomainParticipant.hpp>
+#include <fastdds/dds/domain/DomainParticipantListener.hpp>
+#include <fastdds/dds/publisher/Publisher.hpp>
+#include <fastdds/dds/subscriber/Subscriber.hpp>
+#include <fastdds/dds/topic/Topic.hpp>
+
+#include <map>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "fais/transport/participant.hpp"
+#include "fais/transport/topics.hpp"
+
+namespace fais::transport::detail {
+
+class ParticipantImpl : public eprosima::fastdds::dds::DomainParticipantListener {
+public:
+  ParticipantImpl(const ParticipantOptions& options);
+  ~ParticipantImpl() override;
+
+  /// The topic of `spec`, created (and its type registered) on first use; shared by every
+  /// endpoint of this participant on that topic. Released with release_topic.
+  eprosima::fastdds::dds::Topic* acquire_topic(const TopicSpec& spec);
+  void release_topic(const TopicSpec& spec);
+
+  eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
+  eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
+  int domain() const { return domain_; }
+  const std::string& name() const { return name_; }
+  std::vector<DiscoveredWriter> discovered_writers() const;
+
+  void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
+                              eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
+
+private:
+  struct TopicEntry {
+    eprosima::fastdds::dds::Topic* topic = nullptr;
+    int users = 0;
+  };
+
+  int domain_;
+  std::string name_;
+  eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
+  eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
+  eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
+  mutable std::mutex mutex_;
+  std::map<std::string, TopicEntry, std::less<>> topics_;
+  std::map<std::string, DiscoveredWriter> discovered_;  // by writer GUID
+};
+
+}  // namespace fais::transport::detail

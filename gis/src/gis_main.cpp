@@ -1,0 +1,25 @@
+// The gis process: load a map folder and serve it over DDS until SIGINT/SIGTERM.
+#include <spdlog/spdlog.h>
+
+#include "fais/core/log.hpp"
+#include "fais/core/stop_signal.hpp"
+#include "fais/gis/gis_node.hpp"
+#include "fais/gis/map_loader.hpp"
+#include "fais/transport/node_flags.hpp"
+
+int main(int argc, char** argv) {
+  fais::StopLatch stop;
+  fais::StopSignal signals([&](int) { stop.stop(); });  // before any DDS thread exists
+  CLI::App app{"gis: serves a RoboCup Rescue map folder and its scenario over DDS", "gis"};
+  std::filesystem::path map_dir;
+  fais::transport::NodeFlags flags;
+  app.add_option("--map", map_dir, "map folder (map/map.gml, map/scenario.xml, config/)")->required();
+  fais::transport::add_node_flags(app, flags);
+  return fais::transport::guarded_main(app, argc, argv, [&] {
+    auto log = fais::make_process_logger("gis", flags.log_level);
+    fais::World world = fais::gis::load_map_folder(map_dir, [&](const std::string& note) { log->info("{}", note); });
+    fais::transport::Participant participant(flags.participant("gis"));
+    fais::gis::GisNode node(participant, std::move(world), stop, log);
+    return node.run();
+  });
+}

@@ -1,0 +1,35 @@
+#pragma once
+// `./fais run`: bring up a run's processes, follow it, print progress and a clear end line,
+// leave a run folder, and stop everything it started, also on Ctrl-C or when one process fails.
+//
+// A run folder (runs/<map>-<yyyymmdd-hhmmss>-<pid>/) holds run.json (options, domain, the
+// processes with their command lines and exit status, the outcome) and one log per process.
+// run.json is written at the start and rewritten at the end, so a crashed run still says what
+// it was.
+
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+#include "fais/core/stop_signal.hpp"
+
+namespace fais::launch {
+
+struct RunOptions {
+  std::filesystem::path map_dir;           ///< a RoboCup Rescue map folder
+  std::filesystem::path runs_dir = "runs"; ///< where run folders go
+  std::filesystem::path qos_file;          ///< empty: the loopback-only default
+  std::optional<int> domain;               ///< empty: 1 + pid % 200
+  std::optional<std::uint64_t> seed;       ///< overrides the map's random.seed
+  std::optional<int> cycles;               ///< overrides kernel.timesteps
+  std::string mode = "lockstep";           ///< lockstep | realtime
+  std::string log_level = "info";
+  int map_timeout_s = 60;                  ///< how long to wait for the GIS to serve the map
+};
+
+/// Runs the system and returns an exit code (0 complete, 1 a process failed or timed out,
+/// 2 bad input, 130 interrupted). Progress lines go to `out`; `stop` interrupts.
+int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out);
+
+}  // namespace fais::launch

@@ -1,0 +1,56 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!--
+  FAIS default participant profile: loopback only. Nothing any FAIS process sends may leave the
+  machine (README "Network safety"), so:
+  - the built-in transports are off (they would multicast discovery out of every interface);
+  - user data goes over shared memory, or UDPv4 restricted to 127.0.0.1 by the whitelist;
+  - discovery is unicast: participants announce themselves to 127.0.0.1 on the ports of the
+    first `maxInitialPeersRange` participant ids of the domain, and listen on 127.0.0.1 only.
+    No multicast locator is announced or used.
+  Loaded explicitly by fais::transport::Participant (never as a default profile file).
+  Verify after a change: strace -f -e trace=sendto,sendmsg shows only 127.0.0.1 destinations.
+-->
+<dds xmlns="http://www.eprosima.com/XMLSchemas/fastRTPS_Profiles">
+  <profiles>
+    <transport_descriptors>
+      <transport_descriptor>
+        <transport_id>fais_loopback_udp</transport_id>
+        <type>UDPv4</type>
+        <interfaceWhiteList>
+          <address>127.0.0.1</address>
+        </interfaceWhiteList>
+        <!-- A run has ~15 participants (kernel, gis, simulators, brigades, station, tools);
+             a participant only discovers peers whose id is in this range of its announcements. -->
+        <maxInitialPeersRange>64</maxInitialPeersRange>
+      </transport_descriptor>
+      <transport_descriptor>
+        <transport_id>fais_shm</transport_id>
+        <type>SHM</type>
+      </transport_descriptor>
+    </transport_descriptors>
+
+    <participant profile_name="fais_participant">
+      <rtps>
+        <useBuiltinTransports>false</useBuiltinTransports>
+        <userTransports>
+          <transport_id>fais_shm</transport_id>
+          <transport_id>fais_loopback_udp</transport_id>
+        </userTransports>
+        <builtin>
+          <discovery_config>
+            <!-- A vanished process (crash, kill -9) is noticed within 4 s (issue 3: agents whose
+                 participant is gone are not waited for). -->
+            <leaseDuration><sec>4</sec></leaseDuration>
+            <leaseAnnouncement><sec>1</sec></leaseAnnouncement>
+          </discovery_config>
+          <metatrafficUnicastLocatorList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </metatrafficUnicastLocatorList>
+          <initialPeersList>
+            <locator><udpv4><address>127.0.0.1</address></udpv4></locator>
+          </initialPeersList>
+        </builtin>
+      </rtps>
+    </participant>
+  </profiles>
+</dds>
