@@ -3,8 +3,8 @@
 fais_add_library(NAME fais_launch ALIAS fais::launch
   SOURCES src/process.cpp src/run.cpp
   PUBLIC_LIBS fais::core
-  PRIVATE_LIBS fais::gis_node nlohmann_json::nlohmann_json)
+  PRIVATE_LIBS fais::gis_node fais::transport nlohmann_json::nlohmann_json)
 
 fais_add_process(NAME fais_run SOURCES src/run_main.cpp LIBS fais::launch fais::transport CLI11::CLI11)
 # fais_run starts these from build/bin.
-add_dependencies(fais_run gis)
+add_dependencies(fais_run gis kernel)

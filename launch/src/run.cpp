@@ -15,6 +15,7 @@
 #include "fais/gis/map_loader.hpp"
 #include "fais/gis/world_subscriber.hpp"
 #include "fais/launch/process.hpp"
+#include "fais/transport/endpoint.hpp"
 #include "fais/transport/participant.hpp"
 
 namespace fais::launch {
@@ -125,7 +126,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
     for (auto it = processes.rbegin(); it != processes.rend(); ++it) {
       const ExitStatus status = it->stop();
       for (auto& p : r["processes"]) {
-        if (p["name"] == it->name()) p["exit"] = status.describe();
+        if (p["name"] == it->name() && !p.contains("exit")) p["exit"] = status.describe();
       }
     }
     processes.clear();
@@ -163,9 +164,55 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
     r["map_served_s"] = seconds_since(t0);
     say("the gis served " + world.map.name + " whole: " + std::to_string(served.map.buildings.size()) + " buildings, " +
         std::to_string(served.map.roads.size()) + " roads, " + std::to_string(served.scenario.agents.size()) + " agents");
-    // TODO(#3): start the kernel, simulators and agents here and follow the cycles.
-    say("no kernel yet (issue #3): this run ends once the map is served; no score");
-    outcome = "map served";
+
+    // The kernel, then (once they exist: issues 4 and later) the simulators and agents.
+    std::vector<std::string> kernel_argv = {sibling_executable("kernel").string(), "--map",
+                                            std::filesystem::absolute(options.map_dir).string(), "--mode", options.mode,
+                                            "--record", (record.dir() / "run.sqlite").string(), "--summary",
+                                            (record.dir() / "summary.json").string(), "--seed", std::to_string(world.seed)};
+    if (options.cycles) kernel_argv.insert(kernel_argv.end(), {"--cycles", std::to_string(*options.cycles)});
+    // No agent process exists yet (the brigades and the station come later), so the kernel must
+    // not wait kernel.startup.connect-time for them.
+    kernel_argv.insert(kernel_argv.end(), {"--start-timeout", "0"});
+    kernel_argv.insert(kernel_argv.end(), common.begin(), common.end());
+    transport::Reader<msg::Score> scores(participant);
+    transport::Reader<msg::KernelCycle> cycles(participant);
+    start("kernel", kernel_argv);
+
+    int last_cycle = options.cycles.value_or(0);
+    auto next_progress = Clock::now();
+    std::optional<msg::Score> latest;
+    std::optional<ExitStatus> kernel_exit;
+    Process& kernel = processes.back();
+    while (!kernel_exit) {
+      if (stop.stopped()) throw Error("interrupted");
+      for (Process& p : processes) {
+        if (&p == &kernel) continue;
+        if (auto status = p.poll()) throw Error(p.name() + " ended early (" + status->describe() + "); see its log in " + record.dir().string());
+      }
+      scores.wait(Clock::now() + std::chrono::milliseconds(200));
+      for (auto& score : scores.take()) latest = score;
+      for (auto& c : cycles.take()) last_cycle = static_cast<int>(c.last_cycle());
+      if (latest && Clock::now() >= next_progress) {
+        say("cycle " + std::to_string(latest->header().cycle()) + (last_cycle > 0 ? "/" + std::to_string(last_cycle) : "") +
+            ": building damage score " + std::to_string(latest->building_damage_score()) + ", " +
+            std::to_string(latest->buildings_on_fire()) + " buildings on fire");
+        next_progress = Clock::now() + std::chrono::seconds(1);
+      }
+      kernel_exit = kernel.poll();
+    }
+    for (auto& p : r["processes"]) {
+      if (p["name"] == "kernel") p["exit"] = kernel_exit->describe();
+    }
+    if (!kernel_exit->ok()) throw Error("the kernel failed (" + kernel_exit->describe() + "); see kernel.log in " + record.dir().string());
+    const auto summary = json::parse(std::ifstream(record.dir() / "summary.json"));
+    r["score"] = summary;
+    std::ostringstream final_line;
+    final_line << std::fixed << std::setprecision(4) << "final after " << summary.value("cycles", 0)
+               << " cycles: building damage score " << summary.value("building_damage_score", 1.0) << ", burnt ratio "
+               << summary.value("burnt_ratio", 0.0);
+    say(final_line.str());
+    outcome = summary.value("status", std::string("unknown"));
   } catch (const std::exception& e) {
     code = stop.stopped() ? 130 : kExitRuntimeError;
     outcome = stop.stopped() ? "interrupted" : std::string("failed: ") + e.what();

@@ -12,3 +12,7 @@ target_include_directories(fais_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/su
 target_compile_definitions(fais_e2e_tests PRIVATE
   FAIS_GIS_EXE="$<TARGET_FILE:gis>" FAIS_MAP_CHECK_EXE="$<TARGET_FILE:map_check>" FAIS_RUN_EXE="$<TARGET_FILE:fais_run>")
 add_dependencies(fais_e2e_tests gis map_check fais_run)
+
+# scripted_agent: the kernel tests' agent process (random legal walks, voice and radio, forgeries).
+add_executable(scripted_agent scripted_agent_main.cpp)
+target_link_libraries(scripted_agent PRIVATE fais_warnings fais::gis_node CLI11::CLI11 nlohmann_json::nlohmann_json)

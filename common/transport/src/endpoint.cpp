@@ -12,6 +12,7 @@
 #include <condition_variable>
 #include <deque>
 #include <mutex>
+#include <sstream>
 
 #include "fais/core/error.hpp"
 #include "participant_impl.hpp"
@@ -123,6 +124,14 @@ Duration_t to_duration(Deadline deadline) {
   return Duration_t{static_cast<int32_t>(left.count() / 1'000'000'000), static_cast<uint32_t>(left.count() % 1'000'000'000)};
 }
 
+Origin origin_of(const eprosima::fastrtps::rtps::GUID_t& writer) {
+  std::ostringstream w;
+  w << writer;
+  std::ostringstream p;
+  p << writer.guidPrefix;
+  return Origin{w.str(), p.str()};
+}
+
 }  // namespace
 
 // ---- writer -----------------------------------------------------------------------------------
@@ -175,7 +184,7 @@ struct ReaderBase::Impl : dds::DataReaderListener {
 
   std::mutex mutex;
   std::condition_variable cv;
-  std::deque<SamplePtr> mailbox;
+  std::deque<std::pair<SamplePtr, Origin>> mailbox;
   bool interrupted = false;
 
   Impl(ParticipantImpl& p, const TopicSpec& s, MakeSample make, std::function<void()> arrival)
@@ -197,12 +206,12 @@ struct ReaderBase::Impl : dds::DataReaderListener {
   // Runs on a Fast DDS thread: only move samples into the mailbox, so the reader's own history
   // never fills up (a full KEEP_ALL reader history would stall the writer).
   void on_data_available(dds::DataReader* r) override {
-    std::deque<SamplePtr> arrived;
+    std::deque<std::pair<SamplePtr, Origin>> arrived;
     for (;;) {
       SamplePtr sample = make_sample();
       dds::SampleInfo info;
       if (r->take_next_sample(sample.get(), &info) != ReturnCode_t::RETCODE_OK) break;
-      if (info.valid_data) arrived.push_back(std::move(sample));
+      if (info.valid_data) arrived.emplace_back(std::move(sample), origin_of(info.sample_identity.writer_guid()));
     }
     if (arrived.empty()) return;
     {
@@ -222,9 +231,9 @@ ReaderBase::ReaderBase(Participant& participant, const TopicSpec& spec, MakeSamp
     : impl_(std::make_unique<Impl>(participant.impl(), spec, make_sample, std::move(on_arrival))) {}
 ReaderBase::~ReaderBase() = default;
 
-std::vector<SamplePtr> ReaderBase::take_all() {
+std::vector<std::pair<SamplePtr, Origin>> ReaderBase::take_all() {
   std::lock_guard lock(impl_->mutex);
-  std::vector<SamplePtr> out;
+  std::vector<std::pair<SamplePtr, Origin>> out;
   out.reserve(impl_->mailbox.size());
   for (auto& s : impl_->mailbox) out.push_back(std::move(s));
   impl_->mailbox.clear();

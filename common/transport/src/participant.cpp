@@ -8,6 +8,7 @@
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastdds/dds/topic/qos/TopicQos.hpp>
 #include <fastdds/rtps/builtin/data/WriterProxyData.h>
+#include <fastdds/rtps/participant/ParticipantDiscoveryInfo.h>
 
 #include <unistd.h>
 
@@ -169,6 +170,30 @@ void ParticipantImpl::on_publisher_discovery(dds::DomainParticipant*, eprosima::
   discovered_[guid.str()] = std::move(writer);
 }
 
+std::string ParticipantImpl::guid_prefix() const {
+  std::ostringstream out;
+  out << participant_->guid().guidPrefix;
+  return out.str();
+}
+
+void ParticipantImpl::set_participant_lost(std::function<void(const std::string&)> callback) {
+  std::lock_guard lock(mutex_);
+  participant_lost_ = std::move(callback);
+}
+
+void ParticipantImpl::on_participant_discovery(dds::DomainParticipant*, eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) {
+  using Status = eprosima::fastrtps::rtps::ParticipantDiscoveryInfo::DISCOVERY_STATUS;
+  if (info.status != Status::REMOVED_PARTICIPANT && info.status != Status::DROPPED_PARTICIPANT) return;
+  std::ostringstream prefix;
+  prefix << info.info.m_guid.guidPrefix;
+  std::function<void(const std::string&)> callback;
+  {
+    std::lock_guard lock(mutex_);
+    callback = participant_lost_;
+  }
+  if (callback) callback(prefix.str());
+}
+
 }  // namespace detail
 
 Participant::Participant(const ParticipantOptions& options) : impl_(std::make_unique<detail::ParticipantImpl>(options)) {}
@@ -176,5 +201,9 @@ Participant::~Participant() = default;
 int Participant::domain() const { return impl_->domain(); }
 const std::string& Participant::name() const { return impl_->name(); }
 std::vector<DiscoveredWriter> Participant::discovered_writers() const { return impl_->discovered_writers(); }
+std::string Participant::guid_prefix() const { return impl_->guid_prefix(); }
+void Participant::on_participant_lost(std::function<void(const std::string&)> callback) {
+  impl_->set_participant_lost(std::move(callback));
+}
 
 }  // namespace fais::transport

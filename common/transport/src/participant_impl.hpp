@@ -7,6 +7,7 @@
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 
+#include <functional>
 #include <map>
 #include <mutex>
 #include <string>
@@ -33,6 +34,10 @@ public:
   const std::string& name() const { return name_; }
   std::vector<DiscoveredWriter> discovered_writers() const;
 
+  std::string guid_prefix() const;
+  void set_participant_lost(std::function<void(const std::string&)> callback);
+  void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
+                                eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
   void on_publisher_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
                               eprosima::fastrtps::rtps::WriterDiscoveryInfo&& info) override;
 
@@ -50,6 +55,7 @@ private:
   mutable std::mutex mutex_;
   std::map<std::string, TopicEntry, std::less<>> topics_;
   std::map<std::string, DiscoveredWriter> discovered_;  // by writer GUID
+  std::function<void(const std::string&)> participant_lost_;
 };
 
 }  // namespace fais::transport::detail

@@ -17,6 +17,8 @@ TopicDataType* TopicTraits<msg::Scenario>::make_type() { return new msg::Scenari
 TopicDataType* TopicTraits<msg::GisStatus>::make_type() { return new msg::GisStatusPubSubType(); }
 TopicDataType* TopicTraits<msg::AgentConnect>::make_type() { return new msg::AgentConnectPubSubType(); }
 TopicDataType* TopicTraits<msg::AgentConnectReply>::make_type() { return new msg::AgentConnectReplyPubSubType(); }
+TopicDataType* TopicTraits<msg::SimConnect>::make_type() { return new msg::SimConnectPubSubType(); }
+TopicDataType* TopicTraits<msg::SimConnectReply>::make_type() { return new msg::SimConnectReplyPubSubType(); }
 TopicDataType* TopicTraits<msg::KernelCycle>::make_type() { return new msg::KernelCyclePubSubType(); }
 TopicDataType* TopicTraits<msg::AgentSense>::make_type() { return new msg::AgentSensePubSubType(); }
 TopicDataType* TopicTraits<msg::AgentCommand>::make_type() { return new msg::AgentCommandPubSubType(); }

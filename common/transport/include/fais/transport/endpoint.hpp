@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -20,6 +21,22 @@ using Deadline = Clock::time_point;
 
 /// A deadline `d` from now.
 inline Deadline deadline_in(Clock::duration d) { return Clock::now() + d; }
+
+/// Who wrote a sample: the writer's GUID and its participant's GUID prefix, as text. One FAIS
+/// process has one participant, so `participant` names the process on the wire (what the kernel
+/// binds an agent to, and what disappears when the process dies).
+struct Origin {
+  std::string writer;
+  std::string participant;
+  friend bool operator==(const Origin&, const Origin&) = default;
+};
+
+/// A sample with its origin.
+template <class T>
+struct Received {
+  T sample;
+  Origin origin;
+};
 
 namespace detail {
 
@@ -49,7 +66,7 @@ public:
   ~ReaderBase();
   ReaderBase(const ReaderBase&) = delete;
   ReaderBase& operator=(const ReaderBase&) = delete;
-  std::vector<SamplePtr> take_all();
+  std::vector<std::pair<SamplePtr, Origin>> take_all();
   bool wait_for_data(Deadline deadline);
   std::size_t matched_writers() const;
   bool wait_for_writers(std::size_t count, Deadline deadline);
@@ -97,7 +114,15 @@ public:
     std::vector<T> out;
     auto samples = base_.take_all();
     out.reserve(samples.size());
-    for (auto& s : samples) out.push_back(std::move(*static_cast<T*>(s.get())));
+    for (auto& s : samples) out.push_back(std::move(*static_cast<T*>(s.first.get())));
+    return out;
+  }
+  /// As take(), with who wrote each sample.
+  std::vector<Received<T>> take_with_origin() {
+    std::vector<Received<T>> out;
+    auto samples = base_.take_all();
+    out.reserve(samples.size());
+    for (auto& s : samples) out.push_back(Received<T>{std::move(*static_cast<T*>(s.first.get())), std::move(s.second)});
     return out;
   }
   /// Blocks until a sample is waiting, interrupt() is called, or the deadline; true if a sample waits.

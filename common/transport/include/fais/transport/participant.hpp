@@ -3,6 +3,7 @@
 // header here: processes include this without paying for the DDS headers (G17).
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -60,6 +61,11 @@ public:
   const std::string& name() const;
   /// Writers of other participants discovered so far.
   std::vector<DiscoveredWriter> discovered_writers() const;
+  /// This participant's GUID prefix as text (what Origin::participant shows to others).
+  std::string guid_prefix() const;
+  /// Called on a DDS thread with the GUID prefix of every participant that left the domain or
+  /// whose lease expired (a killed process: within the profile's leaseDuration). Must not block.
+  void on_participant_lost(std::function<void(const std::string& participant)> callback);
 
   /// For Writer/Reader only.
   detail::ParticipantImpl& impl() { return *impl_; }

@@ -113,6 +113,16 @@ template <> struct TopicTraits<msg::AgentConnectReply> {
   static constexpr QosKind kQos = QosKind::kEntityState;
   static eprosima::fastdds::dds::TopicDataType* make_type();
 };
+template <> struct TopicTraits<msg::SimConnect> {
+  static constexpr std::string_view kName = "sim/connect";
+  static constexpr QosKind kQos = QosKind::kEvents;
+  static eprosima::fastdds::dds::TopicDataType* make_type();
+};
+template <> struct TopicTraits<msg::SimConnectReply> {
+  static constexpr std::string_view kName = "kernel/sim_connect_reply";
+  static constexpr QosKind kQos = QosKind::kEntityState;
+  static eprosima::fastdds::dds::TopicDataType* make_type();
+};
 template <> struct TopicTraits<msg::KernelCycle> {
   static constexpr std::string_view kName = "kernel/cycle";
   static constexpr QosKind kQos = QosKind::kEvents;

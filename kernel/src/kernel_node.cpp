@@ -1,0 +1,331 @@
+#include "fais/kernel/kernel_node.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <fstream>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <set>
+
+#include "fais/core/error.hpp"
+#include "fais/gis/map_loader.hpp"
+#include "fais/gis/world_subscriber.hpp"
+#include "fais/kernel/kernel.hpp"
+#include "fais/kernel/run_record.hpp"
+#include "fais/transport/endpoint.hpp"
+#include "wire.hpp"
+
+namespace fais::kernel {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+const std::string kSender = "kernel";
+
+double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+}  // namespace
+
+struct KernelNode::Impl {
+  Impl(transport::Participant& p, KernelNodeOptions o, StopLatch& s, std::shared_ptr<spdlog::logger> l)
+      : participant(p), options(std::move(o)), stop(s), log(std::move(l)),
+        connects(p, [this] { wake(); }), commands(p, [this] { wake(); }), sim_connects(p, [this] { wake(); }),
+        sim_updates(p, [this] { wake(); }), replies(p), sim_replies(p), cycles(p), senses(p), sim_commands(p), deltas(p),
+        scores(p) {
+    participant.on_participant_lost([this](const std::string& who) {
+      {
+        std::lock_guard lock(mutex);
+        lost.push_back(who);
+        arrived = true;
+      }
+      cv.notify_all();
+    });
+  }
+  ~Impl() { participant.on_participant_lost({}); }
+
+  void wake() {
+    {
+      std::lock_guard lock(mutex);
+      arrived = true;
+    }
+    cv.notify_all();
+  }
+  /// Waits for a sample, a lost participant or the deadline, at most 50 ms so stop() is seen.
+  void wait_until(Clock::time_point deadline) {
+    std::unique_lock lock(mutex);
+    cv.wait_until(lock, std::min(deadline, Clock::now() + 50ms), [&] { return arrived; });
+    arrived = false;
+  }
+
+  void handle_connections(Kernel& kernel);
+  void handle_lost(Kernel& kernel);
+  void take_commands(Kernel& kernel);
+  bool wait_for_start(Kernel& kernel);
+  SimulatorUpdates run_simulators(Kernel& kernel);
+  void write_summary(const Kernel& kernel, const CycleReport* last, const std::string& status);
+
+  transport::Participant& participant;
+  KernelNodeOptions options;
+  StopLatch& stop;
+  std::shared_ptr<spdlog::logger> log;
+
+  std::mutex mutex;
+  std::condition_variable cv;
+  bool arrived = false;
+  std::vector<std::string> lost;
+
+  transport::Reader<msg::AgentConnect> connects;
+  transport::Reader<msg::AgentCommand> commands;
+  transport::Reader<msg::SimConnect> sim_connects;
+  transport::Reader<msg::SimUpdate> sim_updates;
+  transport::Writer<msg::AgentConnectReply> replies;
+  transport::Writer<msg::SimConnectReply> sim_replies;
+  transport::Writer<msg::KernelCycle> cycles;
+  transport::Writer<msg::AgentSense> senses;
+  transport::Writer<msg::SimCommands> sim_commands;
+  transport::Writer<msg::WorldDelta> deltas;
+  transport::Writer<msg::Score> scores;
+
+  KernelConfig config;
+  std::map<std::string, std::string> simulators;  ///< participant -> name
+  std::vector<msg::SimUpdate> early_updates;      ///< updates for a cycle not yet waited for
+  int invalid_samples = 0;
+};
+
+void KernelNode::Impl::handle_connections(Kernel& kernel) {
+  for (auto& [request, origin] : connects.take_with_origin()) {
+    const auto kind = request.kind() == msg::AGENT_KIND_FIRE_STATION ? AgentKind::kFireStation : AgentKind::kFireBrigade;
+    const auto result = kernel.connect(kind, request.wanted(), origin.participant);
+    msg::AgentConnectReply reply;
+    reply.header(wire::header(kernel.cycle(), kSender));
+    reply.request_id(request.request_id());
+    reply.accepted(result.accepted);
+    reply.reason(result.reason);
+    if (result.accepted) {
+      const AgentBody* body = kernel.agent(result.agent);
+      msg::AgentStart start;
+      start.id(result.agent);
+      start.kind(request.kind());
+      start.location(body->area);
+      reply.agent(start);
+      log->info("{} {} controls agent {} ({})", request.header().sender(), origin.participant, result.agent,
+                kind == AgentKind::kFireStation ? "fire station" : "fire brigade");
+    } else {
+      log->warn("refused {}: {}", request.header().sender(), result.reason);
+    }
+    replies.write(reply);
+  }
+  for (auto& [request, origin] : sim_connects.take_with_origin()) {
+    simulators[origin.participant] = request.name();
+    kernel.record_event("simulator_join", kNoEntity, request.name() + " " + origin.participant);
+    msg::SimConnectReply reply;
+    reply.header(wire::header(kernel.cycle(), kSender));
+    reply.request_id(request.request_id());
+    reply.accepted(true);
+    sim_replies.write(reply);
+    log->info("simulator {} joined ({})", request.name(), origin.participant);
+  }
+}
+
+void KernelNode::Impl::handle_lost(Kernel& kernel) {
+  std::vector<std::string> gone;
+  {
+    std::lock_guard lock(mutex);
+    gone.swap(lost);
+  }
+  for (const std::string& who : gone) {
+    if (auto it = simulators.find(who); it != simulators.end()) {
+      log->warn("simulator {} is gone", it->second);
+      kernel.record_event("simulator_leave", kNoEntity, it->second + " " + who);
+      simulators.erase(it);
+    }
+    kernel.controller_lost(who);
+  }
+}
+
+void KernelNode::Impl::take_commands(Kernel& kernel) {
+  for (auto& [sample, origin] : commands.take_with_origin()) {
+    const Command command = wire::from_wire(sample);
+    // A command stamped for an earlier cycle arrived after that cycle's deadline.
+    const bool late = command.cycle < kernel.cycle() && command.cycle >= 1;
+    kernel.submit(command, origin.participant, late);
+  }
+}
+
+bool KernelNode::Impl::wait_for_start(Kernel& kernel) {
+  const auto deadline = Clock::now() + std::chrono::milliseconds(config.start_deadline_ms);
+  auto next_note = Clock::now();
+  for (;;) {
+    handle_connections(kernel);
+    handle_lost(kernel);
+    const auto missing = kernel.uncontrolled();
+    const bool sims_ready = static_cast<int>(simulators.size()) >= options.simulators;
+    if (missing.empty() && sims_ready) return true;
+    if (stop.stopped()) return false;
+    if (Clock::now() >= deadline) {
+      std::string names;
+      for (EntityId id : missing) names += (names.empty() ? "" : " ") + std::to_string(id);
+      if (!sims_ready) names += (names.empty() ? "" : "; ") + std::to_string(options.simulators - static_cast<int>(simulators.size())) + " simulator(s)";
+      log->warn("start deadline ({} ms) passed; starting without: {}", config.start_deadline_ms, names.empty() ? "-" : names);
+      kernel.record_event("start_missing", kNoEntity, names);
+      return true;
+    }
+    if (Clock::now() >= next_note) {
+      log->info("waiting for {} agent(s) and {} simulator(s) to join", missing.size(),
+                std::max(0, options.simulators - static_cast<int>(simulators.size())));
+      next_note = Clock::now() + 5s;
+    }
+    wait_until(deadline);
+  }
+}
+
+SimulatorUpdates KernelNode::Impl::run_simulators(Kernel& kernel) {
+  SimulatorUpdates merged;
+  if (simulators.empty()) return merged;
+  sim_commands.write(wire::to_wire(kernel.simulator_commands(), kernel.cycle(), kSender));
+  std::set<std::string> waiting;
+  for (const auto& [who, name] : simulators) waiting.insert(who);
+  const auto deadline = Clock::now() + std::chrono::milliseconds(config.simulator_deadline_ms);
+  while (!waiting.empty() && Clock::now() < deadline && !stop.stopped()) {
+    for (auto& [update, origin] : sim_updates.take_with_origin()) {
+      if (static_cast<int>(update.header().cycle()) != kernel.cycle() || !waiting.contains(origin.participant)) continue;
+      wire::merge(update, merged);
+      waiting.erase(origin.participant);
+    }
+    handle_lost(kernel);
+    for (auto it = waiting.begin(); it != waiting.end();) it = simulators.contains(*it) ? std::next(it) : waiting.erase(it);
+    if (!waiting.empty()) wait_until(deadline);
+  }
+  for (const std::string& who : waiting) {
+    log->warn("cycle {}: no update from simulator {} within {} ms", kernel.cycle(), simulators[who], config.simulator_deadline_ms);
+    kernel.record_event("simulator_timeout", kNoEntity, simulators[who]);
+  }
+  return merged;
+}
+
+void KernelNode::Impl::write_summary(const Kernel& kernel, const CycleReport* last, const std::string& status) {
+  if (options.summary_file.empty()) return;
+  nlohmann::json s;
+  s["status"] = status;
+  s["map"] = kernel.world().map.name;
+  s["cycles"] = kernel.cycle();
+  s["mode"] = to_string(config.mode);
+  if (last != nullptr) {
+    s["building_damage_score"] = last->score.building_damage_score;
+    s["burnt_ratio"] = last->score.burnt_ratio;
+    s["buildings_on_fire"] = last->score.buildings_on_fire;
+    s["buildings_burnt_out"] = last->score.buildings_burnt_out;
+  }
+  s["rejected_commands"] = kernel.rejections();
+  s["uncontrolled_agents"] = kernel.uncontrolled();
+  s["invalid_samples"] = invalid_samples;
+  const auto tmp = options.summary_file.string() + ".tmp";
+  std::ofstream(tmp) << s.dump(2) << "\n";
+  std::filesystem::rename(tmp, options.summary_file);
+}
+
+KernelNode::KernelNode(transport::Participant& participant, KernelNodeOptions options, StopLatch& stop,
+                       std::shared_ptr<spdlog::logger> log)
+    : impl_(std::make_unique<Impl>(participant, std::move(options), stop, std::move(log))) {}
+KernelNode::~KernelNode() = default;
+
+int KernelNode::run() {
+  Impl& n = *impl_;
+  Config config = gis::load_map_config(n.options.map_dir);
+  if (!n.options.closures_file.empty()) config.merge_file(n.options.closures_file);
+  n.config = KernelConfig::from(config);
+  n.config.mode = n.options.mode;
+  if (n.options.cycles) n.config.timesteps = *n.options.cycles;
+  if (n.options.think_time_ms) n.config.think_time_ms = *n.options.think_time_ms;
+  if (n.options.start_timeout_ms) n.config.start_deadline_ms = *n.options.start_timeout_ms;
+  const auto closures = parse_closures(config);
+
+  n.log->info("waiting for the map from the gis");
+  gis::ReceiveHooks hooks;
+  hooks.keep_going = [&] { return !n.stop.stopped(); };
+  World world = gis::receive_world(n.participant, Clock::now() + 120s, hooks);
+  const std::uint64_t seed = n.options.seed.value_or(world.seed);
+
+  std::optional<RunRecord> record;
+  if (!n.options.record_file.empty()) {
+    record.emplace(RunRecord::create(n.options.record_file));
+    record->set_run("map", world.map.name);
+    record->set_run("seed", std::to_string(seed));
+    record->set_run("cycles", std::to_string(n.config.timesteps));
+    record->set_run("mode", to_string(n.config.mode));
+    record->set_run("think_time_ms", std::to_string(n.config.think_time_ms));
+    record->set_run("status", "starting");
+  }
+  Kernel kernel(world, config, n.config, seed, closures, record ? &*record : nullptr);
+  n.log->info("map {}: {} agents to control, {} cycles, {} mode, seed {}", world.map.name, kernel.uncontrolled().size(),
+              n.config.timesteps, to_string(n.config.mode), seed);
+  if (!n.wait_for_start(kernel)) {
+    if (record) record->set_run("status", "interrupted before start");
+    n.write_summary(kernel, nullptr, "interrupted");
+    return kExitOk;
+  }
+  // kernel/sense and kernel/cycle are VOLATILE: give the agents' readers a bounded moment to
+  // match, or the first senses would be lost. (Agents create their readers before connecting.)
+  if (kernel.uncontrolled().size() < kernel.agents().size()) {
+    n.senses.wait_for_readers(1, Clock::now() + 5s);
+    n.cycles.wait_for_readers(1, Clock::now() + 5s);
+  }
+
+  std::optional<CycleReport> last;
+  std::string status = "complete";
+  while (!kernel.finished()) {
+    if (n.stop.stopped()) {
+      status = "interrupted";
+      break;
+    }
+    const auto t0 = Clock::now();
+    PhaseTimes times;
+    const auto cycle_senses = kernel.begin_cycle();
+    n.cycles.write(wire::cycle_message(kernel.cycle(), msg::CYCLE_PHASE_BEGIN, n.config, kSender));
+    for (const Sense& sense : cycle_senses) n.senses.write(wire::to_wire(sense, kernel.world(), kSender));
+    times.sense_ms = ms_since(t0);
+
+    const auto t1 = Clock::now();
+    const auto deadline = t1 + std::chrono::milliseconds(n.config.think_time_ms);
+    for (;;) {
+      n.handle_connections(kernel);
+      n.handle_lost(kernel);
+      n.take_commands(kernel);
+      if (n.config.mode == TimingMode::kLockstep && kernel.all_answered()) break;
+      if (Clock::now() >= deadline || n.stop.stopped()) break;
+      n.wait_until(deadline);
+    }
+    times.commands_ms = ms_since(t1);
+
+    const auto t2 = Clock::now();
+    const SimulatorUpdates updates = n.run_simulators(kernel);
+    times.simulators_ms = ms_since(t2);
+
+    const auto t3 = Clock::now();
+    times.total_ms = ms_since(t0);
+    CycleReport report = kernel.end_cycle(updates, times);
+    n.deltas.write(wire::delta(report, kSender));
+    n.scores.write(wire::score(report, kSender));
+    n.cycles.write(wire::cycle_message(kernel.cycle(), msg::CYCLE_PHASE_END, n.config, kSender));
+    times.merge_ms = ms_since(t3);
+    n.log->info("cycle {}/{}: score {:.4f}, burnt {:.1f}%, {} on fire, answered {}/{}, {:.1f} ms", report.cycle,
+                n.config.timesteps, report.score.building_damage_score, 100 * report.score.burnt_ratio,
+                report.score.buildings_on_fire, report.answered, report.answered + report.idle, ms_since(t0));
+    last = std::move(report);
+  }
+  n.cycles.write(wire::cycle_message(kernel.cycle(), msg::CYCLE_PHASE_SHUTDOWN, n.config, kSender));
+  n.cycles.wait_for_acknowledgments(Clock::now() + 2s);
+  if (last) {
+    n.log->info("final: building damage score {:.4f}, burnt ratio {:.4f} after {} cycles", last->score.building_damage_score,
+                last->score.burnt_ratio, last->cycle);
+  }
+  if (record) {
+    record->set_run("status", status);
+    record->close();
+  }
+  n.write_summary(kernel, last ? &*last : nullptr, status);
+  return kExitOk;
+}
+
+}  // namespace fais::kernel

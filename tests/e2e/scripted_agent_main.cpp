@@ -1,0 +1,196 @@
+// scripted_agent: a test agent process for the kernel's multi-process tests. It controls one
+// agent (a fire brigade unless told otherwise), and each cycle walks a random legal path of 1-4
+// adjacent areas (or towards --goal), says a voice message and tells a radio message. --forge
+// makes it also send, once each, the bad commands the kernel must reject. At the end it writes a
+// JSON report: senses received per cycle, positions, and every message heard.
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <random>
+
+#include "fais/core/road_graph.hpp"
+#include "fais/core/stop_signal.hpp"
+#include "fais/gis/world_subscriber.hpp"
+#include "fais/transport/node_flags.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+namespace msg = fais::msg;
+
+msg::Point point(int x, int y) {
+  msg::Point p;
+  p.x(x);
+  p.y(y);
+  return p;
+}
+
+msg::Utterance utterance(int channel, std::size_t bytes, std::uint8_t fill) {
+  msg::Utterance u;
+  u.channel(static_cast<std::int16_t>(channel));
+  u.payload(std::vector<std::uint8_t>(bytes, fill));
+  return u;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  fais::StopLatch stop;
+  fais::StopSignal signals([&](int) { stop.stop(); });
+  CLI::App app{"scripted_agent: a test agent that walks random legal paths and talks", "scripted_agent"};
+  fais::transport::NodeFlags flags;
+  int wanted = -1;
+  std::uint64_t seed = 1;
+  std::string kind = "brigade";
+  std::filesystem::path report_file;
+  int goal = -1;
+  bool talk = true;
+  bool forge = false;
+  int timeout_s = 120;
+  app.add_option("--want", wanted, "agent id to ask for (default: any free one)");
+  app.add_option("--kind", kind, "brigade or station")->check(CLI::IsMember({"brigade", "station"}));
+  app.add_option("--seed", seed, "seed of the random walk");
+  app.add_option("--report", report_file, "JSON report written at the end");
+  app.add_option("--goal", goal, "walk the BFS path to this area instead of randomly");
+  app.add_option("--talk", talk, "say and tell a message every cycle (default true)");
+  app.add_flag("--forge", forge, "also send each kind of bad command once");
+  app.add_option("--timeout", timeout_s, "seconds without a sense before giving up");
+  fais::transport::add_node_flags(app, flags);
+  return fais::transport::guarded_main(app, argc, argv, [&] {
+    fais::transport::Participant participant(flags.participant("scripted_agent"));
+    fais::transport::Reader<msg::AgentSense> senses(participant);
+    fais::transport::Reader<msg::KernelCycle> cycles(participant);
+    fais::transport::Reader<msg::AgentConnectReply> replies(participant);
+    fais::transport::Writer<msg::AgentConnect> connect(participant);
+    fais::transport::Writer<msg::AgentCommand> commands(participant);
+
+    fais::gis::ReceiveHooks hooks;
+    hooks.keep_going = [&] { return !stop.stopped(); };
+    const fais::World world = fais::gis::receive_world(participant, Clock::now() + 60s, hooks);
+    const fais::RoadGraph graph(world.map);
+    std::mt19937_64 rng(seed);
+
+    // Handshake: ask until the kernel answers (its reader may match after our first write).
+    const std::uint64_t request = (static_cast<std::uint64_t>(::getpid()) << 32) | 1u;
+    msg::AgentConnect ask;
+    ask.header().sender("scripted_agent");
+    ask.request_id(request);
+    ask.kind(kind == "station" ? msg::AGENT_KIND_FIRE_STATION : msg::AGENT_KIND_FIRE_BRIGADE);
+    ask.wanted(wanted);
+    ask.team("tests");
+    connect.wait_for_readers(1, Clock::now() + 30s);
+    connect.write(ask);
+    fais::EntityId me = fais::kNoEntity;
+    const auto connect_deadline = Clock::now() + 60s;
+    while (me == fais::kNoEntity) {
+      if (stop.stopped() || Clock::now() >= connect_deadline) throw fais::Error("no reply from the kernel to AgentConnect");
+      replies.wait(Clock::now() + 200ms);
+      for (const auto& r : replies.take()) {
+        if (r.request_id() != request) continue;
+        if (!r.accepted()) throw fais::Error("the kernel refused: " + r.reason());
+        me = r.agent().id();
+      }
+    }
+    std::cout << "scripted_agent: controls agent " << me << std::endl;
+
+    nlohmann::json report;
+    report["agent"] = me;
+    report["senses"] = nlohmann::json::array();
+    report["heard"] = nlohmann::json::array();
+    bool shutdown = false;
+    int forged = 0;
+    auto last_sense = Clock::now();
+    while (!shutdown && !stop.stopped()) {
+      senses.wait(Clock::now() + 200ms);
+      for (const auto& c : cycles.take()) {
+        if (c.phase() == msg::CYCLE_PHASE_SHUTDOWN) shutdown = true;
+      }
+      for (const msg::AgentSense& sense : senses.take()) {
+        if (sense.agent() != me) continue;
+        last_sense = Clock::now();
+        const int cycle = static_cast<int>(sense.header().cycle());
+        report["senses"].push_back({{"cycle", cycle}, {"area", sense.self().position()},
+                                    {"x", sense.self().location().x()}, {"y", sense.self().location().y()},
+                                    {"hp", sense.self().hp()}, {"buildings", sense.buildings().size()},
+                                    {"agents", sense.agents().size()}, {"blockades", sense.blockades().size()}});
+        for (const auto& h : sense.heard()) {
+          report["heard"].push_back({{"cycle", cycle}, {"from", h.from()}, {"channel", h.channel()}, {"bytes", h.payload().size()}});
+        }
+
+        msg::AgentCommand command;
+        command.header().cycle(static_cast<std::uint32_t>(cycle));
+        command.header().sender("scripted_agent");
+        command.agent(me);
+        command.destination(point(-1, -1));
+        command.target(-1);
+        const fais::EntityId here = sense.self().position();
+        std::vector<fais::EntityId> path;
+        if (goal >= 0 && goal != here) {
+          if (auto p = graph.bfs_path(here, goal)) path = p->areas;
+        } else if (goal < 0) {
+          // A random walk of 1-4 hops: each next area shares a passable edge with the last.
+          const int hops = std::uniform_int_distribution<int>(1, 4)(rng);
+          path.push_back(here);
+          for (int i = 0; i < hops; ++i) {
+            const auto node = graph.node_of(path.back());
+            const auto [first, last] = graph.arcs_of(*node);
+            if (first == last) break;
+            const auto pick = std::uniform_int_distribution<std::uint32_t>(first, last - 1)(rng);
+            path.push_back(graph.id_of(graph.arc(pick).to));
+          }
+        }
+        if (kind == "brigade" && path.size() > 1) {
+          command.action(msg::ACTION_KIND_MOVE);
+          command.path(path);
+        } else {
+          command.action(msg::ACTION_KIND_REST);
+        }
+        if (talk) {
+          command.say().push_back(utterance(0, 16, static_cast<std::uint8_t>(me)));
+          command.say().push_back(utterance(1, 32, static_cast<std::uint8_t>(cycle)));
+          if (cycle == 1) {
+            command.change_subscription(true);
+            command.subscribe({1});
+          }
+        }
+        // One forgery per cycle from cycle 4 (after kernel.agents.ignoreuntil): the last three
+        // ride in this cycle's own command, the others come as an extra command.
+        const int forgery = forge && cycle >= 4 && forged < 7 ? forged++ : -1;
+        if (forgery == 4 && kind == "brigade") {  // a path through areas that do not touch
+          const fais::EntityId far = world.map.roads.back().id == here ? world.map.roads.front().id : world.map.roads.back().id;
+          command.action(msg::ACTION_KIND_MOVE);
+          command.path({here, far});
+        }
+        if (forgery == 5) command.say().push_back(utterance(0, 100000, 1));  // over the channel's size
+        if (forgery == 6) {                                                   // over the subscription limit
+          command.change_subscription(true);
+          command.subscribe({0, 1, 2, 3, 4, 5});
+        }
+        // Written before the agent's own command: one writer's samples arrive in order, so the kernel
+        // has the forgery before the agent's answer can end the cycle (lockstep).
+        if (forgery >= 0 && forgery <= 3) {
+          msg::AgentCommand bad = command;
+          bad.say().clear();
+          bad.change_subscription(false);
+          if (forgery == 0) bad.agent(987654);  // unknown agent
+          if (forgery == 1) {                   // another agent's id
+            const auto& agents = world.scenario.agents;
+            bad.agent(me == agents.back().id ? agents.front().id : agents.back().id);
+          }
+          if (forgery == 2) bad.header().cycle(static_cast<std::uint32_t>(cycle + 5));  // wrong cycle
+          // forgery 3: the same command again, a second action in one cycle
+          commands.write(bad);
+        }
+        commands.write(command);
+      }
+      if (Clock::now() - last_sense > std::chrono::seconds(timeout_s)) throw fais::Error("no sense for " + std::to_string(timeout_s) + " s");
+    }
+    if (!report_file.empty()) std::ofstream(report_file) << report.dump(1) << "\n";
+    std::cout << "scripted_agent: " << report["senses"].size() << " senses, " << report["heard"].size() << " messages heard\n";
+    return 0;
+  });
+}
