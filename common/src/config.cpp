@@ -49,8 +49,8 @@ void Config::read(const std::filesystem::path& file, std::vector<std::filesystem
       const std::string target = trim(std::string_view(line).substr(8));
       if (target.empty()) throw InputError(where(here) + ": !include without a file name");
       const auto path = file.parent_path() / target;
-      if (!std::filesystem::exists(path)) {
-        throw InputError(where(here) + ": included file '" + path.string() + "' does not exist");
+      if (!std::filesystem::is_regular_file(path)) {
+        throw InputError(where(here) + ": included file '" + path.string() + "' does not exist or is not a file");
       }
       const auto canon = std::filesystem::weakly_canonical(path);
       if (std::find(stack.begin(), stack.end(), canon) != stack.end()) {

@@ -49,7 +49,11 @@ void place_floors_and_materials(Map& map, const Config& config, std::uint64_t se
   if (!floors && !codes) return;
   // gis.map.max-floor defaults to 3 and no map sets it, so floor-rate.4/.5 are unused (2.3).
   const int max_floor = static_cast<int>(config.get_int("gis.map.max-floor", 3));
-  if (max_floor < 1) throw InputError("gis.map.max-floor must be at least 1");
+  if (max_floor < 1 || max_floor > 1000) {
+    const auto at = config.origin("gis.map.max-floor");
+    throw InputError((at ? at->file + ":" + std::to_string(at->line) + ": " : std::string()) +
+                     "gis.map.max-floor: must be 1..1000, got " + std::to_string(max_floor));
+  }
   const auto floor_w = weights(config, "gis.map.floor-placement.random.floor-rate.", 1, max_floor);
   const auto code_w = weights(config, "gis.map.building-code-placement.random.code-rate.", 0, 2);
   std::mt19937_64 rng(seed);

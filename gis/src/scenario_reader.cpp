@@ -121,7 +121,9 @@ Scenario read_scenario(const std::filesystem::path& file, Map& map, const Notes&
     };
     auto make = [&](BuildingUse use) {
       Building& b = need_building();
-      if (b.use != BuildingUse::kOrdinary && b.use != use) {
+      // A second refuge (or station) on the same building would make two agents or two refuges
+      // of one building.
+      if (b.use != BuildingUse::kOrdinary) {
         f.fail(e, kind + " at " + std::to_string(loc) + ": building is already " + use_name(b.use));
       }
       b.use = use;
@@ -136,6 +138,7 @@ Scenario read_scenario(const std::filesystem::path& file, Map& map, const Notes&
     } else if (kind == "hydrant") {
       Road* road = map.road(loc);
       if (road == nullptr) f.fail(e, "hydrant at " + std::to_string(loc) + ": location is a building, expected a road");
+      if (road->hydrant) f.fail(e, "hydrant at " + std::to_string(loc) + ": road already has a hydrant");
       road->hydrant = true;
       s.hydrants.push_back(loc);
     } else if (kind == "gasstation") {

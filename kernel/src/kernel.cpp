@@ -342,8 +342,12 @@ CycleReport Kernel::end_cycle(const SimulatorUpdates& updates, const PhaseTimes&
   for (const auto& [id, c] : commands_) {
     for (const Command::Say& say : c.say) utterances.push_back(Utterance{id, say.channel, say.payload});
   }
+  // Only agents some process controls take part: an uncontrolled scenario agent is not in the
+  // run (in the server every agent is controlled before the first cycle).
   std::vector<Speaker> speakers;
-  for (const AgentBody& a : agents_) speakers.push_back(Speaker{a.id, a.centre(), a.location});
+  for (const AgentBody& a : agents_) {
+    if (controller_.contains(a.id)) speakers.push_back(Speaker{a.id, a.centre(), a.location});
+  }
   const CycleOutcome spoken = comms_.process(cycle_, std::move(utterances), speakers);
   for (const Delivery& d : spoken.deliveries) {
     if (controller_.contains(d.receiver)) inbox_[d.receiver].push_back(Heard{d.sender, d.channel, d.payload});

@@ -21,9 +21,13 @@ struct XY {
 };
 
 XY xy(Point p) { return {static_cast<double>(p.x), static_cast<double>(p.y)}; }
-XY mid(const AreaEdge& e) { return {(static_cast<double>(e.start.x) + e.end.x) / 2, (static_cast<double>(e.start.y) + e.end.y) / 2}; }
+XY mid(const AreaEdge& e) {
+  return {(static_cast<double>(e.start.x) + e.end.x) / 2, (static_cast<double>(e.start.y) + e.end.y) / 2};
+}
 double dist(XY a, XY b) { return std::hypot(a.x - b.x, a.y - b.y); }
-Point rounded(XY p) { return {static_cast<std::int32_t>(std::lround(p.x)), static_cast<std::int32_t>(std::lround(p.y))}; }
+Point rounded(XY p) {
+  return {static_cast<std::int32_t>(std::lround(p.x)), static_cast<std::int32_t>(std::lround(p.y))};
+}
 
 const AreaEdge* edge_to(const Area& from, EntityId to) {
   for (const AreaEdge& e : from.edges) {
@@ -46,9 +50,8 @@ bool inside(const Area& area, XY p) {
   for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
     const Point a = area.apexes[i], b = area.apexes[j];
     if (segment_distance(p, a, b) <= kOnOutlineMm) return true;
-    if ((a.y > p.y) != (b.y > p.y) && p.x < (static_cast<double>(b.x) - a.x) * (p.y - a.y) / (static_cast<double>(b.y) - a.y) + a.x) {
-      in = !in;
-    }
+    const double ax = a.x, ay = a.y, bx = b.x, by = b.y;
+    if ((ay > p.y) != (by > p.y) && p.x < (bx - ax) * (p.y - ay) / (by - ay) + ax) in = !in;
   }
   return in;
 }
@@ -157,6 +160,12 @@ RoadRoom measure(const Road& road, const TrafficConfig& config) {
   const long slots = static_cast<long>(std::floor(room.length_mm / config.agent_spacing_mm));
   room.capacity_per_direction = static_cast<int>(std::clamp(room.lanes_per_direction * slots, 1L, 1'000'000L));
   return room;
+}
+
+/// The direction along a road's axis of a walk from `from` to `to`; across the axis counts as forward.
+Heading heading_towards(const RoadRoom& room, XY from, XY to) {
+  const double along = (to.x - from.x) * room.axis_x + (to.y - from.y) * room.axis_y;
+  return along < 0 ? Heading::kBackward : Heading::kForward;
 }
 
 int positive_key(const fais::Config& config, const std::string& key, int fallback) {
@@ -277,11 +286,6 @@ std::optional<std::string> Traffic::check_path(EntityId current_area, const std:
   return std::nullopt;
 }
 
-Heading Traffic::heading_towards(const RoadRoom& room, double from_x, double from_y, double to_x, double to_y) const {
-  const double along = (to_x - from_x) * room.axis_x + (to_y - from_y) * room.axis_y;
-  return along < 0 ? Heading::kBackward : Heading::kForward;
-}
-
 Traffic::Walker Traffic::start_walk(const MoveRequest& move, const AgentPlacement& at) const {
   Walker w;
   w.at = xy(at.location);
@@ -346,7 +350,7 @@ bool Traffic::walk(Walker& w, int cycle, Counts& counts, std::unordered_map<Enti
     std::optional<Lane> entering;
     if (const RoadRoom* r = room(hop.to)) {
       const XY after = next_bends.empty() ? w.goal_after() : next_bends.front();
-      const Heading h = heading_towards(*r, hop.door.x, hop.door.y, after.x, after.y);
+      const Heading h = heading_towards(*r, hop.door, after);
       const int on = counts[hop.to][static_cast<int>(h)];
       if (closed(hop.to, cycle)) {
         w.result.cause = StopCause::kClosed;
@@ -390,7 +394,8 @@ MoveOutcome Traffic::step(int cycle, const std::vector<MoveRequest>& moves, std:
   std::vector<AgentPlacement*> placed;
   placed.reserve(agents.size());
   for (AgentPlacement& a : agents) placed.push_back(&a);
-  std::sort(placed.begin(), placed.end(), [](const AgentPlacement* a, const AgentPlacement* b) { return a->agent < b->agent; });
+  const auto by_agent = [](const auto* a, const auto* b) { return a->agent < b->agent; };
+  std::sort(placed.begin(), placed.end(), by_agent);
   const auto placement = [&placed](EntityId agent) -> AgentPlacement* {
     auto it = std::lower_bound(placed.begin(), placed.end(), agent,
                                [](const AgentPlacement* p, EntityId id) { return p->agent < id; });
@@ -419,7 +424,7 @@ MoveOutcome Traffic::step(int cycle, const std::vector<MoveRequest>& moves, std:
   // One move per agent, ascending id; a later duplicate is ignored.
   std::vector<const MoveRequest*> requests;
   for (const MoveRequest& m : moves) requests.push_back(&m);
-  std::stable_sort(requests.begin(), requests.end(), [](const MoveRequest* a, const MoveRequest* b) { return a->agent < b->agent; });
+  std::stable_sort(requests.begin(), requests.end(), by_agent);
   requests.erase(std::unique(requests.begin(), requests.end(),
                              [](const MoveRequest* a, const MoveRequest* b) { return a->agent == b->agent; }),
                  requests.end());
@@ -443,7 +448,7 @@ MoveOutcome Traffic::step(int cycle, const std::vector<MoveRequest>& moves, std:
     if (w.active && lane != lanes.end()) {
       const XY first = w.bends.empty() ? w.goal() : w.bends.front();
       if (dist(w.at, first) > 0) {
-        const Heading h = heading_towards(*room(lane->second.road), w.at.x, w.at.y, first.x, first.y);
+        const Heading h = heading_towards(*room(lane->second.road), w.at, first);
         auto& c = counts[lane->second.road];
         --c[static_cast<int>(lane->second.heading)];
         ++c[static_cast<int>(h)];

@@ -152,7 +152,9 @@ int main(int argc, char** argv) {
         if (talk) {
           command.say().push_back(utterance(0, 16, static_cast<std::uint8_t>(me)));
           command.say().push_back(utterance(1, 32, static_cast<std::uint8_t>(cycle)));
-          if (cycle == 1) {
+          // Radio needs a subscription; commands are ignored before kernel.agents.ignoreuntil (3),
+          // so ask in each of the first cycles.
+          if (cycle <= 5) {
             command.change_subscription(true);
             command.subscribe({1});
           }

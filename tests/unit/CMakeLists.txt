@@ -1,1 +1,13 @@
+# Unit tests of the foundation: fais::core (geometry, world, config, road graph) and fais::gis_core
+# (GML, scenario and cfg readers on every bundled map, bad input, the fais_map executable).
+fais_add_unit_test(NAME fais_core_unit_tests
+  SOURCES common/test_geometry.cpp common/test_world.cpp common/test_config.cpp common/test_road_graph.cpp
+  LIBS fais::core)
 
+fais_add_unit_test(NAME fais_gis_unit_tests
+  SOURCES gis/test_gml_reader.cpp gis/test_scenario_reader.cpp gis/test_map_config.cpp
+          gis/test_floors_materials.cpp gis/test_bad_input.cpp gis/test_map_road_graph.cpp
+          gis/test_fais_map.cpp
+  LIBS fais::gis_core)
+target_compile_definitions(fais_gis_unit_tests PRIVATE FAIS_MAP_EXE="$<TARGET_FILE:fais_map>")
+add_dependencies(fais_gis_unit_tests fais_map)

@@ -3,20 +3,22 @@
 // traffic3 social-force simulator (rcrs-model.md 3.3 AKMove, 6 blockades, 7 traffic). No DDS.
 //
 // Movement. A move is a chain of adjacent areas (AKMove's rules: an entry equal to the area the
-// chain has reached is skipped, every other entry must share a passable edge with it). The agent
+// chain has reached is skipped, every other entry must share a passable edge with it; an empty
+// path without a destination walks to the current area's centroid). The agent
 // walks through the waypoints current location -> midpoint of each shared edge -> destination
 // (or the last area's centroid), as traffic3 builds its path, and covers at most
-// distance_per_cycle_mm per cycle. Within an area it goes straight to the next waypoint when the
-// outline does not hide it, else by the area's centroid (traffic3's fallback way point), else
-// (a concave outline hiding the centroid too) along the shortest path over the outline's corners. traffic3's agents reach about 42 m per 60 s cycle (max speed
-// 0.7 mm/ms, agent radius 500 mm; rcrs-model.md 7), so the default is 40 m. Reaching a shared edge
-// means crossing it: the agent is then in the next area.
+// distance_per_cycle_mm per cycle: traffic3's agents reach about 42 m per 60 s cycle (max speed
+// 0.7 mm/ms, agent radius 500 mm; rcrs-model.md 7), so the default is 40 m. Within an area it
+// goes straight to the next waypoint when the outline does not hide it, else by the area's
+// centroid (traffic3's fallback way point), else (a concave outline hiding the centroid too)
+// along the shortest path over the outline's corners. Reaching a shared edge means crossing it:
+// the agent is then in the next area.
 //
 // Room on roads. traffic3 has no hard blocking between agents; here a road holds a bounded
 // number of agents per direction so that jams happen. Each road has an axis (from the midpoint
 // of one passable edge to the midpoint of the passable edge farthest from it; for a dead end,
-// from its one entrance to its farthest apex) and two directions along it, forward and backward,
-// named by compass (eastbound/westbound when the axis is mostly along x, else
+// from its one entrance to its farthest apex; with no entrance, a square) and two directions,
+// forward and backward, named by compass (eastbound/westbound when the axis is mostly along x, else
 // northbound/southbound). Its length is the axis length and its width is polygon area / length.
 //   lanes_per_direction    = max(1, floor(width / lane_width_mm) / 2)
 //   capacity_per_direction = max(1, lanes_per_direction * floor(length / agent_spacing_mm))
@@ -24,7 +26,8 @@
 // forward) and keeps it while it stands there; an agent that starts a move on a road takes the
 // direction of its first waypoint (it may turn round), and one found on a road with no known
 // direction (placed there by the scenario) takes the direction with fewer agents. Everyone
-// standing on a road counts, moving or not. Room is checked only on entry: an agent that would
+// standing on a road counts, moving or not; immobile agents do not move. Room is checked only on
+// entry (so a scenario's placement or an agent turning round may overfill a lane): an agent that would
 // enter a road that is full in its direction, or closed, stops 500 mm (one agent radius) short
 // of the shared edge, stays in the area it was in, and waits. Buildings have no limit.
 //
@@ -172,7 +175,6 @@ private:
 
   Walker start_walk(const MoveRequest& move, const AgentPlacement& at) const;
   bool walk(Walker& w, int cycle, Counts& counts, std::unordered_map<EntityId, Lane>& lanes) const;
-  Heading heading_towards(const RoadRoom& room, double from_x, double from_y, double to_x, double to_y) const;
 
   const Map& map_;
   TrafficConfig config_;
