@@ -174,6 +174,8 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
     // No agent process exists yet (the brigades and the station come later), so the kernel must
     // not wait kernel.startup.connect-time for them.
     kernel_argv.insert(kernel_argv.end(), {"--start-timeout", "0"});
+    say("no fire simulator, brigade or station process exists yet (issues 4 and later): the kernel runs the cycles "
+        "with the scenario's agents uncontrolled, so the score stays at its start");
     kernel_argv.insert(kernel_argv.end(), common.begin(), common.end());
     transport::Reader<msg::Score> scores(participant);
     transport::Reader<msg::KernelCycle> cycles(participant);
@@ -181,6 +183,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
 
     int last_cycle = options.cycles.value_or(0);
     auto next_progress = Clock::now();
+    int printed_tenth = 0;
     std::optional<msg::Score> latest;
     std::optional<ExitStatus> kernel_exit;
     Process& kernel = processes.back();
@@ -193,7 +196,10 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
       scores.wait(Clock::now() + std::chrono::milliseconds(200));
       for (auto& score : scores.take()) latest = score;
       for (auto& c : cycles.take()) last_cycle = static_cast<int>(c.last_cycle());
-      if (latest && Clock::now() >= next_progress) {
+      // A line per tenth of the run, and at least one a second on slow runs.
+      const int tenth = latest && last_cycle > 0 ? static_cast<int>(10 * latest->header().cycle() / last_cycle) : 0;
+      if (latest && (Clock::now() >= next_progress || tenth > printed_tenth)) {
+        printed_tenth = tenth;
         say("cycle " + std::to_string(latest->header().cycle()) + (last_cycle > 0 ? "/" + std::to_string(last_cycle) : "") +
             ": building damage score " + std::to_string(latest->building_damage_score()) + ", " +
             std::to_string(latest->buildings_on_fire()) + " buildings on fire");

@@ -6,7 +6,7 @@ target_link_libraries(map_check PRIVATE fais_warnings fais::gis_node CLI11::CLI1
 
 fais_add_unit_test(NAME fais_e2e_tests
   SOURCES test_gis_serves_map.cpp test_network_safety.cpp test_fais_run.cpp
-  LIBS fais::launch nlohmann_json::nlohmann_json
+  LIBS fais::launch fais::kernel_record nlohmann_json::nlohmann_json
   LABELS e2e)
 target_include_directories(fais_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(fais_e2e_tests PRIVATE

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "e2e.hpp"
+#include "fais/kernel/run_record.hpp"
 
 namespace {
 
@@ -14,12 +15,14 @@ using namespace std::chrono_literals;
 using fais::launch::Process;
 using fais_test::read_file;
 
+constexpr int kCycles = 7;
+
 std::vector<std::string> run_argv(const std::filesystem::path& map, const std::filesystem::path& runs) {
   return {FAIS_RUN_EXE, "--root", FAIS_SOURCE_DIR, "--map", map.string(), "--runs", runs.string(), "--domain",
-          std::to_string(fais_test::private_domain())};
+          std::to_string(fais_test::private_domain()), "--cycles", std::to_string(kCycles)};
 }
 
-TEST_CASE("fais run serves the test map over DDS and leaves a readable run record", "[e2e][run]") {
+TEST_CASE("fais run brings up gis and kernel on the test map and leaves a readable run record", "[e2e][run]") {
   const fais_test::ScratchDir dir("run");
   Process run("fais_run", run_argv(fais_test::bundled_map("test"), dir / "runs"), dir / "run.log");
   const auto exit = run.wait_until(std::chrono::steady_clock::now() + 90s);
@@ -34,14 +37,24 @@ TEST_CASE("fais run serves the test map over DDS and leaves a readable run recor
   REQUIRE(folders.size() == 1);
   REQUIRE_THAT(folders[0].filename().string(), Catch::StartsWith("test-"));
   const auto record = nlohmann::json::parse(read_file(folders[0] / "run.json"));
-  CHECK(record["status"] == "map served");
+  CHECK(record["status"] == "complete");
   CHECK(record["exit_code"] == 0);
   CHECK(record["map"]["buildings"] == 37);
   CHECK(record["map"]["roads"] == 58);
-  REQUIRE(record["processes"].size() == 1);
+  REQUIRE(record["processes"].size() == 2);
   CHECK(record["processes"][0]["name"] == "gis");
   CHECK(record["processes"][0]["exit"] == "exit code 0");
+  CHECK(record["processes"][1]["name"] == "kernel");
+  CHECK(record["processes"][1]["exit"] == "exit code 0");
+  CHECK(record["score"]["cycles"] == kCycles);
   CHECK_THAT(read_file(folders[0] / "gis.log"), Catch::Contains("serving map test"));
+  REQUIRE_THAT(log, Catch::Contains("final after 7 cycles: building damage score 1.0000"));
+
+  // The kernel's record: one row per cycle, readable with the record's own reader.
+  const auto cycles = fais::kernel::RunRecord::read_cycles(folders[0] / "run.sqlite");
+  REQUIRE(cycles.size() == kCycles);
+  CHECK(cycles.back().cycle == kCycles);
+  CHECK(fais::kernel::RunRecord::read_run(folders[0] / "run.sqlite").at("status") == "complete");
 }
 
 TEST_CASE("fais run exits 2 on a missing map and starts nothing", "[e2e][run][bad-input]") {
