@@ -13,11 +13,13 @@ int main(int argc, char** argv) {
   CLI::App app{"gis: serves a RoboCup Rescue map folder and its scenario over DDS", "gis"};
   std::filesystem::path map_dir;
   fais::transport::NodeFlags flags;
+  std::optional<std::filesystem::path> scenario;
   app.add_option("--map", map_dir, "map folder (map/map.gml, map/scenario.xml, config/)")->required();
+  app.add_option("--scenario", scenario, "a scenario file instead of the folder's map/scenario.xml");
   fais::transport::add_node_flags(app, flags);
   return fais::transport::guarded_main(app, argc, argv, [&] {
     auto log = fais::make_process_logger("gis", flags.log_level);
-    fais::World world = fais::gis::load_map_folder(map_dir, [&](const std::string& note) { log->info("{}", note); });
+    fais::World world = fais::gis::load_map_folder(map_dir, [&](const std::string& note) { log->info("{}", note); }, scenario);
     fais::transport::Participant participant(flags.participant("gis"));
     fais::gis::GisNode node(participant, std::move(world), stop, log);
     return node.run();

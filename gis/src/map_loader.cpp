@@ -102,7 +102,8 @@ Config load_map_config(const std::filesystem::path& map_dir) {
   return c;
 }
 
-World load_map_folder(const std::filesystem::path& map_dir, const Notes& notes) {
+World load_map_folder(const std::filesystem::path& map_dir, const Notes& notes,
+                      const std::optional<std::filesystem::path>& scenario) {
   if (!std::filesystem::is_directory(map_dir)) throw InputError(map_dir.string() + ": not a map folder (no such directory)");
   const Config config = load_map_config(map_dir);
   // gis.cfg may name other files; paths in it are the server author's machine, so only the
@@ -115,7 +116,7 @@ World load_map_folder(const std::filesystem::path& map_dir, const Notes& notes) 
   const std::int64_t seed = config.get_int("random.seed", 0);
   world.seed = static_cast<std::uint64_t>(seed);
   place_floors_and_materials(world.map, config, world.seed);
-  world.scenario = read_scenario(map_dir / "map" / scen_name, world.map, notes);
+  world.scenario = read_scenario(scenario.value_or(map_dir / "map" / scen_name), world.map, notes);
   ensure_fire_station(world.map, world.scenario, notes);
   std::stable_sort(world.scenario.agents.begin(), world.scenario.agents.end(), [](const AgentStart& a, const AgentStart& b) {
     return a.kind != b.kind ? a.kind == AgentKind::kFireStation : a.id < b.id;

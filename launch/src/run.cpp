@@ -93,8 +93,10 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
 
   // Validate everything before starting anything: a bad map is one line and exit 2.
   say("loading map " + options.map_dir.string());
-  World world = gis::load_map_folder(options.map_dir, [&](const std::string& note) { say(note); });
-  if (options.seed) world.seed = *options.seed;
+  World world = gis::load_map_folder(options.map_dir, [&](const std::string& note) { say(note); }, options.scenario);
+  // --seed drives the run's draws (comms noise, damage, later the fire); the map's floors and
+  // materials stay drawn from its random.seed, as the GIS does.
+  const std::uint64_t run_seed = options.seed.value_or(world.seed);
   const int domain = transport::domain_for_run(options.domain);
   const std::filesystem::path qos = options.qos_file.empty() ? transport::default_qos_file() : options.qos_file;
 
@@ -105,7 +107,8 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
               {"buildings", world.map.buildings.size()},
               {"roads", world.map.roads.size()},
               {"agents", world.scenario.agents.size()}};
-  r["options"] = {{"seed", world.seed}, {"mode", options.mode}, {"domain", domain}, {"qos", qos.string()}};
+  r["options"] = {{"seed", run_seed}, {"mode", options.mode}, {"domain", domain}, {"qos", qos.string()}};
+  if (options.scenario) r["options"]["scenario"] = std::filesystem::absolute(*options.scenario).string();
   if (options.cycles) r["options"]["cycles"] = *options.cycles;
   r["started"] = local_time("%Y-%m-%dT%H:%M:%S%z");
   r["status"] = "running";
@@ -139,6 +142,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
                                              options.log_level};
     std::vector<std::string> gis_argv = {sibling_executable("gis").string(), "--map",
                                          std::filesystem::absolute(options.map_dir).string()};
+    if (options.scenario) gis_argv.insert(gis_argv.end(), {"--scenario", std::filesystem::absolute(*options.scenario).string()});
     gis_argv.insert(gis_argv.end(), common.begin(), common.end());
     start("gis", gis_argv);
 
@@ -169,7 +173,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
     std::vector<std::string> kernel_argv = {sibling_executable("kernel").string(), "--map",
                                             std::filesystem::absolute(options.map_dir).string(), "--mode", options.mode,
                                             "--record", (record.dir() / "run.sqlite").string(), "--summary",
-                                            (record.dir() / "summary.json").string(), "--seed", std::to_string(world.seed)};
+                                            (record.dir() / "summary.json").string(), "--seed", std::to_string(run_seed)};
     if (options.cycles) kernel_argv.insert(kernel_argv.end(), {"--cycles", std::to_string(*options.cycles)});
     // No agent process exists yet (the brigades and the station come later), so the kernel must
     // not wait kernel.startup.connect-time for them.

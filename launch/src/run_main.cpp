@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   fais::transport::NodeFlags flags;
   app.add_option("--root", root, "the FAIS source tree (set by ./fais)");
   app.add_option("--map", options.map_dir, "map folder (default: the bundled kobe)");
+  app.add_option("--scenario", options.scenario, "a scenario file instead of the map's map/scenario.xml")->check(CLI::ExistingFile);
   app.add_option("--runs", options.runs_dir, "where run folders go (default: runs/ in the source tree)");
   app.add_option("--seed", options.seed, "random seed (default: the map's random.seed)");
   app.add_option("--cycles", options.cycles, "cycles to run (default: kernel.timesteps)")->check(CLI::PositiveNumber);

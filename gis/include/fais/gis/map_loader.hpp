@@ -6,6 +6,7 @@
 // Bad input throws fais::InputError with one line "<file>:<line>: <fault>".
 
 #include <filesystem>
+#include <optional>
 #include <functional>
 #include <string>
 
@@ -38,8 +39,10 @@ void ensure_fire_station(Map& map, Scenario& scenario, const Notes& notes = {});
 /// else every config/*.cfg in name order.
 Config load_map_config(const std::filesystem::path& map_dir);
 
-/// Everything above, for a map folder.
-World load_map_folder(const std::filesystem::path& map_dir, const Notes& notes = {});
+/// Everything above, for a map folder. `scenario`, when given, replaces the folder's
+/// map/scenario.xml (a run's --scenario FILE).
+World load_map_folder(const std::filesystem::path& map_dir, const Notes& notes = {},
+                      const std::optional<std::filesystem::path>& scenario = std::nullopt);
 
 /// The figures `fais map` prints.
 struct Summary {

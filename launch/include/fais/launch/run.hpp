@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <iosfwd>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -18,6 +19,7 @@ namespace fais::launch {
 
 struct RunOptions {
   std::filesystem::path map_dir;           ///< a RoboCup Rescue map folder
+  std::optional<std::filesystem::path> scenario;  ///< replaces map/scenario.xml
   std::filesystem::path runs_dir = "runs"; ///< where run folders go
   std::filesystem::path qos_file;          ///< empty: the loopback-only default
   std::optional<int> domain;               ///< empty: 1 + pid % 200
