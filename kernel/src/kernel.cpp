@@ -299,6 +299,14 @@ CycleReport Kernel::end_cycle(const SimulatorUpdates& updates, const PhaseTimes&
   for (const auto& [id, water] : updates.water_l) {
     if (AgentBody* b = find(id)) b->water_l = water;
   }
+  for (const ExtinguishCheck& x : updates.extinguish) {
+    if (!x.accepted) ++rejections_["extinguish " + x.reason];
+    if (record_ != nullptr) {
+      record_->add_command(CommandRow{x.agent, "firesim", "extinguish_check",
+                                      "target " + std::to_string(x.target) + " water " + std::to_string(x.water_l),
+                                      x.accepted, x.reason});
+    }
+  }
 
   // 2. Movement: every agent takes room; extinguishing and dead agents are immobile (traffic3).
   std::vector<MoveRequest> moves;

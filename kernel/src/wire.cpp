@@ -117,6 +117,9 @@ void merge(const msg::SimUpdate& update, SimulatorUpdates& into) {
     into.buildings.push_back(BuildingUpdate{b.id(), static_cast<Fieryness>(b.fieryness() > 8 ? 8 : b.fieryness()), b.temperature_c()});
   }
   for (const msg::BrigadeWater& w : update.brigades()) into.water_l[w.agent()] = w.water_l();
+  for (const msg::ExtinguishResult& x : update.extinguish()) {
+    into.extinguish.push_back(ExtinguishCheck{x.agent(), x.target(), x.water_l(), x.accepted(), x.reason()});
+  }
 }
 
 msg::KernelCycle cycle_message(int cycle, msg::CyclePhase phase, const KernelConfig& config, const std::string& sender) {

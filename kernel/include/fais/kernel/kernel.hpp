@@ -100,10 +100,20 @@ struct BuildingUpdate {
   double temperature_c = 0;
 };
 
+/// A simulator's verdict on one extinguish action (the fire simulator checks them).
+struct ExtinguishCheck {
+  EntityId agent = kNoEntity;
+  EntityId target = kNoEntity;
+  int water_l = 0;
+  bool accepted = false;
+  std::string reason;
+};
+
 /// Everything the simulators report for one cycle, merged.
 struct SimulatorUpdates {
   std::vector<BuildingUpdate> buildings;
   std::map<EntityId, int> water_l;  ///< brigades whose tank changed
+  std::vector<ExtinguishCheck> extinguish;
 };
 
 /// What the simulators get for one cycle.
