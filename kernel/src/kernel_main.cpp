@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   app.add_option("--start-timeout", options.start_timeout_ms, "ms to wait for every agent (default: kernel.startup.connect-time)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--simulators", options.simulators, "simulators to wait for before the first cycle");
+  app.add_option("--expect-agents", options.expected_agents, "agents to wait for before the first cycle (default: all)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--record", options.record_file, "the run record to create (SQLite)");
   app.add_option("--summary", options.summary_file, "summary.json to write at the end");
   app.add_option("--closures", options.closures_file, "a cfg file with fais.traffic.closures");

@@ -160,8 +160,10 @@ bool KernelNode::Impl::wait_for_start(Kernel& kernel) {
     handle_connections(kernel);
     handle_lost(kernel);
     const auto missing = kernel.uncontrolled();
+    const int controlled = static_cast<int>(kernel.agents().size() - missing.size());
+    const bool agents_ready = options.expected_agents ? controlled >= *options.expected_agents : missing.empty();
     const bool sims_ready = static_cast<int>(simulators.size()) >= options.simulators;
-    if (missing.empty() && sims_ready) return true;
+    if (agents_ready && sims_ready) return true;
     if (stop.stopped()) return false;
     if (Clock::now() >= deadline) {
       std::string names;

@@ -30,6 +30,7 @@ struct KernelNodeOptions {
   std::optional<int> think_time_ms;      ///< overrides kernel.agents.think-time
   std::optional<int> start_timeout_ms;   ///< overrides kernel.startup.connect-time
   int simulators = 0;                    ///< simulators to wait for before the first cycle
+  std::optional<int> expected_agents;    ///< agents to wait for (default: every scenario agent)
   std::filesystem::path record_file;     ///< run.sqlite; empty: no record
   std::filesystem::path summary_file;    ///< summary.json at the end; empty: none
   std::filesystem::path closures_file;   ///< road closures (see README); empty: none
