@@ -7,4 +7,4 @@ fais_add_library(NAME fais_launch ALIAS fais::launch
 
 fais_add_process(NAME fais_run SOURCES src/run_main.cpp LIBS fais::launch fais::transport CLI11::CLI11)
 # fais_run starts these from build/bin.
-add_dependencies(fais_run gis kernel)
+add_dependencies(fais_run gis kernel firesim)

@@ -175,31 +175,37 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
                                             "--record", (record.dir() / "run.sqlite").string(), "--summary",
                                             (record.dir() / "summary.json").string(), "--seed", std::to_string(run_seed)};
     if (options.cycles) kernel_argv.insert(kernel_argv.end(), {"--cycles", std::to_string(*options.cycles)});
-    // No agent process exists yet (the brigades and the station come later), so the kernel must
-    // not wait kernel.startup.connect-time for them.
-    kernel_argv.insert(kernel_argv.end(), {"--start-timeout", "0"});
-    say("no fire simulator, brigade or station process exists yet (issues 4 and later): the kernel runs the cycles "
-        "with the scenario's agents uncontrolled, so the score stays at its start");
+    // The kernel starts once the fire simulator has joined. No agent process exists yet (the
+    // brigades and the station come later), so it must not wait for agents.
+    kernel_argv.insert(kernel_argv.end(), {"--simulators", "1", "--expect-agents", "0", "--start-timeout", "60000"});
+    say("no brigade or station process exists yet: the fire spreads unopposed and the kernel runs the cycles with "
+        "the scenario's agents uncontrolled");
     kernel_argv.insert(kernel_argv.end(), common.begin(), common.end());
     transport::Reader<msg::Score> scores(participant);
     transport::Reader<msg::KernelCycle> cycles(participant);
     start("kernel", kernel_argv);
+    std::vector<std::string> firesim_argv = {sibling_executable("firesim").string(), "--map",
+                                             std::filesystem::absolute(options.map_dir).string(), "--seed",
+                                             std::to_string(run_seed)};
+    if (!options.cache_dir.empty()) firesim_argv.insert(firesim_argv.end(), {"--cache", options.cache_dir.string()});
+    firesim_argv.insert(firesim_argv.end(), common.begin(), common.end());
+    start("firesim", firesim_argv);
 
     int last_cycle = options.cycles.value_or(0);
     auto next_progress = Clock::now();
     int printed_tenth = 0;
+    bool shutdown_seen = false;
     std::optional<msg::Score> latest;
     std::optional<ExitStatus> kernel_exit;
-    Process& kernel = processes.back();
+    Process& kernel = processes[processes.size() - 2];
     while (!kernel_exit) {
       if (stop.stopped()) throw Error("interrupted");
-      for (Process& p : processes) {
-        if (&p == &kernel) continue;
-        if (auto status = p.poll()) throw Error(p.name() + " ended early (" + status->describe() + "); see its log in " + record.dir().string());
-      }
       scores.wait(Clock::now() + std::chrono::milliseconds(200));
       for (auto& score : scores.take()) latest = score;
-      for (auto& c : cycles.take()) last_cycle = static_cast<int>(c.last_cycle());
+      for (auto& c : cycles.take()) {
+        last_cycle = static_cast<int>(c.last_cycle());
+        if (c.phase() == msg::CYCLE_PHASE_SHUTDOWN) shutdown_seen = true;
+      }
       // A line per tenth of the run, and at least one a second on slow runs.
       const int tenth = latest && last_cycle > 0 ? static_cast<int>(10 * latest->header().cycle() / last_cycle) : 0;
       if (latest && (Clock::now() >= next_progress || tenth > printed_tenth)) {
@@ -209,7 +215,18 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
             std::to_string(latest->buildings_on_fire()) + " buildings on fire");
         next_progress = Clock::now() + std::chrono::seconds(1);
       }
-      kernel_exit = kernel.poll();
+      for (Process& p : processes) {
+        if (&p == &kernel || kernel_exit) continue;
+        auto status = p.poll();
+        if (!status || (shutdown_seen && status->ok())) continue;
+        // A simulator ends cleanly when it sees the kernel's shutdown, which may reach it before
+        // it reaches us: then the kernel ends within moments too. Any other end is a failure.
+        if (status->ok()) kernel_exit = kernel.wait_until(Clock::now() + std::chrono::seconds(5));
+        if (!kernel_exit) {
+          throw Error(p.name() + " ended early (" + status->describe() + "); see its log in " + record.dir().string());
+        }
+      }
+      if (!kernel_exit) kernel_exit = kernel.poll();
     }
     for (auto& p : r["processes"]) {
       if (p["name"] == "kernel") p["exit"] = kernel_exit->describe();

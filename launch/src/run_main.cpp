@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   return fais::transport::guarded_main(app, argc, argv, [&] {
     if (options.map_dir.empty()) options.map_dir = root / "maps" / "kobe";
     if (app.count("--runs") == 0) options.runs_dir = root / "runs";
+    options.cache_dir = root / ".cache" / "view_factors";
     if (app.count("--qos") > 0) options.qos_file = flags.qos;
     options.domain = flags.domain;
     options.log_level = flags.log_level;

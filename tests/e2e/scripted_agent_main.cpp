@@ -9,8 +9,10 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <random>
 
+#include "fais/core/geometry.hpp"
 #include "fais/core/road_graph.hpp"
 #include "fais/core/stop_signal.hpp"
 #include "fais/gis/world_subscriber.hpp"
@@ -51,6 +53,8 @@ int main(int argc, char** argv) {
   bool talk = true;
   bool forge = false;
   int timeout_s = 120;
+  int spray_l = 0;
+  int spray_range_mm = 50000;
   app.add_option("--want", wanted, "agent id to ask for (default: any free one)");
   app.add_option("--kind", kind, "brigade or station")->check(CLI::IsMember({"brigade", "station"}));
   app.add_option("--seed", seed, "seed of the random walk");
@@ -59,6 +63,8 @@ int main(int argc, char** argv) {
   app.add_option("--talk", talk, "say and tell a message every cycle (default true)");
   app.add_flag("--forge", forge, "also send each kind of bad command once");
   app.add_option("--timeout", timeout_s, "seconds without a sense before giving up");
+  app.add_option("--spray", spray_l, "litres per cycle to spray on the nearest burning building in range (0: never)");
+  app.add_option("--spray-range", spray_range_mm, "how near a burning building must be, mm (fire.extinguish.max-distance)");
   fais::transport::add_node_flags(app, flags);
   return fais::transport::guarded_main(app, argc, argv, [&] {
     fais::transport::Participant participant(flags.participant("scripted_agent"));
@@ -101,6 +107,8 @@ int main(int argc, char** argv) {
     report["agent"] = me;
     report["senses"] = nlohmann::json::array();
     report["heard"] = nlohmann::json::array();
+    report["sprayed"] = nlohmann::json::array();
+    std::map<fais::EntityId, int> fieryness;  // what this agent has seen of each building
     bool shutdown = false;
     int forged = 0;
     auto last_sense = Clock::now();
@@ -117,6 +125,8 @@ int main(int argc, char** argv) {
                                     {"x", sense.self().location().x()}, {"y", sense.self().location().y()},
                                     {"hp", sense.self().hp()}, {"buildings", sense.buildings().size()},
                                     {"agents", sense.agents().size()}, {"blockades", sense.blockades().size()}});
+        report["senses"].back()["water"] = sense.self().water_l();
+        for (const auto& b : sense.buildings()) fieryness[b.id()] = b.fieryness();
         for (const auto& h : sense.heard()) {
           report["heard"].push_back({{"cycle", cycle}, {"from", h.from()}, {"channel", h.channel()}, {"bytes", h.payload().size()}});
         }
@@ -143,7 +153,34 @@ int main(int argc, char** argv) {
             path.push_back(graph.id_of(graph.arc(pick).to));
           }
         }
-        if (kind == "brigade" && path.size() > 1) {
+        // --spray: the nearest building seen burning (fieryness 1-3); spray it when in range, else
+        // walk towards it.
+        fais::EntityId fire = fais::kNoEntity;
+        double fire_distance = 0;
+        if (spray_l > 0) {
+          for (const auto& [id, f] : fieryness) {
+            const fais::Building* b = world.map.building(id);
+            if (b == nullptr || f < 1 || f > 3) continue;
+            const double d = fais::distance_mm(fais::Point{sense.self().location().x(), sense.self().location().y()}, b->centroid);
+            if (fire == fais::kNoEntity || d < fire_distance) {
+              fire = id;
+              fire_distance = d;
+            }
+          }
+        }
+        if (fire != fais::kNoEntity && fire_distance <= spray_range_mm && sense.self().water_l() > 0) {
+          command.action(msg::ACTION_KIND_EXTINGUISH);
+          command.target(fire);
+          command.water_l(std::min(spray_l, sense.self().water_l()));
+          report["sprayed"].push_back({{"cycle", cycle}, {"target", fire}, {"water", command.water_l()}});
+        } else if (fire != fais::kNoEntity) {
+          if (auto p = graph.bfs_path(here, fire)) {
+            path = p->areas;
+            if (path.size() > 1) path.pop_back();  // up to its door; spraying works from outside
+          }
+          command.action(path.size() > 1 ? msg::ACTION_KIND_MOVE : msg::ACTION_KIND_REST);
+          if (path.size() > 1) command.path(path);
+        } else if (kind == "brigade" && path.size() > 1) {
           command.action(msg::ACTION_KIND_MOVE);
           command.path(path);
         } else {

@@ -3,6 +3,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <nlohmann/json.hpp>
 
@@ -41,14 +42,19 @@ TEST_CASE("fais run brings up gis and kernel on the test map and leaves a readab
   CHECK(record["exit_code"] == 0);
   CHECK(record["map"]["buildings"] == 37);
   CHECK(record["map"]["roads"] == 58);
-  REQUIRE(record["processes"].size() == 2);
-  CHECK(record["processes"][0]["name"] == "gis");
-  CHECK(record["processes"][0]["exit"] == "exit code 0");
-  CHECK(record["processes"][1]["name"] == "kernel");
-  CHECK(record["processes"][1]["exit"] == "exit code 0");
+  REQUIRE(record["processes"].size() == 3);
+  for (const char* name : {"gis", "kernel", "firesim"}) {
+    INFO(name);
+    const auto p = std::find_if(record["processes"].begin(), record["processes"].end(), [&](const auto& e) { return e["name"] == name; });
+    REQUIRE(p != record["processes"].end());
+    CHECK((*p)["exit"] == "exit code 0");
+  }
   CHECK(record["score"]["cycles"] == kCycles);
   CHECK_THAT(read_file(folders[0] / "gis.log"), Catch::Contains("serving map test"));
-  REQUIRE_THAT(log, Catch::Contains("final after 7 cycles: building damage score 1.0000"));
+  REQUIRE_THAT(log, Catch::Contains("final after 7 cycles: building damage score"));
+  // The test map's scenario fire burns: the fire simulator's updates reached the kernel's score.
+  CHECK(record["score"]["building_damage_score"].get<double>() < 1.0);
+  CHECK(record["score"]["buildings_on_fire"].get<int>() >= 1);
 
   // The kernel's record: one row per cycle, readable with the record's own reader.
   const auto cycles = fais::kernel::RunRecord::read_cycles(folders[0] / "run.sqlite");

@@ -21,6 +21,7 @@ struct RunOptions {
   std::filesystem::path map_dir;           ///< a RoboCup Rescue map folder
   std::optional<std::filesystem::path> scenario;  ///< replaces map/scenario.xml
   std::filesystem::path runs_dir = "runs"; ///< where run folders go
+  std::filesystem::path cache_dir;         ///< the fire simulator's view-factor cache; empty: none
   std::filesystem::path qos_file;          ///< empty: the loopback-only default
   std::optional<int> domain;               ///< empty: 1 + pid % 200
   std::optional<std::uint64_t> seed;       ///< overrides the map's random.seed

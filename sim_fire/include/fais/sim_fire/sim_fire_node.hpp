@@ -1,0 +1,39 @@
+#pragma once
+// The firesim process's adapter: joins the kernel as a simulator, and each cycle takes the
+// accepted extinguish actions and the brigades' positions (kernel/sim_commands), steps the
+// FireModel, and answers with the changed buildings, the brigades' water and its verdict on every
+// extinguish action (sim/update). Deterministic from the seed.
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+
+#include "fais/core/stop_signal.hpp"
+#include "fais/transport/participant.hpp"
+
+namespace spdlog {
+class logger;
+}
+
+namespace fais::sim_fire {
+
+struct SimFireNodeOptions {
+  std::filesystem::path map_dir;            ///< for resq-fire.cfg and the rest of the config
+  std::optional<std::uint64_t> seed;        ///< overrides random.seed
+  std::filesystem::path cache_dir;          ///< view-factor cache; empty: none
+};
+
+class SimFireNode {
+public:
+  SimFireNode(transport::Participant& participant, SimFireNodeOptions options, StopLatch& stop,
+              std::shared_ptr<spdlog::logger> log);
+  ~SimFireNode();
+  /// Runs until the kernel shuts the run down or stop; returns an exit code.
+  int run();
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace fais::sim_fire
