@@ -1,14 +1,20 @@
-// `fais bench [map|graph|all] [--maps DIR]`: speed figures, printed, never asserted.
+// `fais bench [map|graph|kernel|all] [--maps DIR] [--agents 10,50] [--keep]`: speed figures,
+// printed, never asserted. --agents and --keep are the kernel bench's (bench_kernel.hpp).
 //   map    load + validate + summarise each bundled map folder (what `fais map` does)
 //   graph  road-graph construction, BFS and Dijkstra between random area pairs
+//   kernel the kernel on sakae with 10 and 50 agents: in-process phases, and lockstep cycles/s
+//          of the real processes over DDS (bench_kernel.hpp)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
+#include "bench_kernel.hpp"
 #include "fais/core/road_graph.hpp"
 #include "fais/gis/map_loader.hpp"
 
@@ -64,11 +70,30 @@ void bench_graph(const std::filesystem::path& dir, int queries) {
 int main(int argc, char** argv) {
   std::string what = argc > 1 ? argv[1] : "all";
   std::filesystem::path maps = std::filesystem::path(FAIS_SOURCE_DIR) / "maps";
-  for (int i = 2; i + 1 < argc; ++i) {
-    if (std::string(argv[i]) == "--maps") maps = argv[i + 1];
+  fais::bench::KernelBenchOptions kernel_options;
+  bool ok = what == "all" || what == "map" || what == "graph" || what == "kernel";
+  for (int i = 2; i < argc && ok; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--keep") {
+      kernel_options.keep = true;
+    } else if (arg == "--maps" && i + 1 < argc) {
+      maps = argv[++i];
+    } else if (arg == "--agents" && i + 1 < argc) {
+      kernel_options.agents.clear();
+      std::istringstream list(argv[++i]);
+      for (std::string n; std::getline(list, n, ',');) {
+        char* end = nullptr;
+        const long v = std::strtol(n.c_str(), &end, 10);
+        ok = ok && end != n.c_str() && *end == '\0' && v >= 1 && v <= 200;
+        kernel_options.agents.push_back(static_cast<int>(v));
+      }
+      ok = ok && !kernel_options.agents.empty();
+    } else {
+      ok = false;
+    }
   }
-  if (what != "all" && what != "map" && what != "graph") {
-    std::fprintf(stderr, "usage: fais bench [map|graph|all] [--maps DIR]\n");
+  if (!ok) {
+    std::fprintf(stderr, "usage: fais bench [map|graph|kernel|all] [--maps DIR] [--agents N,N...] [--keep]\n");
     return 2;
   }
   const std::vector<std::string> names = {"test", "sakae", "kobe", "paris"};
@@ -77,5 +102,7 @@ int main(int argc, char** argv) {
     if (what == "all" || what == "map") bench_map(maps / n, 5);
     if (what == "all" || what == "graph") bench_graph(maps / n, 200);
   }
+  std::fflush(stdout);
+  if (what == "all" || what == "kernel") return fais::bench::bench_kernel(maps, kernel_options);
   return 0;
 }

@@ -2,10 +2,11 @@
 # call costs ~2.5 s of JVM start-up, G5) into the build tree. Nothing generated is committed
 # (STYLE 5.4, appendix A). Output goes to <gen>/fais/msg so code includes "fais/msg/gis.h".
 #
-# -typeobject also emits <name>TypeObject.{h,cxx}, so a future spy can build DynamicTypes from our
-# own TypeObjects (toolchain.md 9c). Constructing any generated type registers its TypeObjects;
-# fais::transport therefore turns off auto_fill_type_information/type_object on every registered
-# type so writers do not announce TypeInformation, which Cyclone rejects (G13).
+# No -typeobject: fastddsgen 2.3.0's TypeObject code re-registers every type in every message's
+# constructor (each sequence element too) with no run-once guard; perf showed it above all else,
+# and dropping it took 10 scripted agents on sakae from 12.6 to 106.6 lockstep cycles/s
+# (fais_bench kernel). It also keeps writers from announcing TypeInformation, which Cyclone
+# rejects (G13). A DDS spy that needs TypeObjects (issue 5) must build them once, on its own.
 find_program(FASTDDSGEN fastddsgen REQUIRED)
 
 set(gen_root ${CMAKE_CURRENT_BINARY_DIR}/generated)
@@ -15,14 +16,14 @@ set(idl_files "")
 set(gen_files "")
 foreach(n ${idl_names})
   list(APPEND idl_files ${CMAKE_CURRENT_SOURCE_DIR}/${n}.idl)
-  foreach(suffix .h .cxx PubSubTypes.h PubSubTypes.cxx TypeObject.h TypeObject.cxx)
+  foreach(suffix .h .cxx PubSubTypes.h PubSubTypes.cxx)
     list(APPEND gen_files ${gen_dir}/${n}${suffix})
   endforeach()
 endforeach()
 
 add_custom_command(OUTPUT ${gen_files}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir}
-  COMMAND ${FASTDDSGEN} -replace -typeobject -cs -d ${gen_dir} -I ${CMAKE_CURRENT_SOURCE_DIR} ${idl_files}
+  COMMAND ${FASTDDSGEN} -replace -cs -d ${gen_dir} -I ${CMAKE_CURRENT_SOURCE_DIR} ${idl_files}
   DEPENDS ${idl_files}
   COMMENT "fastddsgen: ${idl_names}"
   VERBATIM)

@@ -1,6 +1,7 @@
 #include "fais/kernel/kernel.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <sstream>
 
@@ -129,9 +130,11 @@ Kernel::Connected Kernel::connect(AgentKind kind, EntityId wanted, const std::st
     controller_[result.agent] = controller;
     was_controlled_.insert(result.agent);
     find(result.agent)->status = "idle";
-    record_event(back ? "rejoin" : "join", result.agent, controller);
+    // Event details leave out the controller: a DDS participant identity differs between two
+    // runs of the same seed (the command table's sender column has it).
+    record_event(back ? "rejoin" : "join", result.agent, kind_name);
   } else {
-    record_event("refused", wanted, controller + ": " + result.reason);
+    record_event("refused", wanted, result.reason);
   }
   return result;
 }
@@ -139,7 +142,7 @@ Kernel::Connected Kernel::connect(AgentKind kind, EntityId wanted, const std::st
 void Kernel::controller_lost(const std::string& controller) {
   for (auto it = controller_.begin(); it != controller_.end();) {
     if (it->second == controller) {
-      record_event("leave", it->first, controller + " is gone (DDS participant lost)");
+      record_event("leave", it->first, "its process is gone (DDS participant lost)");
       find(it->first)->status = "uncontrolled";
       it = controller_.erase(it);
     } else {
@@ -284,6 +287,7 @@ SimulatorCommands Kernel::simulator_commands() const {
 }
 
 CycleReport Kernel::end_cycle(const SimulatorUpdates& updates, const PhaseTimes& times) {
+  const auto t0 = std::chrono::steady_clock::now();
   CycleReport report;
   report.cycle = cycle_;
 
@@ -395,8 +399,10 @@ CycleReport Kernel::end_cycle(const SimulatorUpdates& updates, const PhaseTimes&
     row.sense_ms = times.sense_ms;
     row.commands_ms = times.commands_ms;
     row.simulators_ms = times.simulators_ms;
-    row.merge_ms = times.merge_ms;
-    row.total_ms = times.total_ms;
+    // The node's times stop where end_cycle starts; this merge is part of the cycle too.
+    const double own_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    row.merge_ms = times.merge_ms + own_ms;
+    row.total_ms = times.total_ms + own_ms;
     record_->add_cycle(row);
     for (const BuildingView& b : report.changed_buildings) record_->add_building_change(BuildingChangeRow{b.id, b.fieryness, b.temperature_c});
     for (const AgentBody& a : agents_) {
