@@ -1,8 +1,9 @@
-// `fais bench [map|graph|kernel|all] [--maps DIR] [--agents 10,50] [--keep]`: speed figures,
+// `fais bench [map|graph|kernel|firesim|all] [--maps DIR] [--agents 10,50] [--keep]`: speed figures,
 // printed, never asserted. --agents and --keep are the kernel bench's (bench_kernel.hpp).
 //   map    load + validate + summarise each bundled map folder (what `fais map` does)
 //   graph  road-graph construction, BFS and Dijkstra between random area pairs
 //   kernel the kernel on sakae with 10 and 50 agents: in-process phases, and lockstep cycles/s
+//   firesim view factors cold and cached, model set-up and time per step on every bundled map
 //          of the real processes over DDS (bench_kernel.hpp)
 #include <algorithm>
 #include <chrono>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "bench_kernel.hpp"
+#include "bench_firesim.hpp"
 #include "fais/core/road_graph.hpp"
 #include "fais/gis/map_loader.hpp"
 
@@ -71,7 +73,7 @@ int main(int argc, char** argv) {
   std::string what = argc > 1 ? argv[1] : "all";
   std::filesystem::path maps = std::filesystem::path(FAIS_SOURCE_DIR) / "maps";
   fais::bench::KernelBenchOptions kernel_options;
-  bool ok = what == "all" || what == "map" || what == "graph" || what == "kernel";
+  bool ok = what == "all" || what == "map" || what == "graph" || what == "kernel" || what == "firesim";
   for (int i = 2; i < argc && ok; ++i) {
     const std::string arg = argv[i];
     if (arg == "--keep") {
@@ -93,7 +95,7 @@ int main(int argc, char** argv) {
     }
   }
   if (!ok) {
-    std::fprintf(stderr, "usage: fais bench [map|graph|kernel|all] [--maps DIR] [--agents N,N...] [--keep]\n");
+    std::fprintf(stderr, "usage: fais bench [map|graph|kernel|firesim|all] [--maps DIR] [--agents N,N...] [--keep]\n");
     return 2;
   }
   const std::vector<std::string> names = {"test", "sakae", "kobe", "paris"};
@@ -102,6 +104,8 @@ int main(int argc, char** argv) {
     if (what == "all" || what == "map") bench_map(maps / n, 5);
     if (what == "all" || what == "graph") bench_graph(maps / n, 200);
   }
+  std::fflush(stdout);
+  if (what == "all" || what == "firesim") fais::bench::bench_firesim(maps);
   std::fflush(stdout);
   if (what == "all" || what == "kernel") return fais::bench::bench_kernel(maps, kernel_options);
   return 0;
