@@ -404,13 +404,13 @@ void print_lockstep(int brigades, int domain, const Lockstep& r) {
     std::printf("    cycles/s over cycles %d..%d: %.1f (wall time, kernel log: end of cycle %d to end of %d = %.2f s)\n",
                 kWarmup + 1, kCycles, (kCycles - kWarmup) / wall_s, kWarmup, kCycles, wall_s);
   }
-  std::printf("    cycles/s from the recorded total_ms: %.1f (sum %.1f ms over %d cycles; total_ms stops before end_cycle)\n",
+  std::printf("    cycles/s from the recorded total_ms: %.1f (sum %.1f ms over %d cycles)\n",
               1000.0 * counted / std::max(sum(total), 1e-9), sum(total), counted);
   std::printf("    median [p95] ms: sense %.2f [%.2f]  commands %.2f [%.2f]  merge (recorded) %.2f [%.2f]  total %.2f [%.2f]\n",
               pct(sense).median, pct(sense).p95, pct(commands).median, pct(commands).p95, pct(merge).median, pct(merge).p95,
               pct(total).median, pct(total).p95);
   if (!log_ms.empty()) {
-    std::printf("    median [p95] ms from the kernel log: whole cycle %.2f [%.2f]  end_cycle + writes (log - total_ms) %.2f [%.2f]\n",
+    std::printf("    median [p95] ms from the kernel log: whole cycle %.2f [%.2f]  topic writes after the record (log - total_ms) %.2f [%.2f]\n",
                 pct(log_ms).median, pct(log_ms).p95, pct(merge_from_log).median, pct(merge_from_log).p95);
   }
   std::printf("    agent-cycles answered %d, idle %d; agent processes that failed: %d\n", answered, idle, r.agent_failures);
