@@ -1,0 +1,344 @@
+// The kernel as a process over real DDS, with the gis and scripted agent processes on sakae in
+// lockstep: every agent gets every sense, every move is legal and within the cycle's distance,
+// every message's fate is what the seeded comms model decides, forged commands are rejected
+// and counted without stopping the run, and two runs with the same seed write the same record.
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <set>
+#include <sstream>
+
+#include "fais/core/road_graph.hpp"
+#include "fais/kernel/comms_model.hpp"
+#include "fais/kernel/traffic.hpp"
+#include "kernel_run.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+using fais::EntityId;
+using fais::kernel::RunRecord;
+using fais_test::AgentSpec;
+using fais_test::Clock;
+using fais_test::describe_faults;
+using fais_test::KernelRun;
+using fais_test::Record;
+
+constexpr int kCycles = 50;
+constexpr int kIgnoreUntil = 3;  // sakae's kernel.agents.ignoreuntil: commands of cycles 1-2 are dropped
+// Three random walkers over 48 cycles: far more than this moved and was heard (a run where
+// nobody moved or nothing arrived must not pass on empty loops).
+constexpr int kMinPositionChanges = 60;
+constexpr int kMinDelivered = 200;
+
+/// Starts the gis, the kernel (lockstep, kCycles) and `agents`, and requires a complete run in
+/// which every agent process ended cleanly.
+void run_to_end(KernelRun& run, const std::vector<AgentSpec>& agents, int think_time_ms) {
+  run.start({kCycles, think_time_ms}, agents);
+  const auto exit = run.finish(Clock::now() + 150s);
+  INFO(run.logs());
+  REQUIRE(exit.has_value());
+  REQUIRE(exit->ok());
+  REQUIRE(run.summary()["status"] == "complete");
+  for (const AgentSpec& a : agents) {
+    const auto agent_exit = run.agent_exit(a.name);
+    INFO(a.name);
+    REQUIRE(agent_exit.has_value());
+    REQUIRE(agent_exit->ok());
+  }
+}
+
+/// The areas of a move command's detail: "cycle N path a b c[ to x,y][; k message(s)]".
+std::vector<EntityId> path_of(const std::string& detail) {
+  std::istringstream in(detail);
+  std::string word;
+  in >> word >> word >> word;
+  std::vector<EntityId> out;
+  if (word != "path") return out;
+  for (std::string t; in >> t && t != "to";) {
+    out.push_back(std::stoi(t));
+    if (t.back() == ';') break;
+  }
+  return out;
+}
+
+/// The channel numbers of a subscribe command's detail ("1 " or "0 1 2 ").
+std::vector<int> channels_of(const std::string& detail) {
+  std::istringstream in(detail);
+  std::vector<int> out;
+  for (int ch = 0; in >> ch;) out.push_back(ch);
+  return out;
+}
+
+/// Every position change of a brigade is covered by an accepted move of that cycle whose path is
+/// a chain of adjacent areas from where the brigade stood, ends in an area of that path, and is
+/// no farther in a straight line than one cycle's distance. Returns the faults; counts changes.
+std::vector<std::string> check_moves(const KernelRun& run, const Record& r, int& changes) {
+  std::vector<std::string> faults;
+  const fais::RoadGraph graph(run.world().map);
+  const int reach = fais::kernel::TrafficConfig::from(fais::gis::load_map_config(fais_test::sakae())).distance_per_cycle_mm;
+  std::map<std::pair<int, EntityId>, std::vector<EntityId>> moves;  // accepted, by (cycle, agent)
+  for (const auto& c : r.commands) {
+    if (c.row.kind == "move" && c.row.accepted) moves[{c.cycle, c.row.agent}] = path_of(c.row.detail);
+  }
+  for (const fais::AgentStart& start : run.world().scenario.agents) {
+    if (start.kind != fais::AgentKind::kFireBrigade) continue;
+    fais::kernel::AgentStateRow before;  // where the scenario puts it: the centroid of its area
+    before.agent = start.id;
+    before.area = start.location;
+    before.x = run.world().map.area(start.location)->centroid.x;
+    before.y = run.world().map.area(start.location)->centroid.y;
+    for (int cycle = 1; cycle <= kCycles; ++cycle) {
+      const std::string at = "agent " + std::to_string(start.id) + " cycle " + std::to_string(cycle) + ": ";
+      const fais::kernel::AgentStateRow* now = r.state(cycle, start.id);
+      if (now == nullptr) {
+        faults.push_back(at + "no agent_state row");
+        continue;
+      }
+      const auto move = moves.find({cycle, start.id});
+      if (move != moves.end()) {
+        const std::vector<EntityId>& path = move->second;
+        if (path.empty() || path.front() != before.area) faults.push_back(at + "accepted path does not start at " + std::to_string(before.area));
+        for (std::size_t i = 1; i < path.size(); ++i) {
+          if (path[i] != path[i - 1] && !graph.arc_between(path[i - 1], path[i])) faults.push_back(at + "accepted path has a jump");
+        }
+      }
+      if (now->area != before.area || now->x != before.x || now->y != before.y) {
+        ++changes;
+        const double d = fais::distance_mm({before.x, before.y}, {now->x, now->y});
+        if (move == moves.end()) {
+          faults.push_back(at + "moved without an accepted move");
+        } else if (now->area != before.area && std::find(move->second.begin(), move->second.end(), now->area) == move->second.end()) {
+          faults.push_back(at + "ended in area " + std::to_string(now->area) + ", not on its path");
+        }
+        if (d > reach + 2) faults.push_back(at + "moved " + std::to_string(d) + " mm in one cycle");
+      }
+      before = *now;
+    }
+  }
+  return faults;
+}
+
+/// Replays every cycle's speech through a CommsModel built from the map's config and the run's
+/// seed: subscriptions from the subscribe command rows in record order, utterances from the
+/// message rows, speakers at their recorded positions. Each message row must have the fate and
+/// counts the model decides.
+std::vector<std::string> replay_comms(const KernelRun& run, const Record& r, int& replayed) {
+  using namespace fais::kernel;
+  std::vector<std::string> faults;
+  const CommsConfig config = CommsConfig::from(fais::gis::load_map_config(fais_test::sakae()));
+  for (const ChannelConfig& ch : config.channels) {
+    // With static noise the payload's bytes would decide bit flips; the record keeps only sizes.
+    if (ch.input.static_flip.use || ch.output.static_flip.use) faults.emplace_back("static noise in use: cannot replay from sizes");
+  }
+  CommsModel model(config, std::stoull(r.run.at("seed")));
+  const auto commands = fais_test::by_cycle(r.commands);
+  const auto messages = fais_test::by_cycle(r.messages);
+  const auto states = fais_test::by_cycle(r.states);
+  for (int cycle = 1; cycle <= kCycles; ++cycle) {
+    const std::string at = "cycle " + std::to_string(cycle) + ": ";
+    if (auto it = commands.find(cycle); it != commands.end()) {
+      for (const CommandRow* c : it->second) {
+        if (c->kind != "subscribe") continue;
+        const SubscribeOutcome out = model.subscribe(c->agent, c->agent == run.station(), channels_of(c->detail));
+        const bool accepted = out.fate == SubscribeFate::kAccepted;
+        if (accepted != c->accepted || (!accepted && c->reason != to_string(out.fate))) {
+          faults.push_back(at + "subscribe of " + std::to_string(c->agent) + " recorded as '" + c->reason + "'");
+        }
+      }
+    }
+    std::vector<Utterance> said;
+    std::vector<const MessageRow*> rows;
+    if (auto it = messages.find(cycle); it != messages.end()) {
+      for (const MessageRow* m : it->second) {
+        said.push_back(Utterance{m->sender, m->channel, std::vector<std::uint8_t>(static_cast<std::size_t>(m->bytes), 0)});
+        rows.push_back(m);
+      }
+    }
+    std::vector<Speaker> speakers;
+    for (const AgentStateRow* s : states.at(cycle)) {
+      if (s->status != "uncontrolled") speakers.push_back(Speaker{s->agent, s->agent == run.station(), {s->x, s->y}});
+    }
+    const CycleOutcome out = model.process(cycle, std::move(said), speakers);
+    if (out.messages.size() != rows.size()) {
+      faults.push_back(at + "the model has " + std::to_string(out.messages.size()) + " messages");
+      continue;
+    }
+    std::vector<int> delivered(rows.size(), 0), lost(rows.size(), 0);
+    for (const ReceiverRecord& rr : out.receivers) (rr.fate == OutputFate::kOutputFailure ? lost : delivered)[rr.message]++;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      const MessageRecord& m = out.messages[i];
+      const MessageRow& row = *rows[i];
+      ++replayed;
+      if (row.fate != to_string(m.fate) || row.receivers != m.receivers || row.delivered != delivered[i] || row.dropped_output != lost[i]) {
+        faults.push_back(at + "message " + std::to_string(i) + " from " + std::to_string(row.sender) + " recorded " + row.fate + " " +
+                         std::to_string(row.delivered) + "/" + std::to_string(row.receivers) + ", model " +
+                         std::string(to_string(m.fate)) + " " + std::to_string(delivered[i]) + "/" + std::to_string(m.receivers));
+      }
+    }
+  }
+  return faults;
+}
+
+/// The first line where two texts differ, for a readable failure.
+std::string first_difference(const std::string& a, const std::string& b) {
+  const auto la = fais_test::lines_of(a), lb = fais_test::lines_of(b);
+  for (std::size_t i = 0; i < std::max(la.size(), lb.size()); ++i) {
+    const std::string x = i < la.size() ? la[i] : "(end)", y = i < lb.size() ? lb[i] : "(end)";
+    if (x != y) return "line " + std::to_string(i + 1) + ":\n  " + x + "\n  " + y;
+  }
+  return "none";
+}
+
+TEST_CASE("kernel, gis and three scripted agents run 50 lockstep cycles on sakae", "[e2e][kernel]") {
+  KernelRun run("kernel_run", fais_test::sakae_brigade_locations(3));
+  const std::vector<EntityId> brigades = run.brigades();
+  REQUIRE(brigades.size() == 3);
+  std::vector<AgentSpec> agents = run.one_agent_each();
+  agents[2].forge = true;
+  const EntityId forger = brigades[2];
+  run_to_end(run, agents, 5000);
+  INFO(run.logs());
+  const Record r = Record::read(run.record());
+  const auto voice_max_bytes = fais::kernel::CommsConfig::from(fais::gis::load_map_config(fais_test::sakae())).channels.at(0).max_message_bytes;
+
+  // The whole run, and every sense to every agent.
+  REQUIRE(r.run.at("status") == "complete");
+  REQUIRE(r.cycles.size() == kCycles);
+  for (int c = 1; c <= kCycles; ++c) REQUIRE(r.cycles[static_cast<std::size_t>(c - 1)].cycle == c);
+  std::map<int, int> heard_at;  // heard entries by the cycle of the sense that carried them
+  for (const AgentSpec& a : agents) {
+    const auto report = run.report(a.name);
+    INFO(a.name);
+    REQUIRE(report["agent"] == a.want);
+    REQUIRE(report["senses"].size() == kCycles);
+    for (int c = 1; c <= kCycles; ++c) REQUIRE(report["senses"][static_cast<std::size_t>(c - 1)]["cycle"] == c);
+    for (const auto& h : report["heard"]) ++heard_at[h["cycle"].get<int>()];
+  }
+  // From the first cycle commands count, every agent answered in time.
+  for (const auto& row : r.cycles) {
+    if (row.cycle >= kIgnoreUntil) REQUIRE(row.agents_answered == static_cast<int>(agents.size()));
+  }
+
+  // Movement: legal and within one cycle's distance, and there was some.
+  int changes = 0;
+  const auto move_faults = check_moves(run, r, changes);
+  INFO(describe_faults(move_faults));
+  REQUIRE(move_faults.empty());
+  REQUIRE(changes >= kMinPositionChanges);
+
+  // Messages: what the record says was delivered is what the agents heard, one cycle later.
+  int delivered_total = 0, heard_total = 0;
+  for (int c = 1; c < kCycles; ++c) {
+    int delivered = 0;
+    for (const auto& m : r.messages) delivered += m.cycle == c ? m.row.delivered : 0;
+    INFO("spoken in cycle " << c);
+    CHECK(delivered == heard_at[c + 1]);
+    delivered_total += delivered;
+    heard_total += heard_at[c + 1];
+  }
+  REQUIRE(delivered_total == heard_total);
+  REQUIRE(delivered_total >= kMinDelivered);
+  // Within the budget (one 16-byte voice message, 32 bytes of radio per agent and cycle) only
+  // noise drops a message; the one over the voice size is the forgery's.
+  std::set<std::string> fates;
+  for (const auto& m : r.messages) {
+    if (m.row.bytes > voice_max_bytes) continue;
+    fates.insert(m.row.fate);
+    INFO("cycle " << m.cycle << " message from " << m.row.sender << " on " << m.row.channel);
+    REQUIRE((m.row.fate == "delivered" || m.row.fate == "delivered_empty_input_dropout" || m.row.fate == "dropped_input_failure"));
+  }
+  // Dropped and delivered counts are what the seeded noise decided.
+  int replayed = 0;
+  const auto comms_faults = replay_comms(run, r, replayed);
+  INFO(describe_faults(comms_faults));
+  REQUIRE(comms_faults.empty());
+  REQUIRE(replayed == static_cast<int>(r.messages.size()));
+  REQUIRE(fates.contains("dropped_input_failure"));  // the noise did drop some, so the replay mattered
+  REQUIRE(fates.contains("delivered_empty_input_dropout"));
+
+  // Forgeries: each rejected with its reason, none stopped the run.
+  std::string forger_writer;
+  for (const auto& c : r.commands) {
+    if (c.row.agent == forger && c.row.accepted) forger_writer = c.row.sender;
+  }
+  REQUIRE_FALSE(forger_writer.empty());
+  for (const std::string reason : {"unknown agent", "not your agent", "wrong cycle", "invalid path"}) {
+    INFO("a rejected command: " << reason);
+    const auto it = std::find_if(r.commands.begin(), r.commands.end(), [&](const auto& c) {
+      return !c.row.accepted && c.row.reason.starts_with(reason) && c.cycle >= 4 && c.cycle <= 10;
+    });
+    REQUIRE(it != r.commands.end());
+    CHECK(it->row.sender == forger_writer);
+    if (reason == std::string("not your agent")) CHECK(it->row.agent != forger);
+  }
+  // The forger sends one cycle's command twice. Lockstep ends a cycle as soon as every agent has
+  // answered, so the copy is rejected in the same cycle ("second command") or, when the first
+  // one ended the cycle, in the next ("late"): the scripted agent cannot order it either way.
+  REQUIRE(std::any_of(r.commands.begin(), r.commands.end(), [&](const auto& c) {
+    return !c.row.accepted && c.row.agent == forger && c.row.sender == forger_writer &&
+           (c.row.reason.starts_with("second command") || c.row.reason.starts_with("late: for cycle"));
+  }));
+  // Whatever came twice, one action per agent and cycle was carried out.
+  std::map<std::pair<int, EntityId>, int> actions;
+  for (const auto& c : r.commands) {
+    if (c.row.accepted && c.row.kind != "subscribe") ++actions[{std::stoi(c.row.detail.substr(6)), c.row.agent}];
+  }
+  for (const auto& [key, n] : actions) {
+    INFO("cycle " << key.first << ", agent " << key.second);
+    REQUIRE(n == 1);
+  }
+  REQUIRE(std::any_of(r.commands.begin(), r.commands.end(), [&](const auto& c) {
+    return c.row.kind == "subscribe" && !c.row.accepted && c.row.reason == "rejected_too_many" && c.row.agent == forger;
+  }));
+  std::vector<const fais::kernel::Recorded<fais::kernel::MessageRow>*> oversize;
+  for (const auto& m : r.messages) {
+    if (m.row.bytes > voice_max_bytes) oversize.push_back(&m);
+  }
+  REQUIRE(oversize.size() == 1);
+  REQUIRE(oversize[0]->row.sender == forger);
+  REQUIRE(oversize[0]->row.channel == 0);
+  // The voice checks run count before size (rcrs ChannelCommunicationModel): after an accepted
+  // voice message in the same cycle it is "too many", else "oversize".
+  const bool said_before = std::any_of(r.messages.begin(), r.messages.end(), [&](const auto& m) {
+    return m.cycle == oversize[0]->cycle && m.row.sender == forger && m.row.channel == 0 && &m < oversize[0] &&
+           (m.row.fate == "delivered" || m.row.fate == "delivered_empty_input_dropout");
+  });
+  CHECK(oversize[0]->row.fate == (said_before ? "dropped_too_many" : "dropped_oversize"));
+
+  // The summary counts every rejected command by reason.
+  std::map<std::string, int> rejected;
+  for (const auto& c : r.commands) {
+    if (!c.row.accepted) ++rejected[c.row.reason.substr(0, c.row.reason.find(':'))];
+  }
+  REQUIRE(run.summary()["rejected_commands"] == nlohmann::json(rejected));
+  REQUIRE(rejected["frozen"] == 4 * (kIgnoreUntil - 1));
+}
+
+TEST_CASE("two runs with the same seed write identical per-cycle tables", "[e2e][kernel][determinism]") {
+  // Test 1's setup without the forgeries (whether a command sent twice is a "second command" or
+  // "late" depends on arrival; see above) and with a shorter think time: the two frozen cycles
+  // before kernel.agents.ignoreuntil last the whole think time.
+  const auto dump = [](const std::string& tag, std::uint64_t third_seed) {
+    KernelRun run(tag, fais_test::sakae_brigade_locations(3));
+    std::vector<AgentSpec> agents = run.one_agent_each();
+    agents[2].seed = third_seed;
+    run_to_end(run, agents, 2000);
+    return RunRecord::dump_cycle_tables(run.record());
+  };
+  const std::string first = dump("same_seed_a", 3);
+  const std::string second = dump("same_seed_b", 3);
+  REQUIRE(fais_test::lines_of(first).size() > kCycles * 8);
+  REQUIRE(first_difference(first, second) == "none");
+  REQUIRE(first == second);
+
+  // The comparison can fail: another walk for one agent gives another record.
+  const std::string other = dump("other_seed", 4);
+  const std::string difference = first_difference(first, other);
+  INFO("first difference, " << difference);
+  REQUIRE(difference != "none");
+}
+
+}  // namespace
