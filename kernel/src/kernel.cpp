@@ -171,6 +171,7 @@ std::vector<Sense> Kernel::begin_cycle() {
   if (record_ != nullptr) record_->begin_cycle(cycle_);
   commands_.clear();
   answered_.clear();
+  frozen_answered_.clear();
   late_ = 0;
 
   const PerceptionConfig& pc = sight_.config();
@@ -224,7 +225,11 @@ Verdict Kernel::check(const Command& c, const std::string& controller, bool late
     return {false, "late: for cycle " + std::to_string(c.cycle) + ", after its deadline"};
   }
   if (c.cycle != cycle_) return {false, "wrong cycle: " + std::to_string(c.cycle) + " in cycle " + std::to_string(cycle_)};
-  if (cycle_ < config_.ignore_until) return {false, "frozen: commands are ignored before cycle " + std::to_string(config_.ignore_until)};
+  if (cycle_ < config_.ignore_until) {
+    // Dropped, but the agent has answered: lockstep need not wait out the think time.
+    frozen_answered_.insert(c.agent);
+    return {false, "frozen: commands are ignored before cycle " + std::to_string(config_.ignore_until)};
+  }
   if (!body->health.alive()) return {false, "dead agent: " + std::to_string(c.agent)};
   if (answered_.contains(c.agent)) return {false, "second command: agent " + std::to_string(c.agent) + " already acted in cycle " + std::to_string(cycle_)};
   answered_.insert(c.agent);
@@ -270,7 +275,7 @@ void Kernel::record_command(const Command& c, const std::string& controller, con
 bool Kernel::all_answered() const {
   for (const auto& [id, controller] : controller_) {
     const AgentBody* body = agent(id);
-    if (body->health.alive() && !answered_.contains(id)) return false;
+    if (body->health.alive() && !answered_.contains(id) && !frozen_answered_.contains(id)) return false;
   }
   return true;
 }

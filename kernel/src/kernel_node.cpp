@@ -118,7 +118,7 @@ void KernelNode::Impl::handle_connections(Kernel& kernel) {
   }
   for (auto& [request, origin] : sim_connects.take_with_origin()) {
     simulators[origin.participant] = request.name();
-    kernel.record_event("simulator_join", kNoEntity, request.name() + " " + origin.participant);
+    kernel.record_event("simulator_join", kNoEntity, request.name());  // no DDS identity: runs compare
     msg::SimConnectReply reply;
     reply.header(wire::header(kernel.cycle(), kSender));
     reply.request_id(request.request_id());
@@ -137,7 +137,7 @@ void KernelNode::Impl::handle_lost(Kernel& kernel) {
   for (const std::string& who : gone) {
     if (auto it = simulators.find(who); it != simulators.end()) {
       log->warn("simulator {} is gone", it->second);
-      kernel.record_event("simulator_leave", kNoEntity, it->second + " " + who);
+      kernel.record_event("simulator_leave", kNoEntity, it->second);
       simulators.erase(it);
     }
     kernel.controller_lost(who);

@@ -204,7 +204,10 @@ int main(int argc, char** argv) {
           command.action(msg::ACTION_KIND_MOVE);
           command.path({here, far});
         }
-        if (forgery == 5) command.say().push_back(utterance(0, 100000, 1));  // over the channel's size
+        if (forgery == 5) {  // over the channel's size: in place of its own voice message (messages.max 1)
+          std::erase_if(command.say(), [](const msg::Utterance& u) { return u.channel() == 0; });
+          command.say().push_back(utterance(0, 100000, 1));
+        }
         if (forgery == 6) {                                                   // over the subscription limit
           command.change_subscription(true);
           command.subscribe({0, 1, 2, 3, 4, 5});

@@ -3,12 +3,15 @@
 // process, scratch folders, and log reading. Processes are fais::launch::Process (the launcher's
 // own), so tests start children exactly as `fais run` does.
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -16,9 +19,50 @@
 
 namespace fais_test {
 
-/// A domain of its own: ctest runs test cases in parallel, each in its own process. 201..232
-/// are free of fais_run's 1 + pid % 200 only by chance, so mix the pid into the whole range.
-inline int private_domain() { return 1 + static_cast<int>(::getpid() % 232); }
+/// A domain derived from the pid: where a lease search starts.
+inline int pid_domain() { return 1 + static_cast<int>(::getpid() % 232); }
+
+/// A DDS domain of this test process's own, held while the lease lives: an exclusive flock on
+/// /tmp/fais_e2e_domain_<d>.lock. Two test processes whose pids differ by 232 would otherwise
+/// share a domain, and their processes join each other's runs. 230 and 231 come first because
+/// fais run (1 + pid % 200) never uses them (fais bench kernel takes 200-229). Not 232 first:
+/// its discovery ports for high participant ids pass 65535.
+class DomainLease {
+public:
+  DomainLease() {
+    std::vector<int> order = {230, 231};
+    for (int i = 0; i < 232; ++i) order.push_back(1 + (pid_domain() - 1 + i) % 232);
+    for (int domain : order) {
+      const auto file = std::filesystem::temp_directory_path() / ("fais_e2e_domain_" + std::to_string(domain) + ".lock");
+      const int fd = ::open(file.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0666);
+      if (fd < 0) continue;
+      if (::flock(fd, LOCK_EX | LOCK_NB) == 0) {
+        fd_ = fd;
+        domain_ = domain;
+        return;
+      }
+      ::close(fd);
+    }
+    throw std::runtime_error("no DDS domain free for this test");
+  }
+  ~DomainLease() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  DomainLease(const DomainLease&) = delete;
+  DomainLease& operator=(const DomainLease&) = delete;
+  int domain() const { return domain_; }
+
+private:
+  int fd_ = -1;
+  int domain_ = 0;
+};
+
+/// This test process's domain, leased for the life of the process (ctest runs each test case in
+/// its own process).
+inline int private_domain() {
+  static const DomainLease lease;
+  return lease.domain();
+}
 
 inline std::string read_file(const std::filesystem::path& file) {
   std::ifstream in(file, std::ios::binary);

@@ -97,44 +97,6 @@ inline std::string tail_of(const std::filesystem::path& file, std::size_t lines)
   return out;
 }
 
-/// A DDS domain of this test process's own, held while the lease lives. private_domain() alone
-/// is 1 + pid % 232: two test processes that ctest runs side by side share a domain when their
-/// pids agree modulo 232, and their agents then join each other's kernels (seen). A lease is an
-/// flock on a file per domain in the temp folder, so leases never share a domain; the lock goes
-/// with the process, also when it is killed. Domains 230 and 231 come first: `fais run` takes
-/// 1 + pid % 200 and `fais bench kernel` 200-229, so other runs on the same machine do not meet
-/// them (a test that uses private_domain() without a lease still can). Not 232 first: its
-/// discovery ports for high participant ids pass 65535.
-class DomainLease {
-public:
-  DomainLease() {
-    std::vector<int> order = {230, 231};
-    for (int i = 0; i < 232; ++i) order.push_back(1 + (private_domain() - 1 + i) % 232);
-    for (int domain : order) {
-      const auto file = std::filesystem::temp_directory_path() / ("fais_e2e_domain_" + std::to_string(domain) + ".lock");
-      const int fd = ::open(file.c_str(), O_CREAT | O_RDWR | O_CLOEXEC, 0666);
-      if (fd < 0) continue;
-      if (::flock(fd, LOCK_EX | LOCK_NB) == 0) {
-        fd_ = fd;
-        domain_ = domain;
-        return;
-      }
-      ::close(fd);
-    }
-    throw std::runtime_error("no DDS domain free for this test");
-  }
-  ~DomainLease() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  DomainLease(const DomainLease&) = delete;
-  DomainLease& operator=(const DomainLease&) = delete;
-  int domain() const { return domain_; }
-
-private:
-  int fd_ = -1;
-  int domain_ = 0;
-};
-
 /// A run record read back whole, with lookups by cycle.
 struct Record {
   std::map<std::string, std::string> run;

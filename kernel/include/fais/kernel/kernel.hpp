@@ -215,6 +215,7 @@ private:
   std::set<EntityId> refuges_;
   std::map<EntityId, Command> commands_;  ///< accepted this cycle, by agent
   std::set<EntityId> answered_;
+  std::set<EntityId> frozen_answered_;  ///< answered while frozen: not waited for in lockstep
   int late_ = 0;
   std::map<EntityId, std::vector<Heard>> inbox_;  ///< delivered at the next begin_cycle
   std::map<std::string, int> rejections_;
