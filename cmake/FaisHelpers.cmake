@@ -26,14 +26,20 @@ function(fais_add_process)
   set_target_properties(${A_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endfunction()
 
-# fais_add_unit_test(NAME <exe> SOURCES ... LIBS ... [LABELS ...]): Catch2 tests, one ctest entry per case.
+# fais_add_unit_test(NAME <exe> SOURCES ... LIBS ... [LABELS ...] [SERIAL]): Catch2 tests, one ctest
+# entry per case. SERIAL: never run beside another test (multi-process DDS tests: each leases a
+# domain, but running them one at a time also keeps their timing honest on 2 cores).
 function(fais_add_unit_test)
-  cmake_parse_arguments(A "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(A "SERIAL" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${A_NAME} ${A_SOURCES})
   target_link_libraries(${A_NAME} PRIVATE fais_warnings ${A_LIBS} Catch2::Catch2WithMain)
   target_compile_definitions(${A_NAME} PRIVATE FAIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(NOT A_LABELS)
     set(A_LABELS unit)
   endif()
-  catch_discover_tests(${A_NAME} PROPERTIES LABELS "${A_LABELS}" TIMEOUT 300)
+  if(A_SERIAL)
+    catch_discover_tests(${A_NAME} PROPERTIES LABELS "${A_LABELS}" TIMEOUT 300 RUN_SERIAL TRUE)
+  else()
+    catch_discover_tests(${A_NAME} PROPERTIES LABELS "${A_LABELS}" TIMEOUT 300)
+  endif()
 endfunction()

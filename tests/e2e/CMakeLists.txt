@@ -7,7 +7,7 @@ target_link_libraries(map_check PRIVATE fais_warnings fais::gis_node CLI11::CLI1
 fais_add_unit_test(NAME fais_e2e_tests
   SOURCES test_gis_serves_map.cpp test_network_safety.cpp test_fais_run.cpp
   LIBS fais::launch fais::kernel_record nlohmann_json::nlohmann_json
-  LABELS e2e)
+  LABELS e2e SERIAL)
 target_include_directories(fais_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(fais_e2e_tests PRIVATE
   FAIS_GIS_EXE="$<TARGET_FILE:gis>" FAIS_MAP_CHECK_EXE="$<TARGET_FILE:map_check>" FAIS_RUN_EXE="$<TARGET_FILE:fais_run>")
@@ -22,7 +22,7 @@ target_link_libraries(scripted_agent PRIVATE fais_warnings fais::gis_node CLI11:
 fais_add_unit_test(NAME fais_kernel_e2e_tests
   SOURCES test_kernel_run.cpp test_kernel_faults.cpp
   LIBS fais::launch fais::kernel_record fais::kernel_comms fais::kernel_traffic fais::gis_core nlohmann_json::nlohmann_json
-  LABELS e2e)
+  LABELS e2e SERIAL)
 target_include_directories(fais_kernel_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(fais_kernel_e2e_tests PRIVATE
   FAIS_GIS_EXE="$<TARGET_FILE:gis>" FAIS_KERNEL_EXE="$<TARGET_FILE:kernel>" FAIS_SCRIPTED_AGENT_EXE="$<TARGET_FILE:scripted_agent>")
@@ -32,7 +32,7 @@ add_dependencies(fais_kernel_e2e_tests gis kernel scripted_agent)
 fais_add_unit_test(NAME fais_firesim_e2e_tests
   SOURCES test_firesim_run.cpp
   LIBS fais::launch fais::kernel_record
-  LABELS e2e)
+  LABELS e2e SERIAL)
 target_include_directories(fais_firesim_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(fais_firesim_e2e_tests PRIVATE
   FAIS_GIS_EXE="$<TARGET_FILE:gis>" FAIS_KERNEL_EXE="$<TARGET_FILE:kernel>" FAIS_FIRESIM_EXE="$<TARGET_FILE:firesim>"
