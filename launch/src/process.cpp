@@ -109,7 +109,9 @@ std::optional<ExitStatus> Process::wait_until(std::chrono::steady_clock::time_po
 }
 
 void Process::signal(int sig) {
-  if (pid_ > 0 && !poll()) ::kill(pid_, sig);
+  // The child leads its own process group: signal the group, so what it started goes too (a
+  // process run under strace keeps running when only strace is stopped, and serves its domain).
+  if (pid_ > 0 && !poll()) ::kill(-pid_, sig);
 }
 
 ExitStatus Process::stop(std::chrono::milliseconds grace) {
