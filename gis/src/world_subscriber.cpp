@@ -11,18 +11,10 @@ namespace fais::gis {
 
 World receive_world(transport::Participant& participant, transport::Deadline deadline, const ReceiveHooks& hooks) {
   const auto& progress = hooks.progress;
-  // One condition variable for five readers; declared first so the readers, whose DDS threads
-  // call `wake`, are destroyed before it.
-  std::mutex mutex;
-  std::condition_variable cv;
-  bool arrived = false;
-  auto wake = [&] {
-    {
-      std::lock_guard lock(mutex);
-      arrived = true;
-    }
-    cv.notify_one();
-  };
+  // One wakeup for five readers; declared first so the readers, whose DDS threads call `wake`,
+  // are destroyed before it.
+  transport::Wakeup wakeup;
+  auto wake = [&] { wakeup.notify(); };
   transport::Reader<msg::GisStatus> status(participant, wake);
   transport::Reader<msg::MapInfo> info(participant, wake);
   transport::Reader<msg::Building> buildings(participant, wake);
@@ -48,10 +40,7 @@ World receive_world(transport::Participant& participant, transport::Deadline dea
     if (transport::Clock::now() >= deadline) {
       throw TransportError("no complete map from the gis before the deadline: " + assembler.progress());
     }
-    std::unique_lock lock(mutex);
-    const auto slice = std::min(deadline, transport::Clock::now() + std::chrono::milliseconds(100));
-    cv.wait_until(lock, slice, [&] { return arrived; });
-    arrived = false;
+    wakeup.wait_until(std::min(deadline, transport::Clock::now() + std::chrono::milliseconds(100)));
   }
 }
 

@@ -37,26 +37,15 @@ struct KernelNode::Impl {
       {
         std::lock_guard lock(mutex);
         lost.push_back(who);
-        arrived = true;
       }
-      cv.notify_all();
+      wakeup.notify();
     });
   }
   ~Impl() { participant.on_participant_lost({}); }
 
-  void wake() {
-    {
-      std::lock_guard lock(mutex);
-      arrived = true;
-    }
-    cv.notify_all();
-  }
+  void wake() { wakeup.notify(); }
   /// Waits for a sample, a lost participant or the deadline, at most 50 ms so stop() is seen.
-  void wait_until(Clock::time_point deadline) {
-    std::unique_lock lock(mutex);
-    cv.wait_until(lock, std::min(deadline, Clock::now() + 50ms), [&] { return arrived; });
-    arrived = false;
-  }
+  void wait_until(Clock::time_point deadline) { wakeup.wait_until(std::min(deadline, Clock::now() + 50ms)); }
 
   void handle_connections(Kernel& kernel);
   void handle_lost(Kernel& kernel);
@@ -69,10 +58,9 @@ struct KernelNode::Impl {
   KernelNodeOptions options;
   StopLatch& stop;
   std::shared_ptr<spdlog::logger> log;
+  transport::Wakeup wakeup;  ///< before the readers, whose DDS threads notify it
 
-  std::mutex mutex;
-  std::condition_variable cv;
-  bool arrived = false;
+  std::mutex mutex;  ///< guards `lost`
   std::vector<std::string> lost;
 
   transport::Reader<msg::AgentConnect> connects;

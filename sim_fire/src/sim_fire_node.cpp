@@ -32,26 +32,15 @@ struct SimFireNode::Impl {
   Impl(transport::Participant& p, SimFireNodeOptions o, StopLatch& s, std::shared_ptr<spdlog::logger> l)
       : participant(p), options(std::move(o)), stop(s), log(std::move(l)), commands(p, [this] { wake(); }),
         cycles(p, [this] { wake(); }), replies(p, [this] { wake(); }), connect(p), updates(p) {}
-  void wake() {
-    {
-      std::lock_guard lock(mutex);
-      arrived = true;
-    }
-    cv.notify_all();
-  }
-  void wait_until(Clock::time_point deadline) {
-    std::unique_lock lock(mutex);
-    cv.wait_until(lock, std::min(deadline, Clock::now() + 100ms), [&] { return arrived; });
-    arrived = false;
-  }
+  void wake() { wakeup.notify(); }
+  /// At most 100 ms, so stop() is seen.
+  void wait_until(Clock::time_point deadline) { wakeup.wait_until(std::min(deadline, Clock::now() + 100ms)); }
 
   transport::Participant& participant;
   SimFireNodeOptions options;
   StopLatch& stop;
   std::shared_ptr<spdlog::logger> log;
-  std::mutex mutex;
-  std::condition_variable cv;
-  bool arrived = false;
+  transport::Wakeup wakeup;  ///< before the readers, whose DDS threads notify it
   transport::Reader<msg::SimCommands> commands;
   transport::Reader<msg::KernelCycle> cycles;
   transport::Reader<msg::SimConnectReply> replies;

@@ -4,6 +4,8 @@
 // lines of template code.
 
 #include <chrono>
+#include <condition_variable>
+#include <mutex>
 #include <cstddef>
 #include <functional>
 #include <memory>
@@ -36,6 +38,31 @@ template <class T>
 struct Received {
   T sample;
   Origin origin;
+};
+
+/// One condition for a thread that waits on several readers (pass notify() as their on_arrival)
+/// and on other events: notify() from any thread; wait_until returns at a notify or the deadline.
+/// Declare it before the readers that call it, so they are destroyed first.
+class Wakeup {
+public:
+  void notify() {
+    {
+      std::lock_guard lock(mutex_);
+      pending_ = true;
+    }
+    cv_.notify_all();
+  }
+  /// Waits for a notify since the last wait, or the deadline.
+  void wait_until(Deadline deadline) {
+    std::unique_lock lock(mutex_);
+    cv_.wait_until(lock, deadline, [&] { return pending_; });
+    pending_ = false;
+  }
+
+private:
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  bool pending_ = false;
 };
 
 namespace detail {
