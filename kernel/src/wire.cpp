@@ -1,22 +1,14 @@
 #include "wire.hpp"
 
+#include "fais/transport/world_codec.hpp"
+
 namespace fais::kernel::wire {
 
 namespace {
-msg::Point point(Point p) {
-  msg::Point out;
-  out.x(p.x);
-  out.y(p.y);
-  return out;
-}
+msg::Point point(Point p) { return transport::to_wire(p); }
 }  // namespace
 
-msg::Header header(int cycle, const std::string& sender) {
-  msg::Header h;
-  h.cycle(static_cast<std::uint32_t>(cycle));
-  h.sender(sender);
-  return h;
-}
+msg::Header header(int cycle, const std::string& sender) { return transport::make_header(cycle, sender); }
 
 Command from_wire(const msg::AgentCommand& sample) {
   Command c;
@@ -30,7 +22,7 @@ Command from_wire(const msg::AgentCommand& sample) {
   }
   c.path = sample.path();
   if (sample.destination().x() != -1 || sample.destination().y() != -1) {
-    c.destination = Point{sample.destination().x(), sample.destination().y()};
+    c.destination = transport::from_wire(sample.destination());
   }
   c.target = sample.target();
   c.water_l = sample.water_l();

@@ -12,6 +12,7 @@
 #include "fais/gis/world_subscriber.hpp"
 #include "fais/sim_fire/fire_model.hpp"
 #include "fais/transport/endpoint.hpp"
+#include "fais/transport/world_codec.hpp"
 
 namespace fais::sim_fire {
 
@@ -20,12 +21,7 @@ using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 const std::string kSender = "firesim";
 
-msg::Header header(int cycle) {
-  msg::Header h;
-  h.cycle(static_cast<std::uint32_t>(cycle));
-  h.sender(kSender);
-  return h;
-}
+msg::Header header(int cycle) { return transport::make_header(cycle, kSender); }
 }  // namespace
 
 struct SimFireNode::Impl {
@@ -100,7 +96,7 @@ int SimFireNode::run() {
       const int cycle = static_cast<int>(command.header().cycle());
       if (cycle <= model.cycle()) continue;  // a repeat of a cycle already simulated
       for (const auto& m : command.moves()) {
-        if (!m.path().empty()) model.set_brigade_position(m.agent(), m.path().front(), Point{m.destination().x(), m.destination().y()});
+        if (!m.path().empty()) model.set_brigade_position(m.agent(), m.path().front(), transport::from_wire(m.destination()));
       }
       for (const auto& x : command.extinguish()) model.add_extinguish(ExtinguishRequest{x.agent(), x.target(), x.water_l()});
       // A simulator that joined late catches up on the cycles it missed, without their actions.

@@ -8,8 +8,6 @@
 
 namespace fais::transport {
 
-namespace {
-
 msg::Point to_wire(Point p) {
   msg::Point out;
   out.x(p.x);
@@ -19,12 +17,17 @@ msg::Point to_wire(Point p) {
 
 Point from_wire(const msg::Point& p) { return Point{p.x(), p.y()}; }
 
-msg::Header header(const std::string& sender) {
+msg::Header make_header(int cycle, const std::string& sender) {
   msg::Header h;
-  h.cycle(0);
+  h.cycle(static_cast<std::uint32_t>(cycle));
   h.sender(sender);
   return h;
 }
+
+namespace {
+
+/// The static world belongs to no cycle: 0.
+msg::Header header(const std::string& sender) { return make_header(0, sender); }
 
 template <class Wire>
 void area_to_wire(const Area& area, Wire& out) {

@@ -14,6 +14,11 @@
 
 namespace fais::transport {
 
+/// What every message carries, for every producer (kernel, simulators, gis).
+msg::Point to_wire(Point p);
+Point from_wire(const msg::Point& p);
+msg::Header make_header(int cycle, const std::string& sender);
+
 msg::Building to_wire(const Building& building, const std::string& sender);
 msg::Road to_wire(const Road& road, const std::string& sender);
 msg::MapInfo map_info_to_wire(const World& world, const std::string& sender);
