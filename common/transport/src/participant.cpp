@@ -1,6 +1,8 @@
 // Participant: a DDS domain participant built from an explicitly loaded XML profile.
 #include "participant_impl.hpp"
 
+#include "fais/transport/participant_qos.hpp"
+
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 #include <fastdds/dds/publisher/qos/PublisherQos.hpp>
@@ -18,87 +20,16 @@
 
 #include "fais/core/error.hpp"
 
-#ifndef FAIS_QOS_DIR
-#error "FAIS_QOS_DIR must name launch/qos of the source tree"
-#endif
-
 namespace fais::transport {
 
 namespace dds = eprosima::fastdds::dds;
 using eprosima::fastrtps::types::ReturnCode_t;
 
-std::filesystem::path default_qos_file() { return std::filesystem::path(FAIS_QOS_DIR) / "localhost.xml"; }
-
-int domain_for_run(std::optional<int> requested) {
-  // Fast DDS computes ports as 7400 + 250 * domain + offsets; past 232 they leave the u16 range.
-  constexpr int kMaxDomain = 232;
-  int domain = 0;
-  std::string origin;
-  if (requested) {
-    domain = *requested;
-    origin = "--domain";
-  } else if (const char* env = std::getenv("FAIS_DOMAIN"); env != nullptr && *env != '\0') {
-    char* end = nullptr;
-    const long value = std::strtol(env, &end, 10);
-    if (*end != '\0') throw InputError("FAIS_DOMAIN: '" + std::string(env) + "' is not a number");
-    domain = static_cast<int>(value);
-    origin = "FAIS_DOMAIN";
-  } else {
-    // A run of its own: tests started in parallel each get their own domain.
-    return 1 + static_cast<int>(::getpid() % 200);
-  }
-  if (domain < 0 || domain > kMaxDomain) {
-    throw InputError(origin + ": domain " + std::to_string(domain) + " is outside 0.." + std::to_string(kMaxDomain));
-  }
-  return domain;
-}
-
-namespace {
-
-/// Fast DDS reads configuration from the working directory and the environment the first time
-/// its factory runs. A FAIS process must get exactly the profile it was given, so turn both off.
-void neutralise_hidden_configuration() {
-  ::setenv("SKIP_DEFAULT_XML_FILE", "1", 1);
-  ::unsetenv("FASTRTPS_DEFAULT_PROFILES_FILE");
-  ::unsetenv("FASTDDS_DEFAULT_PROFILES_FILE");
-  ::unsetenv("FASTDDS_ENVIRONMENT_FILE");
-  ::unsetenv("ROS_DISCOVERY_SERVER");
-}
-
-/// Loads each profile file once per process (Fast DDS keeps profiles globally).
-void load_profile_file(const std::filesystem::path& file) {
-  static std::mutex mutex;
-  static std::set<std::string> loaded;
-  std::lock_guard lock(mutex);
-  const std::string path = std::filesystem::absolute(file).lexically_normal().string();
-  if (loaded.contains(path)) return;
-  if (!std::filesystem::is_regular_file(file)) throw InputError(path + ": QoS profile file not found");
-  if (dds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(path) != ReturnCode_t::RETCODE_OK) {
-    throw InputError(path + ": not a valid Fast DDS profile file (see Fast DDS's log line above)");
-  }
-  loaded.insert(path);
-}
-
-}  // namespace
-
 namespace detail {
 
 ParticipantImpl::ParticipantImpl(const ParticipantOptions& options) : domain_(options.domain), name_(options.name) {
-  neutralise_hidden_configuration();
-  load_profile_file(options.qos_file);
   auto* factory = dds::DomainParticipantFactory::get_instance();
-  dds::DomainParticipantQos qos;
-  if (factory->get_participant_qos_from_profile(options.profile, qos) != ReturnCode_t::RETCODE_OK) {
-    throw InputError(options.qos_file.string() + ": no participant profile '" + options.profile + "'");
-  }
-  // The built-in transports send multicast discovery out of every interface; a FAIS profile
-  // must name its transports (launch/qos/localhost.xml, or an opt-in LAN profile).
-  if (qos.transport().use_builtin_transports) {
-    throw InputError(options.qos_file.string() + ": profile '" + options.profile +
-                     "' uses Fast DDS's built-in transports; set <useBuiltinTransports>false</useBuiltinTransports> "
-                     "and name the transports");
-  }
-  qos.name(name_.empty() ? std::string("fais") : name_);
+  const dds::DomainParticipantQos qos = participant_qos(options, &faults_);
   participant_ = factory->create_participant(domain_, qos, this, dds::StatusMask::none());
   if (participant_ == nullptr) {
     throw TransportError("cannot create a DDS participant on domain " + std::to_string(domain_));
@@ -202,6 +133,10 @@ int Participant::domain() const { return impl_->domain(); }
 const std::string& Participant::name() const { return impl_->name(); }
 std::vector<DiscoveredWriter> Participant::discovered_writers() const { return impl_->discovered_writers(); }
 std::string Participant::guid_prefix() const { return impl_->guid_prefix(); }
+std::optional<TransportDrops> Participant::transport_drops() const {
+  if (!impl_->faults()) return std::nullopt;
+  return impl_->faults()->counts();
+}
 void Participant::on_participant_lost(std::function<void(const std::string&)> callback) {
   impl_->set_participant_lost(std::move(callback));
 }

@@ -9,11 +9,13 @@
 
 #include <functional>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <vector>
 
 #include "fais/transport/participant.hpp"
+#include "fais/transport/participant_qos.hpp"
 #include "fais/transport/topics.hpp"
 
 namespace fais::transport::detail {
@@ -35,6 +37,7 @@ public:
   std::vector<DiscoveredWriter> discovered_writers() const;
 
   std::string guid_prefix() const;
+  const std::shared_ptr<TransportFaults>& faults() const { return faults_; }
   void set_participant_lost(std::function<void(const std::string&)> callback);
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
@@ -48,6 +51,7 @@ private:
   };
 
   int domain_;
+  std::shared_ptr<TransportFaults> faults_;  ///< the lossy transport's counters, or null
   std::string name_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
+#include <fstream>
 #include <functional>
 #include <iostream>
 #include <optional>
@@ -19,6 +20,11 @@ struct NodeFlags {
   std::filesystem::path qos = default_qos_file();
   std::optional<int> domain;
   std::string log_level = "info";
+  bool udp_only = false;
+  std::string discovery_server;
+  int drop_data_percent = 0;
+  std::uint64_t drop_seed = 1;
+  std::filesystem::path drop_report;
 
   /// Participant options for a process called `name` ("gis", "kernel", ...).
   ParticipantOptions participant(const std::string& name) const {
@@ -26,7 +32,27 @@ struct NodeFlags {
     options.qos_file = qos;
     options.domain = domain_for_run(domain);
     options.name = name;
+    options.udp_only = udp_only;
+    options.discovery_server = discovery_server;
+    options.drop_data_percent = drop_data_percent;
+    options.drop_seed = drop_seed;
     return options;
+  }
+
+  /// At the end of a process: writes what its lossy transport dropped to --drop-report (JSON,
+  /// read by `fais run` into run.json) and returns it as a log line; empty when not lossy.
+  std::string report_drops(const Participant& participant) const {
+    const auto drops = participant.transport_drops();
+    if (!drops) return {};
+    const std::string json = "{\"process\": \"" + participant.name() + "\", \"percent\": " + std::to_string(drop_data_percent) +
+                             ", \"data_sent\": " + std::to_string(drops->data_sent) + ", \"dropped\": " + std::to_string(drops->dropped) + "}\n";
+    if (!drop_report.empty()) {
+      const auto tmp = drop_report.string() + ".tmp";
+      std::ofstream(tmp) << json;
+      std::filesystem::rename(tmp, drop_report);
+    }
+    return "transport dropped " + std::to_string(drops->dropped) + " of " + std::to_string(drops->data_sent) +
+           " user DATA submessages sent (--drop-data " + std::to_string(drop_data_percent) + ")";
   }
 };
 
@@ -35,6 +61,14 @@ inline void add_node_flags(CLI::App& app, NodeFlags& flags) {
   app.add_option("--domain", flags.domain, "DDS domain id of the run (default: $FAIS_DOMAIN, else 1 + pid % 200)")
       ->check(CLI::Range(0, 232));
   app.add_option("--log-level", flags.log_level, "trace, debug, info, warn, error or off");
+  app.add_flag("--udp-only", flags.udp_only, "leave the profile's shared-memory transport out");
+  app.add_option("--discovery-server", flags.discovery_server,
+                 "ADDRESS:PORT of a Fast DDS discovery server (fast-discovery-server -i 0) to discover peers through");
+  app.add_option("--drop-data", flags.drop_data_percent,
+                 "percent of this process's user DATA submessages to drop on send (seeded; each sample at most once; UDP only)")
+      ->check(CLI::Range(0, 100));
+  app.add_option("--drop-seed", flags.drop_seed, "seed of the --drop-data draws");
+  app.add_option("--drop-report", flags.drop_report, "JSON file for the --drop-data counts at the end");
 }
 
 /// Parses argv and runs `body`, mapping what escapes to an exit code, once for every process:

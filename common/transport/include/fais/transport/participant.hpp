@@ -30,6 +30,23 @@ struct ParticipantOptions {
   std::string profile = "fais_participant";            ///< participant profile in qos_file
   int domain = 0;
   std::string name;                                    ///< participant name, e.g. "gis"
+  /// Leave the profile's shared-memory transports out: a process restarted after SIGKILL is deaf
+  /// over Fast DDS 2.9's SHM in some runs (issue 3 note), and tshark sees only UDP (G12).
+  bool udp_only = false;
+  /// "ADDRESS:PORT" of a Fast DDS discovery server (fast-discovery-server -i 0): discover peers
+  /// through it instead of the profile's own discovery. Empty: the profile's discovery.
+  std::string discovery_server;
+  /// Share of this participant's user DATA submessages its transport drops on send, 0..100:
+  /// Fast DDS's test UDPv4 transport with a seeded filter that drops each sample at most once,
+  /// so reliable topics recover and best-effort ones lose (toolchain.md section 6). Implies UDP only.
+  int drop_data_percent = 0;
+  std::uint64_t drop_seed = 1;                          ///< seed of the drop draws
+};
+
+/// What the lossy test transport of a participant did (drop_data_percent > 0).
+struct TransportDrops {
+  std::uint64_t data_sent = 0;  ///< user DATA submessages offered to the transport, repairs included
+  std::uint64_t dropped = 0;    ///< of which dropped
 };
 
 /// A writer someone else announced, as discovery saw it.
@@ -66,6 +83,8 @@ public:
   /// Called on a DDS thread with the GUID prefix of every participant that left the domain or
   /// whose lease expired (a killed process: within the profile's leaseDuration). Must not block.
   void on_participant_lost(std::function<void(const std::string& participant)> callback);
+  /// The lossy transport's counts, or nullopt when drop_data_percent was 0.
+  std::optional<TransportDrops> transport_drops() const;
 
   /// For Writer/Reader only.
   detail::ParticipantImpl& impl() { return *impl_; }

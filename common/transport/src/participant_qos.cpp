@@ -1,0 +1,205 @@
+// participant_qos: the XML profile plus the process's transport options, for every participant.
+#include "fais/transport/participant_qos.hpp"
+
+#include <fastdds/dds/domain/DomainParticipantFactory.hpp>
+#include <fastdds/rtps/attributes/ServerAttributes.h>
+#include <fastdds/rtps/common/CDRMessage_t.h>
+#include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
+#include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
+#include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
+#include <fastrtps/utils/IPLocator.h>
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <mutex>
+#include <random>
+#include <set>
+
+#include "fais/core/error.hpp"
+
+#ifndef FAIS_QOS_DIR
+#error "FAIS_QOS_DIR must name launch/qos of the source tree"
+#endif
+
+namespace fais::transport {
+
+namespace dds = eprosima::fastdds::dds;
+namespace rtps = eprosima::fastdds::rtps;
+using eprosima::fastrtps::types::ReturnCode_t;
+
+std::filesystem::path default_qos_file() { return std::filesystem::path(FAIS_QOS_DIR) / "localhost.xml"; }
+
+int domain_for_run(std::optional<int> requested) {
+  // Fast DDS computes ports as 7400 + 250 * domain + offsets; past 232 they leave the u16 range.
+  constexpr int kMaxDomain = 232;
+  int domain = 0;
+  std::string origin;
+  if (requested) {
+    domain = *requested;
+    origin = "--domain";
+  } else if (const char* env = std::getenv("FAIS_DOMAIN"); env != nullptr && *env != '\0') {
+    char* end = nullptr;
+    const long value = std::strtol(env, &end, 10);
+    if (*end != '\0') throw InputError("FAIS_DOMAIN: '" + std::string(env) + "' is not a number");
+    domain = static_cast<int>(value);
+    origin = "FAIS_DOMAIN";
+  } else {
+    // A run of its own: tests started in parallel each get their own domain.
+    return 1 + static_cast<int>(::getpid() % 200);
+  }
+  if (domain < 0 || domain > kMaxDomain) {
+    throw InputError(origin + ": domain " + std::to_string(domain) + " is outside 0.." + std::to_string(kMaxDomain));
+  }
+  return domain;
+}
+
+namespace {
+
+/// Fast DDS reads configuration from the working directory and the environment the first time
+/// its factory runs. A FAIS process must get exactly the profile it was given, so turn both off.
+void neutralise_hidden_configuration() {
+  ::setenv("SKIP_DEFAULT_XML_FILE", "1", 1);
+  ::unsetenv("FASTRTPS_DEFAULT_PROFILES_FILE");
+  ::unsetenv("FASTDDS_DEFAULT_PROFILES_FILE");
+  ::unsetenv("FASTDDS_ENVIRONMENT_FILE");
+  ::unsetenv("ROS_DISCOVERY_SERVER");
+}
+
+/// Loads each profile file once per process (Fast DDS keeps profiles globally).
+void load_profile_file(const std::filesystem::path& file) {
+  static std::mutex mutex;
+  static std::set<std::string> loaded;
+  std::lock_guard lock(mutex);
+  const std::string path = std::filesystem::absolute(file).lexically_normal().string();
+  if (loaded.contains(path)) return;
+  if (!std::filesystem::is_regular_file(file)) throw InputError(path + ": QoS profile file not found");
+  if (dds::DomainParticipantFactory::get_instance()->load_XML_profiles_file(path) != ReturnCode_t::RETCODE_OK) {
+    throw InputError(path + ": not a valid Fast DDS profile file (see Fast DDS's log line above)");
+  }
+  loaded.insert(path);
+}
+
+/// Drops a seeded share of user DATA submessages, each (writer, sequence number) at most once:
+/// Fast DDS's own percentages drop deterministically and, because a repair datagram packs many
+/// DATA, can drop the same repair forever and stall a reliable writer (toolchain.md section 6, G10).
+class DropOnce final : public TransportFaults {
+public:
+  DropOnce(int percent, std::uint64_t seed) : percent_(percent), rng_(seed) {}
+
+  /// The filter: true drops the submessage. `msg.pos` is at the DATA body: extraFlags(2),
+  /// octetsToInlineQos(2), readerId(4), writerId(4), writerSN high(4) low(4) (RTPS 2.3 9.4.5.3).
+  bool drop(const eprosima::fastrtps::rtps::CDRMessage_t& msg) {
+    if (msg.pos + 20 > msg.length) return false;
+    const std::uint8_t* b = msg.buffer + msg.pos;
+    const std::uint32_t writer = std::uint32_t{b[8]} << 24 | std::uint32_t{b[9]} << 16 | std::uint32_t{b[10]} << 8 | b[11];
+    // Built-in (discovery) writers have entity kinds 0xc2/0xc3; only user data is dropped.
+    if ((writer & 0xc0u) == 0xc0u) return false;
+    std::uint32_t low = 0;
+    std::memcpy(&low, b + 16, 4);
+    if (msg.msg_endian == eprosima::fastrtps::rtps::BIGEND) low = __builtin_bswap32(low);
+    std::lock_guard lock(mutex_);
+    ++counts_.data_sent;
+    const auto key = std::make_pair(writer, low);
+    if (dropped_once_.contains(key)) return false;
+    if (std::uniform_int_distribution<int>(0, 99)(rng_) >= percent_) return false;
+    dropped_once_.insert(key);
+    ++counts_.dropped;
+    return true;
+  }
+  TransportDrops counts() const override {
+    std::lock_guard lock(mutex_);
+    return counts_;
+  }
+
+private:
+  int percent_;
+  mutable std::mutex mutex_;
+  std::mt19937_64 rng_;
+  std::set<std::pair<std::uint32_t, std::uint32_t>> dropped_once_;
+  TransportDrops counts_;
+};
+
+/// "ADDRESS:PORT" as a UDPv4 locator, or InputError.
+eprosima::fastrtps::rtps::Locator_t server_locator(const std::string& text) {
+  using eprosima::fastrtps::rtps::IPLocator;
+  const auto colon = text.rfind(':');
+  const std::string fault = "--discovery-server: '" + text + "' is not ADDRESS:PORT (e.g. 10.250.1.1:11811)";
+  if (colon == std::string::npos || colon == 0) throw InputError(fault);
+  const std::string address = text.substr(0, colon);
+  char* end = nullptr;
+  const long port = std::strtol(text.c_str() + colon + 1, &end, 10);
+  if (*end != '\0' || port < 1 || port > 65535 || !IPLocator::isIPv4(address)) throw InputError(fault);
+  eprosima::fastrtps::rtps::Locator_t locator;
+  locator.kind = LOCATOR_KIND_UDPv4;
+  IPLocator::setIPv4(locator, address);
+  IPLocator::setPhysicalPort(locator, static_cast<std::uint16_t>(port));
+  return locator;
+}
+
+}  // namespace
+
+dds::DomainParticipantQos participant_qos(const ParticipantOptions& options, std::shared_ptr<TransportFaults>* faults) {
+  neutralise_hidden_configuration();
+  load_profile_file(options.qos_file);
+  dds::DomainParticipantQos qos;
+  if (dds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(options.profile, qos) != ReturnCode_t::RETCODE_OK) {
+    throw InputError(options.qos_file.string() + ": no participant profile '" + options.profile + "'");
+  }
+  // The built-in transports send multicast discovery out of every interface; a FAIS profile
+  // must name its transports (launch/qos/localhost.xml, or an opt-in LAN profile).
+  if (qos.transport().use_builtin_transports) {
+    throw InputError(options.qos_file.string() + ": profile '" + options.profile +
+                     "' uses Fast DDS's built-in transports; set <useBuiltinTransports>false</useBuiltinTransports> "
+                     "and name the transports");
+  }
+  if (options.drop_data_percent < 0 || options.drop_data_percent > 100) {
+    throw InputError("--drop-data: " + std::to_string(options.drop_data_percent) + " is outside 0..100");
+  }
+
+  auto& transports = qos.transport().user_transports;
+  if (options.udp_only || options.drop_data_percent > 0) {
+    std::erase_if(transports, [](const auto& t) { return dynamic_cast<rtps::SharedMemTransportDescriptor*>(t.get()) != nullptr; });
+  }
+  if (options.drop_data_percent > 0) {
+    // The lossy transport replaces each UDPv4 transport, keeping what restricts it (the
+    // whitelist above all: the loopback rule holds for lossy processes too).
+    auto drop = std::make_shared<DropOnce>(options.drop_data_percent, options.drop_seed);
+    bool replaced = false;
+    for (auto& t : transports) {
+      const auto* udp = dynamic_cast<const rtps::UDPv4TransportDescriptor*>(t.get());
+      if (udp == nullptr) continue;
+      auto lossy = std::make_shared<rtps::test_UDPv4TransportDescriptor>();
+      lossy->interfaceWhiteList = udp->interfaceWhiteList;
+      lossy->maxInitialPeersRange = udp->maxInitialPeersRange;
+      lossy->maxMessageSize = udp->maxMessageSize;
+      lossy->sendBufferSize = udp->sendBufferSize;
+      lossy->receiveBufferSize = udp->receiveBufferSize;
+      lossy->TTL = udp->TTL;
+      lossy->drop_data_messages_filter_ = [drop](eprosima::fastrtps::rtps::CDRMessage_t& msg) { return drop->drop(msg); };
+      t = lossy;
+      replaced = true;
+    }
+    if (!replaced) throw InputError(options.qos_file.string() + ": --drop-data needs a UDPv4 transport in profile '" + options.profile + "'");
+    if (faults != nullptr) *faults = drop;
+  }
+  if (transports.empty()) {
+    throw InputError(options.qos_file.string() + ": profile '" + options.profile + "' has no transport left without shared memory");
+  }
+
+  if (!options.discovery_server.empty()) {
+    // fast-discovery-server -i 0 has this well-known GUID prefix (toolchain.md section 7).
+    auto& discovery = qos.wire_protocol().builtin.discovery_config;
+    discovery.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;
+    eprosima::fastrtps::rtps::RemoteServerAttributes server;
+    server.ReadguidPrefix("44.53.00.5f.45.50.52.4f.53.49.4d.41");
+    server.metatrafficUnicastLocatorList.push_back(server_locator(options.discovery_server));
+    discovery.m_DiscoveryServers.push_back(server);
+    qos.wire_protocol().builtin.initialPeersList.clear();
+  }
+  qos.name(options.name.empty() ? std::string("fais") : options.name);
+  return qos;
+}
+
+}  // namespace fais::transport

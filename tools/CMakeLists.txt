@@ -1,0 +1,2 @@
+# Tools for looking at a running system with DDS eyes.
+add_subdirectory(spy)
