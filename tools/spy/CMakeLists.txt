@@ -1,0 +1,1 @@
+# placeholder: the spy is being written
