@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
     fais::World world = fais::gis::load_map_folder(map_dir, [&](const std::string& note) { log->info("{}", note); }, scenario);
     fais::transport::Participant participant(flags.participant("gis"));
     fais::gis::GisNode node(participant, std::move(world), stop, log);
-    return node.run();
+    const int code = node.run();
+    if (const std::string drops = flags.report_drops(participant); !drops.empty()) log->info("{}", drops);
+    return code;
   });
 }

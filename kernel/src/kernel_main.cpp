@@ -1,4 +1,6 @@
 // The kernel process: the clock of a run. Everything but flag parsing is in KernelNode.
+#include <iostream>
+
 #include "fais/core/log.hpp"
 #include "fais/core/stop_signal.hpp"
 #include "fais/kernel/kernel_node.hpp"
@@ -25,12 +27,19 @@ int main(int argc, char** argv) {
   app.add_option("--record", options.record_file, "the run record to create (SQLite)");
   app.add_option("--summary", options.summary_file, "summary.json to write at the end");
   app.add_option("--closures", options.closures_file, "a cfg file with fais.traffic.closures");
+  app.add_option("--simulator-rejoin", options.simulator_rejoin_ms,
+                 "lockstep: ms a cycle waits for a gone simulator to join again (default 60000)")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--config", options.config_files, "cfg files merged over the map's config, in order (fais run writes its --noise here)")
+      ->check(CLI::ExistingFile);
   fais::transport::add_node_flags(app, flags);
   return fais::transport::guarded_main(app, argc, argv, [&] {
     options.mode = fais::kernel::parse_mode(mode);
     auto log = fais::make_process_logger("kernel", flags.log_level);
     fais::transport::Participant participant(flags.participant("kernel"));
     fais::kernel::KernelNode node(participant, std::move(options), stop, log);
-    return node.run();
+    const int code = node.run();
+    if (const std::string drops = flags.report_drops(participant); !drops.empty()) std::cout << drops << std::endl;
+    return code;
   });
 }

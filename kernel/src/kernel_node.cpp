@@ -2,10 +2,12 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -48,6 +50,8 @@ struct KernelNode::Impl {
   void wait_until(Clock::time_point deadline) { wakeup.wait_until(std::min(deadline, Clock::now() + 50ms)); }
 
   void handle_connections(Kernel& kernel);
+  /// Simulators that asked to join; returns how many did.
+  int handle_sim_connects(Kernel& kernel);
   void handle_lost(Kernel& kernel);
   void take_commands(Kernel& kernel);
   bool wait_for_start(Kernel& kernel);
@@ -76,7 +80,8 @@ struct KernelNode::Impl {
   transport::Writer<msg::Score> scores;
 
   KernelConfig config;
-  std::map<std::string, std::string> simulators;  ///< participant -> name
+  std::map<std::string, std::string> simulators;  ///< participant -> name, of those present
+  std::set<std::string> simulator_names;          ///< every simulator that ever joined
   std::vector<msg::SimUpdate> early_updates;      ///< updates for a cycle not yet waited for
   int invalid_samples = 0;
 };
@@ -104,16 +109,26 @@ void KernelNode::Impl::handle_connections(Kernel& kernel) {
     }
     replies.write(reply);
   }
+  handle_sim_connects(kernel);
+}
+
+int KernelNode::Impl::handle_sim_connects(Kernel& kernel) {
+  int joined = 0;
   for (auto& [request, origin] : sim_connects.take_with_origin()) {
+    const bool back = simulator_names.contains(request.name());
     simulators[origin.participant] = request.name();
-    kernel.record_event("simulator_join", kNoEntity, request.name());  // no DDS identity: runs compare
+    simulator_names.insert(request.name());
+    // No DDS identity in the detail: runs compare.
+    kernel.record_event(back ? "simulator_rejoin" : "simulator_join", kNoEntity, request.name());
     msg::SimConnectReply reply;
     reply.header(wire::header(kernel.cycle(), kSender));
     reply.request_id(request.request_id());
     reply.accepted(true);
     sim_replies.write(reply);
-    log->info("simulator {} joined ({})", request.name(), origin.participant);
+    log->info("simulator {} {} ({})", request.name(), back ? "joined again" : "joined", origin.participant);
+    ++joined;
   }
+  return joined;
 }
 
 void KernelNode::Impl::handle_lost(Kernel& kernel) {
@@ -172,24 +187,48 @@ bool KernelNode::Impl::wait_for_start(Kernel& kernel) {
 
 SimulatorUpdates KernelNode::Impl::run_simulators(Kernel& kernel) {
   SimulatorUpdates merged;
-  if (simulators.empty()) return merged;
-  sim_commands.write(wire::to_wire(kernel.simulator_commands(), kernel.cycle(), kSender));
-  std::set<std::string> waiting;
-  for (const auto& [who, name] : simulators) waiting.insert(who);
+  if (simulator_names.empty()) return merged;
+  const msg::SimCommands commands_of_cycle = wire::to_wire(kernel.simulator_commands(), kernel.cycle(), kSender);
+  sim_commands.write(commands_of_cycle);
+  // Waited for by name: a simulator restarted from its checkpoint is a new participant that must
+  // answer for the one that was killed (issue 5).
+  std::set<std::string> waiting = simulator_names;
   const auto deadline = Clock::now() + std::chrono::milliseconds(config.simulator_deadline_ms);
-  while (!waiting.empty() && Clock::now() < deadline && !stop.stopped()) {
+  std::optional<Clock::time_point> gone_since;
+  auto present = [&](const std::string& name) {
+    return std::any_of(simulators.begin(), simulators.end(), [&](const auto& s) { return s.second == name; });
+  };
+  while (!waiting.empty() && !stop.stopped()) {
     for (auto& [update, origin] : sim_updates.take_with_origin()) {
-      if (static_cast<int>(update.header().cycle()) != kernel.cycle() || !waiting.contains(origin.participant)) continue;
+      auto who = simulators.find(origin.participant);
+      if (static_cast<int>(update.header().cycle()) != kernel.cycle() || who == simulators.end() || !waiting.contains(who->second)) continue;
       wire::merge(update, merged);
-      waiting.erase(origin.participant);
+      waiting.erase(who->second);
     }
+    if (waiting.empty()) break;
+    // A (re)joined simulator's reader missed this cycle's commands: VOLATILE topic.
+    if (handle_sim_connects(kernel) > 0) sim_commands.write(commands_of_cycle);
     handle_lost(kernel);
-    for (auto it = waiting.begin(); it != waiting.end();) it = simulators.contains(*it) ? std::next(it) : waiting.erase(it);
-    if (!waiting.empty()) wait_until(deadline);
+    const bool all_present = std::all_of(waiting.begin(), waiting.end(), present);
+    const auto now = Clock::now();
+    if (all_present) {
+      gone_since.reset();
+      if (now >= deadline) break;
+    } else {
+      if (!gone_since) {
+        gone_since = now;
+        if (config.mode == TimingMode::kLockstep) {
+          log->warn("cycle {}: a simulator is gone; waiting up to {} ms for it to join again", kernel.cycle(), options.simulator_rejoin_ms);
+        }
+      }
+      // Realtime goes on without it; lockstep keeps the cycle for a restart from its checkpoint.
+      if (config.mode != TimingMode::kLockstep || now >= *gone_since + std::chrono::milliseconds(options.simulator_rejoin_ms)) break;
+    }
+    wait_until(all_present ? deadline : now + 200ms);
   }
-  for (const std::string& who : waiting) {
-    log->warn("cycle {}: no update from simulator {} within {} ms", kernel.cycle(), simulators[who], config.simulator_deadline_ms);
-    kernel.record_event("simulator_timeout", kNoEntity, simulators[who]);
+  for (const std::string& name : waiting) {
+    log->warn("cycle {}: no update from simulator {}", kernel.cycle(), name);
+    kernel.record_event("simulator_timeout", kNoEntity, name);
   }
   return merged;
 }
@@ -224,6 +263,7 @@ int KernelNode::run() {
   Impl& n = *impl_;
   Config config = gis::load_map_config(n.options.map_dir);
   if (!n.options.closures_file.empty()) config.merge_file(n.options.closures_file);
+  for (const auto& file : n.options.config_files) config.merge_file(file);
   n.config = KernelConfig::from(config);
   n.config.mode = n.options.mode;
   if (n.options.cycles) n.config.timesteps = *n.options.cycles;

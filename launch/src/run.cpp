@@ -5,7 +5,10 @@
 #include <chrono>
 #include <ctime>
 #include <fstream>
+#include <csignal>
 #include <iomanip>
+#include <list>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <sstream>
@@ -14,7 +17,10 @@
 #include "fais/core/error.hpp"
 #include "fais/gis/map_loader.hpp"
 #include "fais/gis/world_subscriber.hpp"
+#include "fais/kernel/run_record.hpp"
+#include "fais/launch/faults.hpp"
 #include "fais/launch/process.hpp"
+#include "fais/launch/roles.hpp"
 #include "fais/transport/endpoint.hpp"
 #include "fais/transport/participant.hpp"
 
@@ -82,6 +88,26 @@ std::string first_difference(const World& expected, const World& got) {
   return {};
 }
 
+/// A kill of --kill as it happens: pending, killed (waiting out the delay), restarted.
+struct KillState {
+  Kill kill;
+  std::optional<Clock::time_point> restart_at;
+  bool done = false;
+};
+
+/// run.json's account of the messages of run.sqlite: sent, delivered, dropped by fate.
+json message_counts(const std::filesystem::path& record) {
+  json out = {{"sent", 0}, {"delivered", 0}, {"receptions", 0}, {"dropped_output", 0}, {"fates", json::object()}};
+  for (const auto& m : kernel::RunRecord::read_messages(record)) {
+    out["sent"] = out["sent"].get<int>() + 1;
+    if (m.row.fate.starts_with("delivered")) out["delivered"] = out["delivered"].get<int>() + 1;
+    out["receptions"] = out["receptions"].get<int>() + m.row.delivered;
+    out["dropped_output"] = out["dropped_output"].get<int>() + m.row.dropped_output;
+    out["fates"][m.row.fate] = out["fates"].value(m.row.fate, 0) + 1;
+  }
+  return out;
+}
+
 }  // namespace
 
 int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
@@ -91,65 +117,103 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
     throw InputError("--mode: '" + options.mode + "' is neither lockstep nor realtime");
   }
 
-  // Validate everything before starting anything: a bad map is one line and exit 2.
+  // Validate everything before starting anything: a bad map or option is one line and exit 2.
   say("loading map " + options.map_dir.string());
   World world = gis::load_map_folder(options.map_dir, [&](const std::string& note) { say(note); }, options.scenario);
-  // --seed drives the run's draws (comms noise, damage, later the fire); the map's floors and
-  // materials stay drawn from its random.seed, as the GIS does.
-  const std::uint64_t run_seed = options.seed.value_or(world.seed);
-  const int domain = transport::domain_for_run(options.domain);
-  const std::filesystem::path qos = options.qos_file.empty() ? transport::default_qos_file() : options.qos_file;
+  const Config map_config = gis::load_map_config(options.map_dir);
+  RunContext run;
+  run.map_dir = std::filesystem::absolute(options.map_dir);
+  if (options.scenario) run.scenario = std::filesystem::absolute(*options.scenario);
+  // --seed drives the run's draws (comms noise, damage, the fire, transport loss); the map's
+  // floors and materials stay drawn from its random.seed, as the GIS does.
+  run.seed = options.seed.value_or(world.seed);
+  run.domain = transport::domain_for_run(options.domain);
+  run.qos = std::filesystem::absolute(options.qos_file.empty() ? transport::default_qos_file() : options.qos_file);
+  run.discovery_server = options.discovery_server;
+  run.log_level = options.log_level;
+  run.cycles = options.cycles;
+  run.mode = options.mode;
+  run.cache_dir = options.cache_dir.empty() ? std::filesystem::path() : std::filesystem::absolute(options.cache_dir);
+  run.agents = options.agents;
+  run.drop_data = parse_drops(options.drops);
+  const std::string noise_cfg = options.noise.empty() ? std::string() : noise_config(options.noise, map_config);
+  std::list<KillState> kills;
+  for (const std::string& spec : options.kills) kills.push_back({parse_kill(spec), {}, false});
+  const std::vector<EntityId> brigades = scripted_brigades(world, options.agents);
+  std::set<std::string> remote;
+  for (const std::string& group : options.remote) {
+    if (group != "firesim" && group != "agents") throw InputError("--remote '" + group + "': only firesim and agents can run elsewhere");
+    remote.insert(group);
+  }
+  for (const auto& k : kills) {
+    if (remote.contains(group_of(k.kill.process))) throw InputError("--kill '" + k.kill.spec + "': that process runs elsewhere (--remote)");
+    if (k.kill.process.starts_with("agent_") &&
+        std::find(brigades.begin(), brigades.end(), std::atoi(k.kill.process.c_str() + 6)) == brigades.end()) {
+      throw InputError("--kill '" + k.kill.spec + "': no scripted agent " + k.kill.process + " in this run (--agents)");
+    }
+  }
 
   RunRecord record(options.runs_dir, world.map.name);
+  run.dir = record.dir();
   json& r = record.data();
   r["map"] = {{"name", world.map.name},
-              {"dir", std::filesystem::absolute(options.map_dir).string()},
+              {"dir", run.map_dir.string()},
               {"buildings", world.map.buildings.size()},
               {"roads", world.map.roads.size()},
               {"agents", world.scenario.agents.size()}};
-  r["options"] = {{"seed", run_seed}, {"mode", options.mode}, {"domain", domain}, {"qos", qos.string()}};
-  if (options.scenario) r["options"]["scenario"] = std::filesystem::absolute(*options.scenario).string();
+  r["options"] = {{"seed", run.seed}, {"mode", options.mode},       {"domain", run.domain},
+                  {"qos", run.qos.string()}, {"agents", brigades}, {"remote", options.remote}};
+  if (!run.discovery_server.empty()) r["options"]["discovery_server"] = run.discovery_server;
+  if (options.scenario) r["options"]["scenario"] = run.scenario->string();
   if (options.cycles) r["options"]["cycles"] = *options.cycles;
+  r["faults"] = {{"noise", options.noise}, {"drop", run.drop_data}, {"kill", options.kills}, {"events", json::array()}};
   r["started"] = local_time("%Y-%m-%dT%H:%M:%S%z");
   r["status"] = "running";
   r["processes"] = json::array();
+  if (!noise_cfg.empty()) {
+    std::ofstream(run.dir / "noise.cfg") << noise_cfg;
+    run.kernel_configs.push_back(run.dir / "noise.cfg");
+  }
+  if (!run.drop_data.empty()) std::filesystem::create_directories(run.dir / "drops");
   record.save();
-  say("run folder " + record.dir().string() + " (DDS domain " + std::to_string(domain) + ")");
+  say("run folder " + record.dir().string() + " (DDS domain " + std::to_string(run.domain) + ")");
 
-  std::vector<Process> processes;
-  auto start = [&](const std::string& name, std::vector<std::string> argv) {
+  std::list<Process> processes;
+  auto find = [&](const std::string& name) -> Process* {
+    for (Process& p : processes) {
+      if (p.name() == name) return &p;
+    }
+    return nullptr;
+  };
+  auto start = [&](const std::string& name, bool restart = false) -> Process& {
     const auto log = record.dir() / (name + ".log");
-    processes.emplace_back(name, argv, log);
-    r["processes"].push_back({{"name", name}, {"argv", argv}, {"log", log.filename().string()}, {"pid", processes.back().pid()}});
+    const auto argv = process_argv(run, name, restart);
+    Process& p = processes.emplace_back(name, argv, log);
+    r["processes"].push_back({{"name", name}, {"argv", argv}, {"log", log.filename().string()}, {"pid", p.pid()}});
     record.save();
-    say("started " + name + " (pid " + std::to_string(processes.back().pid()) + ", log " + log.filename().string() + ")");
+    say(std::string(restart ? "restarted " : "started ") + name + " (pid " + std::to_string(p.pid()) + ", log " + log.filename().string() + ")");
+    return p;
+  };
+  auto note_exit = [&](const Process& p, const ExitStatus& status) {
+    for (auto& entry : r["processes"]) {
+      if (entry["name"] == p.name() && entry["pid"] == p.pid() && !entry.contains("exit")) entry["exit"] = status.describe();
+    }
   };
   auto stop_all = [&] {
     // Reverse start order: consumers before the producers they depend on.
-    for (auto it = processes.rbegin(); it != processes.rend(); ++it) {
-      const ExitStatus status = it->stop();
-      for (auto& p : r["processes"]) {
-        if (p["name"] == it->name() && !p.contains("exit")) p["exit"] = status.describe();
-      }
-    }
+    for (auto it = processes.rbegin(); it != processes.rend(); ++it) note_exit(*it, it->stop());
     processes.clear();
   };
 
   int code = kExitOk;
   std::string outcome;
   try {
-    const std::vector<std::string> common = {"--domain", std::to_string(domain), "--qos", qos.string(), "--log-level",
-                                             options.log_level};
-    std::vector<std::string> gis_argv = {sibling_executable("gis").string(), "--map",
-                                         std::filesystem::absolute(options.map_dir).string()};
-    if (options.scenario) gis_argv.insert(gis_argv.end(), {"--scenario", std::filesystem::absolute(*options.scenario).string()});
-    gis_argv.insert(gis_argv.end(), common.begin(), common.end());
-    start("gis", gis_argv);
-
+    start("gis");
     transport::ParticipantOptions participant_options;
-    participant_options.qos_file = qos;
-    participant_options.domain = domain;
+    participant_options.qos_file = run.qos;
+    participant_options.domain = run.domain;
     participant_options.name = "fais_run";
+    participant_options.discovery_server = run.discovery_server;
     transport::Participant participant(participant_options);
 
     gis::ReceiveHooks hooks;
@@ -169,42 +233,54 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
     say("the gis served " + world.map.name + " whole: " + std::to_string(served.map.buildings.size()) + " buildings, " +
         std::to_string(served.map.roads.size()) + " roads, " + std::to_string(served.scenario.agents.size()) + " agents");
 
-    // The kernel, then (once they exist: issues 4 and later) the simulators and agents.
-    std::vector<std::string> kernel_argv = {sibling_executable("kernel").string(), "--map",
-                                            std::filesystem::absolute(options.map_dir).string(), "--mode", options.mode,
-                                            "--record", (record.dir() / "run.sqlite").string(), "--summary",
-                                            (record.dir() / "summary.json").string(), "--seed", std::to_string(run_seed)};
-    if (options.cycles) kernel_argv.insert(kernel_argv.end(), {"--cycles", std::to_string(*options.cycles)});
-    // The kernel starts once the fire simulator has joined. No agent process exists yet (the
-    // brigades and the station come later), so it must not wait for agents.
-    kernel_argv.insert(kernel_argv.end(), {"--simulators", "1", "--expect-agents", "0", "--start-timeout", "60000"});
-    say("no brigade or station process exists yet: the fire spreads unopposed and the kernel runs the cycles with "
-        "the scenario's agents uncontrolled");
-    kernel_argv.insert(kernel_argv.end(), common.begin(), common.end());
     transport::Reader<msg::Score> scores(participant);
     transport::Reader<msg::KernelCycle> cycles(participant);
-    start("kernel", kernel_argv);
-    std::vector<std::string> firesim_argv = {sibling_executable("firesim").string(), "--map",
-                                             std::filesystem::absolute(options.map_dir).string(), "--seed",
-                                             std::to_string(run_seed)};
-    if (!options.cache_dir.empty()) firesim_argv.insert(firesim_argv.end(), {"--cache", options.cache_dir.string()});
-    firesim_argv.insert(firesim_argv.end(), common.begin(), common.end());
-    start("firesim", firesim_argv);
+    Process& kernel = start("kernel");
+    if (!remote.contains("firesim")) start("firesim");
+    if (brigades.empty()) {
+      say("no agents (--agents N starts N scripted brigades): the fire spreads unopposed");
+    } else if (!remote.contains("agents")) {
+      for (EntityId id : brigades) start("agent_" + std::to_string(id));
+    }
+    for (const std::string& group : remote) say("waiting for " + group + " from elsewhere (fais node)");
 
     int last_cycle = options.cycles.value_or(0);
+    int begun = 0;  ///< the last cycle the kernel began
     auto next_progress = Clock::now();
     int printed_tenth = 0;
     bool shutdown_seen = false;
     std::optional<msg::Score> latest;
     std::optional<ExitStatus> kernel_exit;
-    Process& kernel = processes[processes.size() - 2];
+    auto fault_event = [&](const std::string& what) {
+      r["faults"]["events"].push_back({{"cycle", begun}, {"t_s", seconds_since(t0)}, {"event", what}});
+      record.save();
+      say(what);
+    };
     while (!kernel_exit) {
       if (stop.stopped()) throw Error("interrupted");
-      scores.wait(Clock::now() + std::chrono::milliseconds(200));
+      scores.wait(Clock::now() + std::chrono::milliseconds(50));
       for (auto& score : scores.take()) latest = score;
       for (auto& c : cycles.take()) {
         last_cycle = static_cast<int>(c.last_cycle());
+        if (c.phase() == msg::CYCLE_PHASE_BEGIN) begun = std::max(begun, static_cast<int>(c.header().cycle()));
         if (c.phase() == msg::CYCLE_PHASE_SHUTDOWN) shutdown_seen = true;
+      }
+      for (KillState& k : kills) {
+        if (k.done || shutdown_seen) continue;
+        if (!k.restart_at && begun >= k.kill.cycle) {
+          Process* victim = find(k.kill.process);
+          if (victim == nullptr) throw Error("--kill " + k.kill.spec + ": " + k.kill.process + " is not running");
+          victim->signal(SIGKILL);
+          const auto status = victim->wait_until(Clock::now() + std::chrono::seconds(5));
+          note_exit(*victim, status.value_or(ExitStatus{}));
+          processes.remove_if([&](const Process& p) { return &p == victim; });
+          k.restart_at = Clock::now() + k.kill.delay;
+          fault_event("killed " + k.kill.process + " (SIGKILL) as cycle " + std::to_string(begun) + " began");
+        } else if (k.restart_at && Clock::now() >= *k.restart_at) {
+          start(k.kill.process, true);
+          k.done = true;
+          fault_event("restarted " + k.kill.process + " after " + std::to_string(k.kill.delay.count()) + " ms");
+        }
       }
       // A line per tenth of the run, and at least one a second on slow runs.
       const int tenth = latest && last_cycle > 0 ? static_cast<int>(10 * latest->header().cycle() / last_cycle) : 0;
@@ -219,7 +295,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
         if (&p == &kernel || kernel_exit) continue;
         auto status = p.poll();
         if (!status || (shutdown_seen && status->ok())) continue;
-        // A simulator ends cleanly when it sees the kernel's shutdown, which may reach it before
+        // A process ends cleanly when it sees the kernel's shutdown, which may reach it before
         // it reaches us: then the kernel ends within moments too. Any other end is a failure.
         if (status->ok()) kernel_exit = kernel.wait_until(Clock::now() + std::chrono::seconds(5));
         if (!kernel_exit) {
@@ -228,12 +304,16 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
       }
       if (!kernel_exit) kernel_exit = kernel.poll();
     }
-    for (auto& p : r["processes"]) {
-      if (p["name"] == "kernel") p["exit"] = kernel_exit->describe();
-    }
+    note_exit(kernel, *kernel_exit);
     if (!kernel_exit->ok()) throw Error("the kernel failed (" + kernel_exit->describe() + "); see kernel.log in " + record.dir().string());
+    // Agents and simulators end on the kernel's shutdown; their reports (drop counts) follow.
+    for (Process& p : processes) {
+      if (p.name() == "gis") continue;  // serves until stopped
+      if (auto status = p.wait_until(Clock::now() + std::chrono::seconds(10))) note_exit(p, *status);
+    }
     const auto summary = json::parse(std::ifstream(record.dir() / "summary.json"));
     r["score"] = summary;
+    r["messages"] = message_counts(record.dir() / "run.sqlite");
     std::ostringstream final_line;
     final_line << std::fixed << std::setprecision(4) << "final after " << summary.value("cycles", 0)
                << " cycles: building damage score " << summary.value("building_damage_score", 1.0) << ", burnt ratio "
@@ -245,6 +325,18 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
     outcome = stop.stopped() ? "interrupted" : std::string("failed: ") + e.what();
   }
   stop_all();
+  if (std::filesystem::is_directory(run.dir / "drops")) {
+    json drops = json::object();
+    for (const auto& file : std::filesystem::directory_iterator(run.dir / "drops")) {
+      if (file.path().extension() != ".json") continue;
+      try {
+        drops[file.path().stem().string()] = json::parse(std::ifstream(file.path()));
+      } catch (const json::exception& e) {
+        drops[file.path().stem().string()] = {{"error", e.what()}};
+      }
+    }
+    r["transport_drops"] = drops;
+  }
   r["status"] = outcome;
   r["exit_code"] = code;
   r["duration_s"] = seconds_since(t0);

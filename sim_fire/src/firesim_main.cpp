@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   app.add_option("--map", options.map_dir, "map folder (its config, and for --standalone the map)")->required();
   app.add_option("--seed", options.seed, "random seed (default: the map's random.seed)");
   app.add_option("--cache", options.cache_dir, "view-factor cache folder (default: none)");
+  app.add_option("--checkpoint", options.checkpoint_file, "write the whole state here after every cycle");
+  app.add_flag("--resume", options.resume, "start from --checkpoint (a restart after a kill)");
   app.add_flag("--standalone", alone, "run the model alone from the scenario's fires, no DDS");
   app.add_option("--cycles", standalone.cycles, "--standalone: cycles to run")->check(CLI::PositiveNumber);
   app.add_option("--csv", standalone.csv, "--standalone: write the per-cycle rows here");
@@ -31,9 +33,12 @@ int main(int argc, char** argv) {
       standalone.cache_dir = options.cache_dir;
       return fais::sim_fire::run_standalone_command(standalone, stop, std::cout);
     }
+    if (options.resume && options.checkpoint_file.empty()) throw fais::InputError("--resume needs --checkpoint FILE");
     auto log = fais::make_process_logger("firesim", flags.log_level);
     fais::transport::Participant participant(flags.participant("firesim"));
     fais::sim_fire::SimFireNode node(participant, std::move(options), stop, log);
-    return node.run();
+    const int code = node.run();
+    if (const std::string drops = flags.report_drops(participant); !drops.empty()) std::cout << drops << std::endl;
+    return code;
   });
 }

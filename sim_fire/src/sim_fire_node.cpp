@@ -5,10 +5,15 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <mutex>
+#include <optional>
 
 #include "fais/core/error.hpp"
 #include "fais/gis/map_loader.hpp"
+#include "fais/msg/firePubSubTypes.h"
 #include "fais/gis/world_subscriber.hpp"
 #include "fais/sim_fire/fire_model.hpp"
 #include "fais/transport/endpoint.hpp"
@@ -22,6 +27,61 @@ using namespace std::chrono_literals;
 const std::string kSender = "firesim";
 
 msg::Header header(int cycle) { return transport::make_header(cycle, kSender); }
+
+// A checkpoint file: "FAISFCK1", the model's bytes (FireModel::save) and the CDR of the update
+// sent for the model's cycle, each after its u64 length. One file, renamed into place, so a kill
+// at any moment leaves either the previous checkpoint or this one.
+constexpr std::string_view kCheckpointMagic = "FAISFCK1";
+
+void write_checkpoint(const std::filesystem::path& file, const FireModel& model, msg::SimUpdate& update) {
+  msg::SimUpdatePubSubType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(type.getSerializedSizeProvider(&update)());
+  if (!type.serialize(&update, &payload)) throw Error(file.string() + ": cannot serialise the update of cycle " + std::to_string(model.cycle()));
+  const std::string state = model.save();
+  const auto tmp = file.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    const std::uint64_t state_size = state.size();
+    const std::uint64_t update_size = payload.length;
+    out.write(kCheckpointMagic.data(), static_cast<std::streamsize>(kCheckpointMagic.size()));
+    out.write(reinterpret_cast<const char*>(&state_size), sizeof state_size);
+    out.write(state.data(), static_cast<std::streamsize>(state.size()));
+    out.write(reinterpret_cast<const char*>(&update_size), sizeof update_size);
+    out.write(reinterpret_cast<const char*>(payload.data), static_cast<std::streamsize>(payload.length));
+    if (!out) throw Error(tmp + ": cannot write the checkpoint");
+  }
+  std::filesystem::rename(tmp, file);
+}
+
+/// Restores `model` from `file` and returns the update it had sent for that cycle.
+msg::SimUpdate read_checkpoint(const std::filesystem::path& file, FireModel& model) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(file.string() + ": no checkpoint to resume from");
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::size_t at = 0;
+  auto take = [&](std::size_t n, const char* what) {
+    if (bytes.size() - at < n) throw InputError(file.string() + ": checkpoint truncated in the " + what);
+    const std::string_view out(bytes.data() + at, n);
+    at += n;
+    return out;
+  };
+  auto take_size = [&](const char* what) {
+    std::uint64_t n = 0;
+    std::memcpy(&n, take(sizeof n, what).data(), sizeof n);
+    return static_cast<std::size_t>(n);
+  };
+  if (take(kCheckpointMagic.size(), "header") != kCheckpointMagic) throw InputError(file.string() + ": not a fire simulator checkpoint");
+  const std::string_view state = take(take_size("state size"), "model state");
+  const std::string_view cdr = take(take_size("update size"), "update");
+  model.restore(state);
+  msg::SimUpdatePubSubType type;
+  eprosima::fastrtps::rtps::SerializedPayload_t payload(static_cast<std::uint32_t>(cdr.size()));
+  std::memcpy(payload.data, cdr.data(), cdr.size());
+  payload.length = static_cast<std::uint32_t>(cdr.size());
+  msg::SimUpdate update;
+  if (!type.deserialize(&payload, &update)) throw InputError(file.string() + ": the checkpoint's update does not decode");
+  return update;
+}
 }  // namespace
 
 struct SimFireNode::Impl {
@@ -65,6 +125,11 @@ int SimFireNode::run() {
               cache.status == CacheOutcome::Status::kHit ? "cached" : "computed", cache.milliseconds,
               cache.detail.empty() ? "" : " (" + cache.detail + ")");
   FireModel model(world, fire_config, std::move(factors), seed);
+  std::optional<msg::SimUpdate> last_update;  ///< what was sent for model.cycle(), to answer a repeat
+  if (n.options.resume) {
+    last_update = read_checkpoint(n.options.checkpoint_file, model);
+    n.log->info("resumed from {} at cycle {}", n.options.checkpoint_file.string(), model.cycle());
+  }
 
   // Join: ask until the kernel answers (its reader may match after the first write).
   msg::SimConnect ask;
@@ -94,7 +159,12 @@ int SimFireNode::run() {
     }
     for (const msg::SimCommands& command : n.commands.take()) {
       const int cycle = static_cast<int>(command.header().cycle());
-      if (cycle <= model.cycle()) continue;  // a repeat of a cycle already simulated
+      if (cycle <= model.cycle()) {
+        // A repeat of a cycle already simulated: the kernel asks again when a simulator
+        // (re)joins while it waits, e.g. after this process was restarted from its checkpoint.
+        if (last_update && static_cast<int>(last_update->header().cycle()) == cycle) n.updates.write(*last_update);
+        continue;
+      }
       for (const auto& m : command.moves()) {
         if (!m.path().empty()) model.set_brigade_position(m.agent(), m.path().front(), transport::from_wire(m.destination()));
       }
@@ -129,7 +199,9 @@ int SimFireNode::run() {
         r.reason(x.verdict == ExtinguishVerdict::kAccepted ? "" : to_string(x.verdict));
         update.extinguish().push_back(r);
       }
+      if (!n.options.checkpoint_file.empty()) write_checkpoint(n.options.checkpoint_file, model, update);
       n.updates.write(update);
+      last_update = std::move(update);
       n.log->debug("cycle {}: {} buildings changed", cycle, report.buildings.size());
     }
     n.wait_until(Clock::now() + 1s);

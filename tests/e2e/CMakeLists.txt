@@ -13,10 +13,8 @@ target_compile_definitions(fais_e2e_tests PRIVATE
   FAIS_GIS_EXE="$<TARGET_FILE:gis>" FAIS_MAP_CHECK_EXE="$<TARGET_FILE:map_check>" FAIS_RUN_EXE="$<TARGET_FILE:fais_run>")
 add_dependencies(fais_e2e_tests gis map_check fais_run)
 
-# scripted_agent: the kernel tests' agent process (random legal walks, voice and radio, forgeries).
-add_executable(scripted_agent scripted_agent_main.cpp)
-target_link_libraries(scripted_agent PRIVATE fais_warnings fais::gis_node CLI11::CLI11 nlohmann_json::nlohmann_json)
-
+# scripted_agent (agents/scripted) is the kernel tests' agent process (random legal walks, voice
+# and radio, forgeries).
 # The kernel's multi-process tests: gis, kernel and scripted_agent processes on sakae; they read
 # the run record and replay the comms model and the traffic model in-process.
 fais_add_unit_test(NAME fais_kernel_e2e_tests
@@ -38,3 +36,14 @@ target_compile_definitions(fais_firesim_e2e_tests PRIVATE
   FAIS_GIS_EXE="$<TARGET_FILE:gis>" FAIS_KERNEL_EXE="$<TARGET_FILE:kernel>" FAIS_FIRESIM_EXE="$<TARGET_FILE:firesim>"
   FAIS_SCRIPTED_AGENT_EXE="$<TARGET_FILE:scripted_agent>")
 add_dependencies(fais_firesim_e2e_tests gis kernel firesim scripted_agent)
+
+# Fault injection through `fais run` (issue 5): transport loss, channel noise, a killed and
+# restarted fire simulator, each against the same seed's run without the fault.
+fais_add_unit_test(NAME fais_faults_e2e_tests
+  SOURCES test_faults.cpp
+  LIBS fais::launch fais::kernel_record fais::kernel_comms fais::gis_core nlohmann_json::nlohmann_json
+  LABELS e2e SERIAL)
+target_include_directories(fais_faults_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(fais_faults_e2e_tests PRIVATE FAIS_RUN_EXE="$<TARGET_FILE:fais_run>"
+  FAIS_GIS_EXE="$<TARGET_FILE:gis>" FAIS_KERNEL_EXE="$<TARGET_FILE:kernel>" FAIS_SCRIPTED_AGENT_EXE="$<TARGET_FILE:scripted_agent>")
+add_dependencies(fais_faults_e2e_tests fais_run)

@@ -13,6 +13,7 @@
 #include "fais/core/road_graph.hpp"
 #include "fais/kernel/comms_model.hpp"
 #include "fais/kernel/traffic.hpp"
+#include "comms_replay.hpp"
 #include "kernel_run.hpp"
 
 namespace {
@@ -65,12 +66,6 @@ std::vector<EntityId> path_of(const std::string& detail) {
 }
 
 /// The channel numbers of a subscribe command's detail ("1 " or "0 1 2 ").
-std::vector<int> channels_of(const std::string& detail) {
-  std::istringstream in(detail);
-  std::vector<int> out;
-  for (int ch = 0; in >> ch;) out.push_back(ch);
-  return out;
-}
 
 /// Every position change of a brigade is covered by an accepted move of that cycle whose path is
 /// a chain of adjacent areas from where the brigade stood, ends in an area of that path, and is
@@ -116,67 +111,6 @@ std::vector<std::string> check_moves(const KernelRun& run, const Record& r, int&
         if (d > reach + 2) faults.push_back(at + "moved " + std::to_string(d) + " mm in one cycle");
       }
       before = *now;
-    }
-  }
-  return faults;
-}
-
-/// Replays every cycle's speech through a CommsModel built from the map's config and the run's
-/// seed: subscriptions from the subscribe command rows in record order, utterances from the
-/// message rows, speakers at their recorded positions. Each message row must have the fate and
-/// counts the model decides.
-std::vector<std::string> replay_comms(const KernelRun& run, const Record& r, int& replayed) {
-  using namespace fais::kernel;
-  std::vector<std::string> faults;
-  const CommsConfig config = CommsConfig::from(fais::gis::load_map_config(fais_test::sakae()));
-  for (const ChannelConfig& ch : config.channels) {
-    // With static noise the payload's bytes would decide bit flips; the record keeps only sizes.
-    if (ch.input.static_flip.use || ch.output.static_flip.use) faults.emplace_back("static noise in use: cannot replay from sizes");
-  }
-  CommsModel model(config, std::stoull(r.run.at("seed")));
-  const auto commands = fais_test::by_cycle(r.commands);
-  const auto messages = fais_test::by_cycle(r.messages);
-  const auto states = fais_test::by_cycle(r.states);
-  for (int cycle = 1; cycle <= kCycles; ++cycle) {
-    const std::string at = "cycle " + std::to_string(cycle) + ": ";
-    if (auto it = commands.find(cycle); it != commands.end()) {
-      for (const CommandRow* c : it->second) {
-        if (c->kind != "subscribe") continue;
-        const SubscribeOutcome out = model.subscribe(c->agent, c->agent == run.station(), channels_of(c->detail));
-        const bool accepted = out.fate == SubscribeFate::kAccepted;
-        if (accepted != c->accepted || (!accepted && c->reason != to_string(out.fate))) {
-          faults.push_back(at + "subscribe of " + std::to_string(c->agent) + " recorded as '" + c->reason + "'");
-        }
-      }
-    }
-    std::vector<Utterance> said;
-    std::vector<const MessageRow*> rows;
-    if (auto it = messages.find(cycle); it != messages.end()) {
-      for (const MessageRow* m : it->second) {
-        said.push_back(Utterance{m->sender, m->channel, std::vector<std::uint8_t>(static_cast<std::size_t>(m->bytes), 0)});
-        rows.push_back(m);
-      }
-    }
-    std::vector<Speaker> speakers;
-    for (const AgentStateRow* s : states.at(cycle)) {
-      if (s->status != "uncontrolled") speakers.push_back(Speaker{s->agent, s->agent == run.station(), {s->x, s->y}});
-    }
-    const CycleOutcome out = model.process(cycle, std::move(said), speakers);
-    if (out.messages.size() != rows.size()) {
-      faults.push_back(at + "the model has " + std::to_string(out.messages.size()) + " messages");
-      continue;
-    }
-    std::vector<int> delivered(rows.size(), 0), lost(rows.size(), 0);
-    for (const ReceiverRecord& rr : out.receivers) (rr.fate == OutputFate::kOutputFailure ? lost : delivered)[rr.message]++;
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-      const MessageRecord& m = out.messages[i];
-      const MessageRow& row = *rows[i];
-      ++replayed;
-      if (row.fate != to_string(m.fate) || row.receivers != m.receivers || row.delivered != delivered[i] || row.dropped_output != lost[i]) {
-        faults.push_back(at + "message " + std::to_string(i) + " from " + std::to_string(row.sender) + " recorded " + row.fate + " " +
-                         std::to_string(row.delivered) + "/" + std::to_string(row.receivers) + ", model " +
-                         std::string(to_string(m.fate)) + " " + std::to_string(delivered[i]) + "/" + std::to_string(m.receivers));
-      }
     }
   }
   return faults;
@@ -252,7 +186,8 @@ TEST_CASE("kernel, gis and three scripted agents run 50 lockstep cycles on sakae
   }
   // Dropped and delivered counts are what the seeded noise decided.
   int replayed = 0;
-  const auto comms_faults = replay_comms(run, r, replayed);
+  const auto comms_faults = fais_test::replay_comms(fais::kernel::CommsConfig::from(fais::gis::load_map_config(fais_test::sakae())),
+                                                    r, run.station(), kCycles, replayed);
   INFO(describe_faults(comms_faults));
   REQUIRE(comms_faults.empty());
   REQUIRE(replayed == static_cast<int>(r.messages.size()));

@@ -11,6 +11,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "fais/core/stop_signal.hpp"
 #include "fais/kernel/kernel_config.hpp"
@@ -34,6 +35,10 @@ struct KernelNodeOptions {
   std::filesystem::path record_file;     ///< run.sqlite; empty: no record
   std::filesystem::path summary_file;    ///< summary.json at the end; empty: none
   std::filesystem::path closures_file;   ///< road closures (see README); empty: none
+  std::vector<std::filesystem::path> config_files;  ///< merged over the map's config, in order
+  /// Lockstep: how long a cycle waits for a simulator that joined and then went quiet or away (a
+  /// killed fire simulator being restarted from its checkpoint) before going on without it.
+  int simulator_rejoin_ms = 60000;
 };
 
 class KernelNode {

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "fais/core/stop_signal.hpp"
 
@@ -29,6 +30,16 @@ struct RunOptions {
   std::string mode = "lockstep";           ///< lockstep | realtime
   std::string log_level = "info";
   int map_timeout_s = 60;                  ///< how long to wait for the GIS to serve the map
+  std::string discovery_server;            ///< ADDRESS:PORT for every process; empty: the profile's discovery
+  /// Scripted brigades (agents/scripted): the first N fire brigades of the scenario. The FAIS
+  /// brigades and station come in later issues.
+  int agents = 0;
+  /// Process groups started elsewhere with `fais node` ("firesim", "agents"): not started here,
+  /// but waited for by the kernel.
+  std::vector<std::string> remote;
+  std::vector<std::string> noise;          ///< --noise specs (faults.hpp)
+  std::vector<std::string> drops;          ///< --drop specs
+  std::vector<std::string> kills;          ///< --kill specs
 };
 
 /// Runs the system and returns an exit code (0 complete, 1 a process failed or timed out,

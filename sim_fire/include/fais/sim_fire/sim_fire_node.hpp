@@ -1,7 +1,7 @@
 #pragma once
 // The firesim process's adapter: joins the kernel as a simulator, and each cycle takes the
 // accepted extinguish actions and the brigades' positions (kernel/sim_commands), steps the
-// FireModel, and answers with the changed buildings, the brigades' water and its verdict on every
+// FireModel, keeps a checkpoint, and answers with the changed buildings, the brigades' water and its verdict on every
 // extinguish action (sim/update). Deterministic from the seed.
 
 #include <filesystem>
@@ -21,6 +21,10 @@ struct SimFireNodeOptions {
   std::filesystem::path map_dir;            ///< for resq-fire.cfg and the rest of the config
   std::optional<std::uint64_t> seed;        ///< overrides random.seed
   std::filesystem::path cache_dir;          ///< view-factor cache; empty: none
+  /// Written after every cycle (atomically): the model's whole state and the update it sent, so
+  /// a killed simulator restarted with `resume` continues exactly (issue 5). Empty: none.
+  std::filesystem::path checkpoint_file;
+  bool resume = false;                      ///< start from checkpoint_file instead of cycle 0
 };
 
 class SimFireNode {

@@ -80,25 +80,41 @@ int main(int argc, char** argv) {
     const fais::RoadGraph graph(world.map);
     std::mt19937_64 rng(seed);
 
-    // Handshake: ask until the kernel answers (its reader may match after our first write).
-    const std::uint64_t request = (static_cast<std::uint64_t>(::getpid()) << 32) | 1u;
+    // Handshake: ask until the kernel answers (its reader may match after our first write). A
+    // restarted agent may find its body still held by its killed predecessor until the kernel
+    // sees that participant's lease expire (4 s): then it asks again.
+    std::uint32_t attempt = 0;
     msg::AgentConnect ask;
     ask.header().sender("scripted_agent");
-    ask.request_id(request);
     ask.kind(kind == "station" ? msg::AGENT_KIND_FIRE_STATION : msg::AGENT_KIND_FIRE_BRIGADE);
     ask.wanted(wanted);
     ask.team("tests");
+    auto send_ask = [&] {
+      ask.request_id((static_cast<std::uint64_t>(::getpid()) << 32) | ++attempt);
+      connect.write(ask);
+    };
     connect.wait_for_readers(1, Clock::now() + 30s);
-    connect.write(ask);
+    send_ask();
     fais::EntityId me = fais::kNoEntity;
     const auto connect_deadline = Clock::now() + 60s;
+    auto ask_again = Clock::time_point::max();
     while (me == fais::kNoEntity) {
       if (stop.stopped() || Clock::now() >= connect_deadline) throw fais::Error("no reply from the kernel to AgentConnect");
       replies.wait(Clock::now() + 200ms);
       for (const auto& r : replies.take()) {
-        if (r.request_id() != request) continue;
-        if (!r.accepted()) throw fais::Error("the kernel refused: " + r.reason());
-        me = r.agent().id();
+        if (r.request_id() != ask.request_id()) continue;
+        if (r.accepted()) {
+          me = r.agent().id();
+        } else if (r.reason().find("controlled by another process") != std::string::npos) {
+          std::cout << "scripted_agent: " << r.reason() << "; asking again in 1 s" << std::endl;
+          ask_again = Clock::now() + 1s;
+        } else {
+          throw fais::Error("the kernel refused: " + r.reason());
+        }
+      }
+      if (me == fais::kNoEntity && Clock::now() >= ask_again) {
+        ask_again = Clock::time_point::max();
+        send_ask();
       }
     }
     std::cout << "scripted_agent: controls agent " << me << std::endl;
@@ -233,6 +249,7 @@ int main(int argc, char** argv) {
     }
     if (!report_file.empty()) std::ofstream(report_file) << report.dump(1) << "\n";
     std::cout << "scripted_agent: " << report["senses"].size() << " senses, " << report["heard"].size() << " messages heard\n";
+    if (const std::string drops = flags.report_drops(participant); !drops.empty()) std::cout << "scripted_agent: " << drops << "\n";
     return 0;
   });
 }

@@ -1,0 +1,53 @@
+#pragma once
+// The processes of a run and their command lines, built in one place for `fais run` (one host)
+// and `fais node` (the processes a host contributes to a run started elsewhere): the same run
+// gives every process the same flags wherever it runs, so a team across machines plays the
+// run a single host would (same seed, same score).
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fais/core/world.hpp"
+
+namespace fais::launch {
+
+/// What every process of a run shares.
+struct RunContext {
+  std::filesystem::path map_dir;                  ///< absolute
+  std::optional<std::filesystem::path> scenario;  ///< absolute; replaces map/scenario.xml
+  std::filesystem::path dir;                      ///< this host's run folder: logs, record, reports, checkpoints
+  std::filesystem::path cache_dir;                ///< view-factor cache; empty: none
+  std::filesystem::path qos;                      ///< XML profile file
+  std::string discovery_server;                   ///< ADDRESS:PORT, or empty
+  int domain = 0;
+  std::string log_level = "info";
+  std::uint64_t seed = 0;
+  std::optional<int> cycles;
+  std::string mode = "lockstep";
+  /// Scripted brigades: the first `agents` fire brigades of the scenario (ids ascending).
+  int agents = 0;
+  /// Transport loss per process group ("gis", "kernel", "firesim", "agents"), percent of DATA.
+  std::map<std::string, int> drop_data;
+  std::vector<std::filesystem::path> kernel_configs;  ///< cfg overlays for the kernel (--noise)
+  int simulator_rejoin_ms = 60000;
+};
+
+/// The group a process belongs to for --drop and --remote: "agents" for agent_<id>, else its name.
+std::string group_of(const std::string& process);
+
+/// The scripted brigades' ids: the first `n` fire brigades of the scenario. InputError if fewer.
+std::vector<EntityId> scripted_brigades(const World& world, int n);
+
+/// The command line of one process: "gis", "kernel", "firesim" or "agent_<id>". `restart`:
+/// started again after a kill (the fire simulator resumes from its checkpoint; every restarted
+/// process leaves shared memory out, which Fast DDS 2.9 can leave deaf after a SIGKILL).
+std::vector<std::string> process_argv(const RunContext& run, const std::string& process, bool restart = false);
+
+/// Where a process with --drop-data writes its counts (fais run reads them into run.json).
+std::filesystem::path drop_report_file(const RunContext& run, const std::string& process);
+
+}  // namespace fais::launch

@@ -1,0 +1,70 @@
+#include "fais/launch/roles.hpp"
+
+#include "fais/core/config.hpp"
+#include "fais/core/error.hpp"
+#include "fais/gis/map_loader.hpp"
+#include "fais/launch/process.hpp"
+
+namespace fais::launch {
+
+std::string group_of(const std::string& process) { return process.starts_with("agent_") ? "agents" : process; }
+
+std::vector<EntityId> scripted_brigades(const World& world, int n) {
+  std::vector<EntityId> out;
+  for (const auto& a : world.scenario.agents) {
+    if (static_cast<int>(out.size()) < n && a.kind == AgentKind::kFireBrigade) out.push_back(a.id);
+  }
+  if (static_cast<int>(out.size()) < n) {
+    throw InputError("--agents " + std::to_string(n) + ": the scenario of " + world.map.name + " has only " +
+                     std::to_string(out.size()) + " fire brigades");
+  }
+  return out;
+}
+
+std::filesystem::path drop_report_file(const RunContext& run, const std::string& process) {
+  return run.dir / "drops" / (process + ".json");
+}
+
+std::vector<std::string> process_argv(const RunContext& run, const std::string& process, bool restart) {
+  const std::string exe = process.starts_with("agent_") ? "scripted_agent" : process;
+  std::vector<std::string> argv = {sibling_executable(exe).string()};
+  auto add = [&](std::initializer_list<std::string> more) { argv.insert(argv.end(), more); };
+
+  if (process == "gis") {
+    add({"--map", run.map_dir.string()});
+    if (run.scenario) add({"--scenario", run.scenario->string()});
+  } else if (process == "kernel") {
+    add({"--map", run.map_dir.string(), "--mode", run.mode, "--record", (run.dir / "run.sqlite").string(), "--summary",
+         (run.dir / "summary.json").string(), "--seed", std::to_string(run.seed), "--simulators", "1", "--expect-agents",
+         std::to_string(run.agents), "--start-timeout", "60000", "--simulator-rejoin", std::to_string(run.simulator_rejoin_ms)});
+    if (run.cycles) add({"--cycles", std::to_string(*run.cycles)});
+    for (const auto& file : run.kernel_configs) add({"--config", file.string()});
+  } else if (process == "firesim") {
+    add({"--map", run.map_dir.string(), "--seed", std::to_string(run.seed), "--checkpoint", (run.dir / "firesim.checkpoint").string()});
+    if (!run.cache_dir.empty()) add({"--cache", run.cache_dir.string()});
+    if (restart) add({"--resume"});
+  } else if (process.starts_with("agent_")) {
+    const std::string id = process.substr(6);
+    // Spray as much as one brigade may per cycle, from as far as allowed (resq-fire.cfg).
+    const Config config = gis::load_map_config(run.map_dir);
+    add({"--want", id, "--seed", std::to_string(run.seed + static_cast<std::uint64_t>(std::stoll(id))), "--report",
+         (run.dir / (process + ".json")).string(), "--spray", std::to_string(config.get_int("fire.extinguish.max-sum", 1000)),
+         "--spray-range", std::to_string(config.get_int("fire.extinguish.max-distance", 50000)), "--timeout", "120"});
+  } else {
+    throw InputError("no process called '" + process + "' (gis, kernel, firesim, agent_<id>)");
+  }
+
+  add({"--domain", std::to_string(run.domain), "--qos", run.qos.string(), "--log-level", run.log_level});
+  if (!run.discovery_server.empty()) add({"--discovery-server", run.discovery_server});
+  if (restart) add({"--udp-only"});
+  if (auto it = run.drop_data.find(group_of(process)); it != run.drop_data.end() && it->second > 0) {
+    // Each process draws its own drops: seeded by the run and the process name.
+    std::uint64_t seed = 1469598103934665603ull ^ run.seed;  // FNV-1a over the name: stable everywhere
+    for (const char c : process) seed = (seed ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+    add({"--drop-data", std::to_string(it->second), "--drop-seed", std::to_string(seed), "--drop-report",
+         drop_report_file(run, process).string()});
+  }
+  return argv;
+}
+
+}  // namespace fais::launch

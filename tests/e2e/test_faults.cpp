@@ -1,0 +1,216 @@
+// Fault injection of `fais run` (issue 5), end to end: the real launcher starts gis, kernel,
+// firesim and scripted brigades over DDS on a private domain, with loss at the transport, noise
+// in the comms model, or a killed and restarted fire simulator, and each run is compared with the
+// same seed's run without the fault.
+//
+// The brigades stand at the entrances of sakae's scenario fires, so they see fires and spray from
+// the first cycles: the score then depends on every extinguish command arriving in its cycle.
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "comms_replay.hpp"
+#include "fais/core/config.hpp"
+#include "fais/gis/map_loader.hpp"
+#include "fais/kernel/comms_model.hpp"
+#include "kernel_run.hpp"
+
+namespace {
+
+using namespace std::chrono_literals;
+using fais::EntityId;
+using fais::launch::Process;
+using fais_test::read_file;
+using fais_test::Record;
+using nlohmann::json;
+
+constexpr int kCycles = 40;
+constexpr int kAgents = 4;
+
+/// sakae's scenario with its brigades at an entrance of each of its first kAgents fires.
+std::filesystem::path brigades_at_fires(const fais_test::ScratchDir& dir) {
+  const fais::World world = fais::gis::load_map_folder(fais_test::sakae(), {});
+  std::vector<EntityId> at;
+  for (EntityId fire : world.scenario.fires) {
+    const fais::Building* b = world.map.building(fire);
+    if (b != nullptr && !b->entrances().empty() && static_cast<int>(at.size()) < kAgents) at.push_back(b->entrances().front());
+  }
+  REQUIRE(static_cast<int>(at.size()) == kAgents);
+  fais_test::write_scenario(dir / "scenario.xml", at);
+  return dir / "scenario.xml";
+}
+
+/// One finished `fais run`: its output, run.json and folder.
+struct Run {
+  std::string output;
+  json record;
+  std::filesystem::path folder;
+};
+
+/// Runs fais_run with `extra` options on the lease's domain; requires a complete run.
+Run fais_run(const fais_test::ScratchDir& dir, const std::string& tag, int domain, const std::vector<std::string>& extra) {
+  std::vector<std::string> argv = {FAIS_RUN_EXE, "--root", FAIS_SOURCE_DIR, "--map", fais_test::sakae().string(), "--scenario",
+                                   (dir / "scenario.xml").string(), "--runs", (dir / tag).string(), "--domain", std::to_string(domain),
+                                   "--cycles", std::to_string(kCycles), "--agents", std::to_string(kAgents), "--seed", "7"};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  Process run("fais_run", argv, dir / (tag + ".log"));
+  const auto exit = run.wait_until(fais_test::Clock::now() + 180s);
+  Run out;
+  out.output = read_file(dir / (tag + ".log"));
+  INFO(tag << " output:\n" << out.output);
+  REQUIRE(exit.has_value());
+  REQUIRE(exit->ok());
+  std::vector<std::filesystem::path> folders;
+  for (const auto& e : std::filesystem::directory_iterator(dir / tag)) folders.push_back(e.path());
+  REQUIRE(folders.size() == 1);
+  out.folder = folders[0];
+  out.record = json::parse(read_file(out.folder / "run.json"));
+  REQUIRE(out.record["status"] == "complete");
+  REQUIRE(out.record["score"]["cycles"] == kCycles);
+  return out;
+}
+
+/// The command table without the sender (a DDS identity, different in every run), sorted: within
+/// a cycle commands are recorded in arrival order.
+std::vector<std::string> commands_of(const Record& r) {
+  std::vector<std::string> out;
+  for (const auto& c : r.commands) {
+    out.push_back(std::to_string(c.cycle) + " " + std::to_string(c.row.agent) + " " + c.row.kind + " " + c.row.detail + " " +
+                  (c.row.accepted ? "ok" : "rejected " + c.row.reason));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+int sprays(const Run& run) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(run.folder)) {
+    const auto name = e.path().filename().string();
+    if (name.starts_with("agent_") && e.path().extension() == ".json") n += static_cast<int>(json::parse(read_file(e.path()))["sprayed"].size());
+  }
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("20% of every agent's DATA dropped at the transport: no command is lost and the score is the loss-free one",
+          "[e2e][faults][drop]") {
+  const fais_test::DomainLease lease;
+  const fais_test::ScratchDir dir("faults_drop");
+  brigades_at_fires(dir);
+  const Run clean = fais_run(dir, "clean", lease.domain(), {});
+  const Run lossy = fais_run(dir, "lossy", lease.domain(), {"--drop", "agents=20"});
+
+  // The loss happened: every agent's transport dropped about a fifth of its user DATA.
+  const json& drops = lossy.record["transport_drops"];
+  INFO("transport_drops: " << drops.dump());
+  REQUIRE(drops.size() == kAgents);
+  double dropped = 0, first_sends = 0;  // data_sent counts repairs too: each drop is sent again
+  for (const auto& [process, d] : drops.items()) {
+    INFO(process);
+    REQUIRE(d["dropped"].get<int>() > 0);
+    dropped += d["dropped"].get<double>();
+    first_sends += d["data_sent"].get<double>() - d["dropped"].get<double>();
+  }
+  CHECK(dropped / first_sends > 0.1);
+  CHECK(dropped / first_sends < 0.3);
+  CHECK_FALSE(clean.record.contains("transport_drops"));
+
+  // Every command arrived in its own cycle...
+  const Record a = Record::read(clean.folder / "run.sqlite");
+  const Record b = Record::read(lossy.folder / "run.sqlite");
+  REQUIRE(b.cycles.size() == kCycles);
+  for (const auto& c : b.cycles) {
+    INFO("cycle " << c.cycle);
+    CHECK(c.commands_late == 0);
+    if (c.cycle >= 3) CHECK(c.agents_answered == kAgents);  // commands are ignored before kernel.agents.ignoreuntil
+  }
+  // ...so the kernel saw the same commands, and the world went the same way.
+  CHECK(commands_of(a) == commands_of(b));
+  CHECK(a.states.size() == b.states.size());
+  CHECK(a.messages.size() == b.messages.size());
+  REQUIRE(sprays(clean) > 0);  // the brigades' extinguishing is part of the score
+  CHECK(clean.record["score"]["building_damage_score"] == lossy.record["score"]["building_damage_score"]);
+  CHECK(clean.record["score"]["burnt_ratio"] == lossy.record["score"]["burnt_ratio"]);
+}
+
+TEST_CASE("channel noise 0.2/0.2: the run completes and the record's drops are the seeded draws", "[e2e][faults][noise]") {
+  const fais_test::DomainLease lease;
+  const fais_test::ScratchDir dir("faults_noise");
+  brigades_at_fires(dir);
+  const Run noisy = fais_run(dir, "noisy", lease.domain(), {"--noise", "0.2/0.2"});
+  REQUIRE(noisy.record["faults"]["noise"] == json::array({"0.2/0.2"}));
+
+  const Record r = Record::read(noisy.folder / "run.sqlite");
+  fais::Config config = fais::gis::load_map_config(fais_test::sakae());
+  config.merge_file(noisy.folder / "noise.cfg");
+  const auto comms = fais::kernel::CommsConfig::from(config);
+  for (const auto& ch : comms.channels) {
+    CHECK(ch.input.failure.use);
+    CHECK(ch.input.failure.p == 0.2);
+    CHECK(ch.input.dropout.p == 0.2);
+    CHECK_FALSE(ch.output.dropout.use);
+  }
+  const fais::World world = fais::gis::load_map_folder(fais_test::sakae(), {}, dir / "scenario.xml");
+  EntityId station = fais::kNoEntity;
+  for (const auto& agent : world.scenario.agents) {
+    if (agent.kind == fais::AgentKind::kFireStation) station = agent.id;
+  }
+  int replayed = 0;
+  const auto faults = fais_test::replay_comms(comms, r, station, kCycles, replayed);
+  INFO(fais_test::describe_faults(faults));
+  CHECK(faults.empty());
+  REQUIRE(replayed == static_cast<int>(r.messages.size()));
+
+  // Both stages drew, at about their rates, and run.json counts what the record holds.
+  std::map<std::string, int> fates;
+  for (const auto& m : r.messages) ++fates[m.row.fate];
+  const int sent = static_cast<int>(r.messages.size());
+  REQUIRE(sent > 100);
+  CHECK(fates["dropped_input_failure"] > sent / 10);
+  CHECK(fates["dropped_input_failure"] < sent * 3 / 10);
+  CHECK(fates["delivered_empty_input_dropout"] > 0);
+  CHECK(noisy.record["messages"]["sent"] == sent);
+  CHECK(noisy.record["messages"]["fates"]["dropped_input_failure"] == fates["dropped_input_failure"]);
+}
+
+TEST_CASE("the fire simulator killed at cycle 20 and restarted resumes from its checkpoint: same score",
+          "[e2e][faults][kill]") {
+  const fais_test::DomainLease lease;
+  const fais_test::ScratchDir dir("faults_kill");
+  brigades_at_fires(dir);
+  const Run whole = fais_run(dir, "whole", lease.domain(), {});
+  const Run killed = fais_run(dir, "killed", lease.domain(), {"--kill", "firesim@20+2s"});
+
+  const json& events = killed.record["faults"]["events"];
+  INFO("fault events: " << events.dump());
+  REQUIRE(events.size() == 2);
+  CHECK(events[0]["cycle"] == 20);
+  CHECK_THAT(events[0]["event"].get<std::string>(), Catch::StartsWith("killed firesim"));
+  CHECK_THAT(events[1]["event"].get<std::string>(), Catch::StartsWith("restarted firesim"));
+  // The restarted simulator read its checkpoint and the kernel took it back.
+  const std::string firesim_log = read_file(killed.folder / "firesim.log");
+  CHECK_THAT(firesim_log, Catch::Contains("resumed from"));
+  const Record r = Record::read(killed.folder / "run.sqlite");
+  int rejoins = 0, timeouts = 0;
+  for (const auto& e : r.events) {
+    rejoins += e.row.kind == "simulator_rejoin";
+    timeouts += e.row.kind == "simulator_timeout";
+  }
+  CHECK(rejoins == 1);
+  CHECK(timeouts == 0);
+
+  // Every cycle's fire is the uninterrupted run's, and so is the score.
+  const Record w = Record::read(whole.folder / "run.sqlite");
+  REQUIRE(w.cycles.size() == r.cycles.size());
+  for (std::size_t i = 0; i < w.cycles.size(); ++i) {
+    INFO("cycle " << w.cycles[i].cycle);
+    CHECK(w.cycles[i].building_damage_score == r.cycles[i].building_damage_score);
+    CHECK(w.cycles[i].buildings_on_fire == r.cycles[i].buildings_on_fire);
+  }
+  CHECK(whole.record["score"]["building_damage_score"] == killed.record["score"]["building_damage_score"]);
+}
