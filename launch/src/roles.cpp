@@ -56,7 +56,7 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
 
   add({"--domain", std::to_string(run.domain), "--qos", run.qos.string(), "--log-level", run.log_level});
   if (!run.discovery_server.empty()) add({"--discovery-server", run.discovery_server});
-  if (restart) add({"--udp-only"});
+  if (restart || run.udp_only) add({"--udp-only"});
   if (auto it = run.drop_data.find(group_of(process)); it != run.drop_data.end() && it->second > 0) {
     // Each process draws its own drops: seeded by the run and the process name.
     std::uint64_t seed = 1469598103934665603ull ^ run.seed;  // FNV-1a over the name: stable everywhere

@@ -130,6 +130,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
   run.domain = transport::domain_for_run(options.domain);
   run.qos = std::filesystem::absolute(options.qos_file.empty() ? transport::default_qos_file() : options.qos_file);
   run.discovery_server = options.discovery_server;
+  run.udp_only = options.udp_only;
   run.log_level = options.log_level;
   run.cycles = options.cycles;
   run.mode = options.mode;
@@ -164,6 +165,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
   r["options"] = {{"seed", run.seed}, {"mode", options.mode},       {"domain", run.domain},
                   {"qos", run.qos.string()}, {"agents", brigades}, {"remote", options.remote}};
   if (!run.discovery_server.empty()) r["options"]["discovery_server"] = run.discovery_server;
+  if (run.udp_only) r["options"]["udp_only"] = true;
   if (options.scenario) r["options"]["scenario"] = run.scenario->string();
   if (options.cycles) r["options"]["cycles"] = *options.cycles;
   r["faults"] = {{"noise", options.noise}, {"drop", run.drop_data}, {"kill", options.kills}, {"events", json::array()}};
@@ -214,6 +216,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
     participant_options.domain = run.domain;
     participant_options.name = "fais_run";
     participant_options.discovery_server = run.discovery_server;
+    participant_options.udp_only = run.udp_only;
     transport::Participant participant(participant_options);
 
     gis::ReceiveHooks hooks;

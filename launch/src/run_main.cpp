@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   app.add_option("--domain", flags.domain, "DDS domain id of the run (default: $FAIS_DOMAIN, else 1 + pid % 200)")
       ->check(CLI::Range(0, 232));
   app.add_option("--log-level", flags.log_level, "trace, debug, info, warn, error or off");
+  app.add_flag("--udp-only", options.udp_only, "every process leaves shared memory out (for tshark, which sees only UDP)");
   app.add_option("--discovery-server", options.discovery_server,
                  "ADDRESS:PORT of a Fast DDS discovery server every process discovers through");
   return fais::transport::guarded_main(app, argc, argv, [&] {

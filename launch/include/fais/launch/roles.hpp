@@ -23,6 +23,7 @@ struct RunContext {
   std::filesystem::path cache_dir;                ///< view-factor cache; empty: none
   std::filesystem::path qos;                      ///< XML profile file
   std::string discovery_server;                   ///< ADDRESS:PORT, or empty
+  bool udp_only = false;                          ///< every process leaves shared memory out (tshark sees UDP only)
   int domain = 0;
   std::string log_level = "info";
   std::uint64_t seed = 0;

@@ -31,6 +31,7 @@ struct RunOptions {
   std::string log_level = "info";
   int map_timeout_s = 60;                  ///< how long to wait for the GIS to serve the map
   std::string discovery_server;            ///< ADDRESS:PORT for every process; empty: the profile's discovery
+  bool udp_only = false;                   ///< every process (and the launcher) leaves shared memory out
   /// Scripted brigades (agents/scripted): the first N fire brigades of the scenario. The FAIS
   /// brigades and station come in later issues.
   int agents = 0;
