@@ -1,8 +1,12 @@
 #include "fais/launch/roles.hpp"
 
+#include <algorithm>
+
 #include "fais/core/config.hpp"
 #include "fais/core/error.hpp"
 #include "fais/gis/map_loader.hpp"
+#include "fais/kernel/comms_model.hpp"
+#include "fais/kernel/kernel_config.hpp"
 #include "fais/launch/process.hpp"
 
 namespace fais::launch {
@@ -19,6 +23,24 @@ std::vector<EntityId> scripted_brigades(const World& world, int n) {
                      std::to_string(out.size()) + " fire brigades");
   }
   return out;
+}
+
+FlowLimit agent_flow_limit(const Config& config, const std::string& mode) {
+  // What one agent may say in a cycle (rcrs-model.md 4): every voice channel's messages.max x
+  // messages.size and every radio channel's bandwidth, plus the command it rides on.
+  constexpr std::int64_t kCommandBytes = 2048;  // a move of ~400 areas, the header, CDR and RTPS overhead
+  const kernel::CommsConfig comms = kernel::CommsConfig::from(config);
+  std::int64_t per_cycle = kCommandBytes;
+  for (const auto& ch : comms.channels) {
+    per_cycle += ch.type == kernel::ChannelType::kVoice ? ch.max_messages * ch.max_message_bytes : ch.bandwidth_bytes;
+  }
+  const int think_ms = kernel::KernelConfig::from(config).think_time_ms;
+  // Twice a cycle's budget per period: headroom for a repair or a late-cycle burst. Realtime cycles
+  // last the think time; lockstep cycles end as soon as every agent answered (~8 ms on sakae,
+  // 120 cycles/s), so there the period is a twentieth of it, which bounds a runaway agent at 40
+  // cycles' budget per think time without slowing honest agents.
+  const std::int64_t period = mode == "realtime" ? think_ms : std::max(1, think_ms / 20);
+  return {2 * per_cycle, period};
 }
 
 std::filesystem::path drop_report_file(const RunContext& run, const std::string& process) {
@@ -50,6 +72,8 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
     add({"--want", id, "--seed", std::to_string(run.seed + static_cast<std::uint64_t>(std::stoll(id))), "--report",
          (run.dir / (process + ".json")).string(), "--spray", std::to_string(config.get_int("fire.extinguish.max-sum", 1000)),
          "--spray-range", std::to_string(config.get_int("fire.extinguish.max-distance", 50000)), "--timeout", "120"});
+    const FlowLimit flow = agent_flow_limit(config, run.mode);
+    add({"--flow-limit", std::to_string(flow.bytes) + "/" + std::to_string(flow.period_ms)});
   } else {
     throw InputError("no process called '" + process + "' (gis, kernel, firesim, agent_<id>)");
   }

@@ -38,12 +38,36 @@ target_compile_definitions(fais_firesim_e2e_tests PRIVATE
 add_dependencies(fais_firesim_e2e_tests gis kernel firesim scripted_agent)
 
 # Fault injection through `fais run` (issue 5): transport loss, channel noise, a killed and
-# restarted fire simulator, each against the same seed's run without the fault.
+# restarted fire simulator, each against the same seed's run without the fault; and the flow
+# controller on agents' commands.
 fais_add_unit_test(NAME fais_faults_e2e_tests
-  SOURCES test_faults.cpp
-  LIBS fais::launch fais::kernel_record fais::kernel_comms fais::gis_core nlohmann_json::nlohmann_json
+  SOURCES test_faults.cpp test_flow_limit.cpp
+  LIBS fais::launch fais::kernel_record fais::kernel_comms fais::gis_core fais::transport nlohmann_json::nlohmann_json
   LABELS e2e SERIAL)
 target_include_directories(fais_faults_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(fais_faults_e2e_tests PRIVATE FAIS_RUN_EXE="$<TARGET_FILE:fais_run>"
   FAIS_GIS_EXE="$<TARGET_FILE:gis>" FAIS_KERNEL_EXE="$<TARGET_FILE:kernel>" FAIS_SCRIPTED_AGENT_EXE="$<TARGET_FILE:scripted_agent>")
 add_dependencies(fais_faults_e2e_tests fais_run)
+
+# Across hosts (network namespaces of the test's own, on a private bridge): fais run with
+# --remote on h1, fais node on h2 and h3, by multicast and through a discovery server, against
+# the same seed's run on one host. Needs root (ip netns).
+fais_add_unit_test(NAME fais_multihost_e2e_tests
+  SOURCES test_multihost.cpp
+  LIBS fais::launch fais::kernel_record fais::gis_core nlohmann_json::nlohmann_json
+  LABELS e2e SERIAL)
+target_include_directories(fais_multihost_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+# kernel_run.hpp (sakae's scenario helpers) names the single executables too.
+target_compile_definitions(fais_multihost_e2e_tests PRIVATE FAIS_RUN_EXE="$<TARGET_FILE:fais_run>" FAIS_NODE_EXE="$<TARGET_FILE:fais_node>"
+  FAIS_GIS_EXE="$<TARGET_FILE:gis>" FAIS_KERNEL_EXE="$<TARGET_FILE:kernel>" FAIS_SCRIPTED_AGENT_EXE="$<TARGET_FILE:scripted_agent>")
+add_dependencies(fais_multihost_e2e_tests fais_run fais_node)
+
+# What tshark sees of a run (--udp-only, in a namespace of the test's own): our topic and type
+# names from discovery, and user DATA on those topics.
+fais_add_unit_test(NAME fais_tshark_e2e_tests
+  SOURCES test_tshark.cpp
+  LIBS fais::launch nlohmann_json::nlohmann_json
+  LABELS e2e SERIAL)
+target_include_directories(fais_tshark_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(fais_tshark_e2e_tests PRIVATE FAIS_RUN_EXE="$<TARGET_FILE:fais_run>")
+add_dependencies(fais_tshark_e2e_tests fais_run)

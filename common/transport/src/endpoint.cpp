@@ -30,6 +30,8 @@ const Duration_t kMaxBlocking{5, 0};
 /// Reliable repair: heartbeats every 100 ms instead of Fast DDS's 3 s, so a lost sample is
 /// resent well within a cycle (G8).
 const Duration_t kHeartbeatPeriod{0, 100'000'000};
+/// How soon a writer answers a NACK and a reader a heartbeat.
+const Duration_t kResponseDelay{0, 5'000'000};
 
 dds::ResourceLimitsQosPolicy resource_limits(QosKind kind) {
   dds::ResourceLimitsQosPolicy limits;
@@ -79,6 +81,9 @@ dds::DataWriterQos writer_qos(QosKind kind) {
   qos.history() = history(kind);
   qos.resource_limits() = resource_limits(kind);
   qos.reliable_writer_qos().times.heartbeatPeriod = kHeartbeatPeriod;
+  // Answer a NACK at once (Fast DDS's default, set here because repair time is part of the
+  // contract: a sample lost on the wire is resent within about one heartbeat, 100 ms).
+  qos.reliable_writer_qos().times.nackResponseDelay = kResponseDelay;
   qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   return qos;
 }
@@ -89,6 +94,7 @@ dds::DataReaderQos reader_qos(QosKind kind) {
   qos.durability().kind = durability(kind);
   qos.history() = history(kind);
   qos.resource_limits() = resource_limits(kind);
+  qos.reliable_reader_qos().times.heartbeatResponseDelay = kResponseDelay;
   qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   return qos;
 }
@@ -144,7 +150,14 @@ struct WriterBase::Impl : dds::DataWriterListener {
 
   Impl(ParticipantImpl& p, const TopicSpec& s) : participant(p), spec(s) {
     dds::Topic* topic = participant.acquire_topic(spec);
-    writer = participant.publisher()->create_datawriter(topic, writer_qos(spec.qos), this,
+    dds::DataWriterQos qos = writer_qos(spec.qos);
+    if (spec.budgeted && participant.has_flow_limit()) {
+      // A flow controller needs an asynchronous writer; KEEP_ALL (kEvents) keeps what waits for
+      // the next period instead of overwriting it (toolchain.md section 5).
+      qos.publish_mode().kind = dds::ASYNCHRONOUS_PUBLISH_MODE;
+      qos.publish_mode().flow_controller_name = kBudgetFlowController;
+    }
+    writer = participant.publisher()->create_datawriter(topic, qos, this,
                                                         dds::StatusMask::publication_matched());
     if (writer == nullptr) {
       participant.release_topic(spec);

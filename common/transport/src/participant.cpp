@@ -30,6 +30,7 @@ namespace detail {
 ParticipantImpl::ParticipantImpl(const ParticipantOptions& options) : domain_(options.domain), name_(options.name) {
   auto* factory = dds::DomainParticipantFactory::get_instance();
   const dds::DomainParticipantQos qos = participant_qos(options, &faults_);
+  flow_limit_ = options.flow_bytes > 0;
   participant_ = factory->create_participant(domain_, qos, this, dds::StatusMask::none());
   if (participant_ == nullptr) {
     throw TransportError("cannot create a DDS participant on domain " + std::to_string(domain_));

@@ -38,6 +38,7 @@ public:
 
   std::string guid_prefix() const;
   const std::shared_ptr<TransportFaults>& faults() const { return faults_; }
+  bool has_flow_limit() const { return flow_limit_; }
   void set_participant_lost(std::function<void(const std::string&)> callback);
   void on_participant_discovery(eprosima::fastdds::dds::DomainParticipant* participant,
                                 eprosima::fastrtps::rtps::ParticipantDiscoveryInfo&& info) override;
@@ -52,6 +53,7 @@ private:
 
   int domain_;
   std::shared_ptr<TransportFaults> faults_;  ///< the lossy transport's counters, or null
+  bool flow_limit_ = false;                  ///< kBudgetFlowController exists
   std::string name_;
   eprosima::fastdds::dds::DomainParticipant* participant_ = nullptr;
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;

@@ -4,6 +4,7 @@
 #include <fastdds/dds/domain/DomainParticipantFactory.hpp>
 #include <fastdds/rtps/attributes/ServerAttributes.h>
 #include <fastdds/rtps/common/CDRMessage_t.h>
+#include <fastdds/rtps/flowcontrol/FlowControllerDescriptor.hpp>
 #include <fastdds/rtps/transport/UDPv4TransportDescriptor.h>
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
@@ -13,6 +14,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <mutex>
 #include <random>
 #include <set>
@@ -197,6 +199,21 @@ dds::DomainParticipantQos participant_qos(const ParticipantOptions& options, std
     server.metatrafficUnicastLocatorList.push_back(server_locator(options.discovery_server));
     discovery.m_DiscoveryServers.push_back(server);
     qos.wire_protocol().builtin.initialPeersList.clear();
+  }
+  if (options.flow_bytes < 0 || options.flow_period_ms < 0 || (options.flow_bytes > 0) != (options.flow_period_ms > 0) ||
+      options.flow_bytes > std::numeric_limits<std::int32_t>::max()) {
+    throw InputError("--flow-limit: " + std::to_string(options.flow_bytes) + " bytes per " + std::to_string(options.flow_period_ms) +
+                     " ms is not a limit (both positive, bytes below 2^31)");
+  }
+  if (options.flow_bytes > 0) {
+    // Built in code: Fast DDS 2.9 cannot declare flow controllers in XML, and its participant-level
+    // <throughputController> aborts with async writers (toolchain.md section 5, G3).
+    auto controller = std::make_shared<rtps::FlowControllerDescriptor>();
+    controller->name = kBudgetFlowController;
+    controller->max_bytes_per_period = static_cast<std::int32_t>(options.flow_bytes);
+    controller->period_ms = static_cast<std::uint64_t>(options.flow_period_ms);
+    controller->scheduler = rtps::FlowControllerSchedulerPolicy::FIFO;
+    qos.flow_controllers().push_back(controller);
   }
   qos.name(options.name.empty() ? std::string("fais") : options.name);
   return qos;

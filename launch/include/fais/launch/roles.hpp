@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "fais/core/config.hpp"
 #include "fais/core/world.hpp"
 
 namespace fais::launch {
@@ -47,6 +48,14 @@ std::vector<EntityId> scripted_brigades(const World& world, int n);
 /// started again after a kill (the fire simulator resumes from its checkpoint; every restarted
 /// process leaves shared memory out, which Fast DDS 2.9 can leave deaf after a SIGKILL).
 std::vector<std::string> process_argv(const RunContext& run, const std::string& process, bool restart = false);
+
+/// The flow controller of an agent's command writer (--flow-limit): bytes per period in ms.
+struct FlowLimit {
+  std::int64_t bytes = 0;
+  std::int64_t period_ms = 0;
+};
+/// From the map's comms budget and think time (config), for `mode` (lockstep or realtime).
+FlowLimit agent_flow_limit(const Config& config, const std::string& mode);
 
 /// Where a process with --drop-data writes its counts (fais run reads them into run.json).
 std::filesystem::path drop_report_file(const RunContext& run, const std::string& process);

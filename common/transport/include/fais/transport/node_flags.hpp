@@ -9,6 +9,7 @@
 #include <functional>
 #include <iostream>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "fais/core/error.hpp"
@@ -25,6 +26,7 @@ struct NodeFlags {
   int drop_data_percent = 0;
   std::uint64_t drop_seed = 1;
   std::filesystem::path drop_report;
+  std::string flow_limit;  ///< "BYTES/MS"
 
   /// Participant options for a process called `name` ("gis", "kernel", ...).
   ParticipantOptions participant(const std::string& name) const {
@@ -36,6 +38,19 @@ struct NodeFlags {
     options.discovery_server = discovery_server;
     options.drop_data_percent = drop_data_percent;
     options.drop_seed = drop_seed;
+    if (!flow_limit.empty()) {
+      const auto slash = flow_limit.find('/');
+      try {
+        if (slash == std::string::npos) throw std::invalid_argument("no /");
+        std::size_t used = 0;
+        options.flow_bytes = std::stoll(flow_limit.substr(0, slash), &used);
+        if (used != slash) throw std::invalid_argument("bytes");
+        options.flow_period_ms = std::stoll(flow_limit.substr(slash + 1), &used);
+        if (used != flow_limit.size() - slash - 1) throw std::invalid_argument("ms");
+      } catch (const std::logic_error&) {
+        throw InputError("--flow-limit: '" + flow_limit + "' is not BYTES/MS, e.g. 8704/50");
+      }
+    }
     return options;
   }
 
@@ -69,6 +84,7 @@ inline void add_node_flags(CLI::App& app, NodeFlags& flags) {
       ->check(CLI::Range(0, 100));
   app.add_option("--drop-seed", flags.drop_seed, "seed of the --drop-data draws");
   app.add_option("--drop-report", flags.drop_report, "JSON file for the --drop-data counts at the end");
+  app.add_option("--flow-limit", flags.flow_limit, "BYTES/MS: a flow controller on this process's agent/command writer");
 }
 
 /// Parses argv and runs `body`, mapping what escapes to an exit code, once for every process:

@@ -3,6 +3,7 @@
 // header here: processes include this without paying for the DDS headers (G17).
 
 #include <filesystem>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -41,6 +42,12 @@ struct ParticipantOptions {
   /// so reliable topics recover and best-effort ones lose (toolchain.md section 6). Implies UDP only.
   int drop_data_percent = 0;
   std::uint64_t drop_seed = 1;                          ///< seed of the drop draws
+  /// A Fast DDS flow controller on this participant's budgeted writers (agent/command: what an
+  /// agent says rides on its commands): at most `flow_bytes` per `flow_period_ms`, so a runaway
+  /// agent cannot flood the network. 0: none. The kernel still applies the exact per-cycle
+  /// message budget of comms.cfg; this is the transport's bound (issue 5).
+  std::int64_t flow_bytes = 0;
+  std::int64_t flow_period_ms = 0;
 };
 
 /// What the lossy test transport of a participant did (drop_data_percent > 0).

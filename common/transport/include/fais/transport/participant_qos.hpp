@@ -14,6 +14,10 @@
 
 namespace fais::transport {
 
+/// The name of the flow controller of ParticipantOptions::flow_bytes. Fast DDS keeps the
+/// pointer (const char*, G11): a literal outlives every participant.
+inline constexpr const char* kBudgetFlowController = "fais_message_budget";
+
 /// Shared between the participant and its transport's filter, which runs on DDS threads.
 class TransportFaults {
 public:

@@ -54,6 +54,7 @@ struct TopicSpec {
   std::string_view name;
   QosKind qos;
   MakeType make_type;
+  bool budgeted = false;  ///< writes go through the participant's flow controller, if it has one
 };
 
 /// Specialised once per wire type below; the primary template is left undefined on purpose.
@@ -71,7 +72,8 @@ concept HasTopic = requires {
 /// The table row of T.
 template <HasTopic T>
 TopicSpec topic_spec() {
-  return {TopicTraits<T>::kName, TopicTraits<T>::kQos, &TopicTraits<T>::make_type};
+  return {TopicTraits<T>::kName, TopicTraits<T>::kQos, &TopicTraits<T>::make_type,
+          requires { requires TopicTraits<T>::kBudgeted; }};
 }
 
 // ---- the table -------------------------------------------------------------------------------
@@ -133,9 +135,11 @@ template <> struct TopicTraits<msg::AgentSense> {
   static constexpr QosKind kQos = QosKind::kEvents;
   static eprosima::fastdds::dds::TopicDataType* make_type();
 };
+/// Budgeted: an agent's speech rides on its commands (ParticipantOptions::flow_bytes).
 template <> struct TopicTraits<msg::AgentCommand> {
   static constexpr std::string_view kName = "agent/command";
   static constexpr QosKind kQos = QosKind::kEvents;
+  static constexpr bool kBudgeted = true;
   static eprosima::fastdds::dds::TopicDataType* make_type();
 };
 template <> struct TopicTraits<msg::SimCommands> {
