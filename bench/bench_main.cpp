@@ -5,6 +5,8 @@
 //   kernel the kernel on sakae with 10 and 50 agents: in-process phases, and lockstep cycles/s
 //   firesim view factors cold and cached, model set-up and time per step on every bundled map
 //          of the real processes over DDS (bench_kernel.hpp)
+//   faults `fais run` on sakae with talking scripted brigades at noise 0/0.1/0.2/0.3 and
+//          transport loss 0/10/20/30% (not part of all: about a minute)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -16,6 +18,7 @@
 #include <vector>
 
 #include "bench_kernel.hpp"
+#include "bench_faults.hpp"
 #include "bench_firesim.hpp"
 #include "fais/core/road_graph.hpp"
 #include "fais/gis/map_loader.hpp"
@@ -73,7 +76,7 @@ int main(int argc, char** argv) {
   std::string what = argc > 1 ? argv[1] : "all";
   std::filesystem::path maps = std::filesystem::path(FAIS_SOURCE_DIR) / "maps";
   fais::bench::KernelBenchOptions kernel_options;
-  bool ok = what == "all" || what == "map" || what == "graph" || what == "kernel" || what == "firesim";
+  bool ok = what == "all" || what == "map" || what == "graph" || what == "kernel" || what == "firesim" || what == "faults";
   for (int i = 2; i < argc && ok; ++i) {
     const std::string arg = argv[i];
     if (arg == "--keep") {
@@ -95,8 +98,13 @@ int main(int argc, char** argv) {
     }
   }
   if (!ok) {
-    std::fprintf(stderr, "usage: fais bench [map|graph|kernel|firesim|all] [--maps DIR] [--agents N,N...] [--keep]\n");
+    std::fprintf(stderr, "usage: fais bench [map|graph|kernel|firesim|faults|all] [--maps DIR] [--agents N,N...] [--keep]\n");
     return 2;
+  }
+  if (what == "faults") {
+    fais::bench::FaultBenchOptions fault_options;
+    if (kernel_options.agents.size() == 1) fault_options.agents = kernel_options.agents.front();
+    return fais::bench::bench_faults(maps, fault_options);
   }
   const std::vector<std::string> names = {"test", "sakae", "kobe", "paris"};
   for (const auto& n : names) {

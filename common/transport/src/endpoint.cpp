@@ -27,9 +27,12 @@ namespace {
 
 /// A write to a full KEEP_ALL history blocks at most this long before it fails (G7).
 const Duration_t kMaxBlocking{5, 0};
-/// Reliable repair: heartbeats every 100 ms instead of Fast DDS's 3 s, so a lost sample is
-/// resent well within a cycle (G8).
-const Duration_t kHeartbeatPeriod{0, 100'000'000};
+/// Reliable repair: heartbeats every 20 ms instead of Fast DDS's 3 s (G8), so a lost sample is
+/// resent well within a cycle. A writer sends them only while a reader has not acknowledged
+/// something. In lockstep a cycle waits for a dropped command's repair: with 10% of the agents'
+/// DATA dropped, sakae with 10 brigades ran 16.2 cycles/s at 100 ms and 40.1 at 20 ms
+/// (`fais bench faults`).
+const Duration_t kHeartbeatPeriod{0, 20'000'000};
 /// How soon a writer answers a NACK and a reader a heartbeat.
 const Duration_t kResponseDelay{0, 5'000'000};
 
@@ -82,7 +85,7 @@ dds::DataWriterQos writer_qos(QosKind kind) {
   qos.resource_limits() = resource_limits(kind);
   qos.reliable_writer_qos().times.heartbeatPeriod = kHeartbeatPeriod;
   // Answer a NACK at once (Fast DDS's default, set here because repair time is part of the
-  // contract: a sample lost on the wire is resent within about one heartbeat, 100 ms).
+  // contract: a sample lost on the wire is resent within about one heartbeat, 20 ms).
   qos.reliable_writer_qos().times.nackResponseDelay = kResponseDelay;
   qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
   return qos;
