@@ -13,7 +13,7 @@ FAIS_PACKAGES=(
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libcgal-dev coinor-libipopt-dev libfann-dev
   libspdlog-dev catch2 libcli11-dev libpugixml-dev nlohmann-json3-dev libsqlite3-dev sqlite3 strace
-  iproute2 tshark
+  iproute2 tshark cyclonedds-dev cyclonedds-tools
 )
 
 fais_log() { printf '[fais] %s\n' "$*" >&2; }

@@ -1,0 +1,80 @@
+/* cyclone_reader: reads FAIS topics with Eclipse Cyclone DDS, another DDS implementation, to show
+ * that our writers are readable by standard DDS tools (issue 5: Fast DDS 2.9 writers must not
+ * announce XTypes TypeInformation, which Cyclone 0.10 rejects, toolchain.md G13). Its types come
+ * from our own IDL through Cyclone's idlc; it matches our topics by name and type name only.
+ *
+ *   cyclone_reader DOMAIN score|map_info COUNT TIMEOUT_S
+ *
+ * Prints one line per sample and exits 0 after COUNT samples, 1 at the timeout, 2 on bad usage.
+ * The network set-up (loopback only, no multicast, peers 127.0.0.1) comes from CYCLONEDDS_URI,
+ * which the test sets. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "dds/dds.h"
+#include "gis.h"
+#include "kernel.h"
+
+int main(int argc, char** argv) {
+  if (argc != 5 || (strcmp(argv[2], "score") != 0 && strcmp(argv[2], "map_info") != 0)) {
+    fprintf(stderr, "usage: cyclone_reader DOMAIN score|map_info COUNT TIMEOUT_S\n");
+    return 2;
+  }
+  const dds_domainid_t domain = (dds_domainid_t)atoi(argv[1]);
+  const int score = strcmp(argv[2], "score") == 0;
+  const int count = atoi(argv[3]);
+  const dds_time_t deadline = dds_time() + DDS_SECS(atoi(argv[4]));
+
+  const dds_entity_t participant = dds_create_participant(domain, NULL, NULL);
+  if (participant < 0) {
+    fprintf(stderr, "cyclone_reader: cannot create a participant: %s\n", dds_strretcode(-participant));
+    return 1;
+  }
+  const dds_entity_t topic = score ? dds_create_topic(participant, &fais_msg_Score_desc, "kernel/score", NULL, NULL)
+                                   : dds_create_topic(participant, &fais_msg_MapInfo_desc, "gis/map_info", NULL, NULL);
+  /* The writers' QoS (idl/README.md): kernel/score is RELIABLE VOLATILE KEEP_ALL, gis/map_info
+   * RELIABLE TRANSIENT_LOCAL KEEP_LAST 1 (a late joiner gets the current value). */
+  dds_qos_t* qos = dds_create_qos();
+  dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
+  if (score) {
+    dds_qset_history(qos, DDS_HISTORY_KEEP_ALL, 0);
+  } else {
+    dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
+    dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, 1);
+  }
+  const dds_entity_t reader = dds_create_reader(participant, topic, qos, NULL);
+  dds_delete_qos(qos);
+  if (topic < 0 || reader < 0) {
+    fprintf(stderr, "cyclone_reader: cannot create the reader\n");
+    return 1;
+  }
+
+  int got = 0;
+  while (got < count && dds_time() < deadline) {
+    void* samples[1] = {NULL};
+    dds_sample_info_t infos[1];
+    const dds_return_t n = dds_take(reader, samples, infos, 1, 1);
+    if (n > 0 && infos[0].valid_data) {
+      if (score) {
+        const fais_msg_Score* s = samples[0];
+        printf("{\"cycle\": %u, \"sender\": \"%s\", \"building_damage_score\": %.6f, \"burnt_ratio\": %.6f, \"buildings_on_fire\": %u}\n",
+               s->header.cycle, s->header.sender, s->building_damage_score, s->burnt_ratio, s->buildings_on_fire);
+      } else {
+        const fais_msg_MapInfo* m = samples[0];
+        printf("{\"name\": \"%s\", \"sender\": \"%s\", \"max_id\": %d, \"seed\": %llu}\n", m->name, m->header.sender, m->max_id,
+               (unsigned long long)m->seed);
+      }
+      fflush(stdout);
+      ++got;
+    }
+    if (n > 0) dds_return_loan(reader, samples, n);
+    if (n <= 0) dds_sleepfor(DDS_MSECS(10)); /* a poll, not synchronisation: the loop ends on COUNT or the deadline */
+  }
+  dds_delete(participant);
+  if (got < count) {
+    fprintf(stderr, "cyclone_reader: %d of %d samples of %s before the timeout\n", got, count, argv[2]);
+    return 1;
+  }
+  return 0;
+}
