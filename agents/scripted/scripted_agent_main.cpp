@@ -106,8 +106,10 @@ int main(int argc, char** argv) {
         if (r.accepted()) {
           me = r.agent().id();
         } else if (r.reason().find("controlled by another process") != std::string::npos) {
-          std::cout << "scripted_agent: " << r.reason() << "; asking again in 1 s" << std::endl;
-          ask_again = Clock::now() + 1s;
+          // Soon: a lockstep kernel runs on without this agent at ~100 cycles/s once it has
+          // seen the old process go.
+          std::cout << "scripted_agent: " << r.reason() << "; asking again in 100 ms" << std::endl;
+          ask_again = Clock::now() + 100ms;
         } else {
           throw fais::Error("the kernel refused: " + r.reason());
         }

@@ -52,10 +52,11 @@ struct Run {
 };
 
 /// Runs fais_run with `extra` options on the lease's domain; requires a complete run.
-Run fais_run(const fais_test::ScratchDir& dir, const std::string& tag, int domain, const std::vector<std::string>& extra) {
+Run fais_run(const fais_test::ScratchDir& dir, const std::string& tag, int domain, const std::vector<std::string>& extra,
+             int cycles = kCycles) {
   std::vector<std::string> argv = {FAIS_RUN_EXE, "--root", FAIS_SOURCE_DIR, "--map", fais_test::sakae().string(), "--scenario",
                                    (dir / "scenario.xml").string(), "--runs", (dir / tag).string(), "--domain", std::to_string(domain),
-                                   "--cycles", std::to_string(kCycles), "--agents", std::to_string(kAgents), "--seed", "7"};
+                                   "--cycles", std::to_string(cycles), "--agents", std::to_string(kAgents), "--seed", "7"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   Process run("fais_run", argv, dir / (tag + ".log"));
   const auto exit = run.wait_until(fais_test::Clock::now() + 180s);
@@ -70,7 +71,7 @@ Run fais_run(const fais_test::ScratchDir& dir, const std::string& tag, int domai
   out.folder = folders[0];
   out.record = json::parse(read_file(out.folder / "run.json"));
   REQUIRE(out.record["status"] == "complete");
-  REQUIRE(out.record["score"]["cycles"] == kCycles);
+  REQUIRE(out.record["score"]["cycles"] == cycles);
   return out;
 }
 
@@ -213,4 +214,41 @@ TEST_CASE("the fire simulator killed at cycle 20 and restarted resumes from its 
     CHECK(w.cycles[i].buildings_on_fire == r.cycles[i].buildings_on_fire);
   }
   CHECK(whole.record["score"]["building_damage_score"] == killed.record["score"]["building_damage_score"]);
+}
+
+TEST_CASE("a scripted brigade killed at cycle 10 and restarted takes its brigade back and the run goes on",
+          "[e2e][faults][kill]") {
+  const fais_test::DomainLease lease;
+  const fais_test::ScratchDir dir("faults_kill_agent");
+  brigades_at_fires(dir);
+  const fais::World world = fais::gis::load_map_folder(fais_test::sakae(), {}, dir / "scenario.xml");
+  EntityId victim = fais::kNoEntity;
+  for (const auto& a : world.scenario.agents) {
+    if (a.kind == fais::AgentKind::kFireBrigade && victim == fais::kNoEntity) victim = a.id;
+  }
+  const std::string name = "agent_" + std::to_string(victim);
+  // Longer than the other runs: the kernel frees the brigade only when the killed process's lease
+  // expires (4 s), and lockstep runs on meanwhile.
+  constexpr int kLonger = 120;
+  const Run run = fais_run(dir, "killed", lease.domain(), {"--kill", name + "@10+1s"}, kLonger);
+
+  // The kernel saw the old process go, then the new one take the brigade back...
+  const Record r = Record::read(run.folder / "run.sqlite");
+  int left = -1, back = -1;
+  for (const auto& e : r.events) {
+    if (e.row.subject != victim) continue;
+    if (e.row.kind == "leave") left = e.cycle;
+    if (e.row.kind == "rejoin") back = e.cycle;
+  }
+  INFO("left at " << left << ", back at " << back);
+  REQUIRE(left >= 10);
+  REQUIRE(back > left);
+  REQUIRE(back < kLonger);
+  // ...and it acted again: the restarted process's commands were accepted after it came back.
+  int accepted_after = 0;
+  for (const auto& c : r.commands) accepted_after += c.row.agent == victim && c.cycle > back && c.row.accepted;
+  CHECK(accepted_after > 0);
+  const json report = json::parse(read_file(run.folder / (name + ".json")));
+  REQUIRE_FALSE(report["senses"].empty());
+  CHECK(report["senses"].back()["cycle"] == kLonger);
 }
