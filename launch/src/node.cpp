@@ -18,6 +18,7 @@
 #include "fais/gis/map_loader.hpp"
 #include "fais/launch/faults.hpp"
 #include "fais/launch/process.hpp"
+#include "fais/launch/record_folder.hpp"
 #include "fais/launch/roles.hpp"
 #include "fais/transport/participant.hpp"
 
@@ -27,15 +28,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using nlohmann::json;
-
-std::string local_time(const char* format) {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  localtime_r(&now, &tm);
-  std::ostringstream out;
-  out << std::put_time(&tm, format);
-  return out.str();
-}
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -48,34 +40,6 @@ json host_of() {
   const auto ns = std::filesystem::read_symlink("/proc/self/ns/net", ec);
   return {{"hostname", name}, {"net_namespace", ec ? std::string() : ns.string()}};
 }
-
-/// The node folder and its node.json, rewritten whole at every change (temporary file, then
-/// rename: a crash never leaves half a record).
-class NodeRecord {
-public:
-  NodeRecord(const std::filesystem::path& runs_dir, const std::string& map_name) {
-    const std::string stem = map_name + "-node-" + local_time("%Y%m%d-%H%M%S") + "-" + std::to_string(::getpid());
-    dir_ = std::filesystem::absolute(runs_dir / stem);
-    std::error_code ec;
-    std::filesystem::create_directories(dir_, ec);
-    if (ec) throw InputError(dir_.string() + ": cannot create the node folder: " + ec.message());
-  }
-  const std::filesystem::path& dir() const { return dir_; }
-  json& data() { return data_; }
-  void save() {
-    const auto tmp = dir_ / "node.json.tmp";
-    {
-      std::ofstream file(tmp);
-      file << data_.dump(2) << "\n";
-      if (!file) throw Error(tmp.string() + ": cannot write the node record");
-    }
-    std::filesystem::rename(tmp, dir_ / "node.json");
-  }
-
-private:
-  std::filesystem::path dir_;
-  json data_;
-};
 
 /// The process names to start, in the order given, "agents" expanded. InputError on a name that
 /// cannot run here or is not part of the run.
@@ -113,36 +77,20 @@ std::vector<std::string> expand_processes(const std::vector<std::string>& reques
 int run_node(const NodeOptions& options, StopLatch& stop, std::ostream& out) {
   const auto t0 = Clock::now();
   auto say = [&](const std::string& line) { out << "[fais node] " << line << std::endl; };
-  if (options.mode != "lockstep" && options.mode != "realtime") {
-    throw InputError("--mode: '" + options.mode + "' is neither lockstep nor realtime");
-  }
   // A node's own pid says nothing about the run's domain, unlike fais run's default.
   if (!options.domain && std::getenv("FAIS_DOMAIN") == nullptr) {
     throw InputError("--domain: give the run's DDS domain (fais run prints it: \"run folder ... (DDS domain N)\")");
   }
 
-  // The run's context, field for field as run_system makes it (run.cpp), except `dir`: here the
-  // node folder, where this host's processes keep their logs, reports and checkpoints.
+  // The run's context as fais run makes it (make_run_context), but `dir` is this host's
+  // node folder, where its processes keep their logs, reports and checkpoints.
   say("loading map " + options.map_dir.string());
   const World world = gis::load_map_folder(options.map_dir, [&](const std::string& note) { say(note); }, options.scenario);
-  RunContext run;
-  run.map_dir = std::filesystem::absolute(options.map_dir);
-  if (options.scenario) run.scenario = std::filesystem::absolute(*options.scenario);
-  run.seed = options.seed.value_or(world.seed);
-  run.domain = transport::domain_for_run(options.domain);
-  run.qos = std::filesystem::absolute(options.qos_file.empty() ? transport::default_qos_file() : options.qos_file);
-  run.discovery_server = options.discovery_server;
-  run.udp_only = options.udp_only;
-  run.log_level = options.log_level;
-  run.cycles = options.cycles;
-  run.mode = options.mode;
-  run.cache_dir = options.cache_dir.empty() ? std::filesystem::path() : std::filesystem::absolute(options.cache_dir);
-  run.agents = options.agents;
-  run.drop_data = parse_drops(options.drops);
+  RunContext run = make_run_context(world, options);
   const std::vector<EntityId> brigades = scripted_brigades(world, options.agents);
   const std::vector<std::string> names = expand_processes(options.processes, brigades);
 
-  NodeRecord record(options.runs_dir, world.map.name);
+  RecordFolder record(options.runs_dir, world.map.name + "-node", "node.json");
   run.dir = record.dir();
   json& r = record.data();
   r["map"] = {{"name", world.map.name}, {"dir", run.map_dir.string()}};
@@ -207,19 +155,8 @@ int run_node(const NodeOptions& options, StopLatch& stop, std::ostream& out) {
   // Reverse start order, as fais run stops its processes.
   for (auto it = processes.rbegin(); it != processes.rend(); ++it) note_exit(*it, it->stop());
 
-  if (std::filesystem::is_directory(run.dir / "drops")) {
-    // What each lossy process dropped, as fais run gathers it into run.json.
-    json drops = json::object();
-    for (const auto& file : std::filesystem::directory_iterator(run.dir / "drops")) {
-      if (file.path().extension() != ".json") continue;
-      try {
-        drops[file.path().stem().string()] = json::parse(std::ifstream(file.path()));
-      } catch (const json::exception& e) {
-        drops[file.path().stem().string()] = {{"error", e.what()}};
-      }
-    }
-    r["transport_drops"] = drops;
-  }
+  // What each lossy process dropped, as fais run gathers it into run.json.
+  if (auto drops = record.transport_drops()) r["transport_drops"] = *drops;
   r["status"] = outcome;
   r["exit_code"] = code;
   r["duration_s"] = seconds_since(t0);

@@ -7,9 +7,33 @@
 #include "fais/gis/map_loader.hpp"
 #include "fais/kernel/comms_model.hpp"
 #include "fais/kernel/kernel_config.hpp"
+#include "fais/launch/faults.hpp"
 #include "fais/launch/process.hpp"
+#include "fais/transport/participant.hpp"
 
 namespace fais::launch {
+
+RunContext make_run_context(const World& world, const RunSettings& settings) {
+  if (settings.mode != "lockstep" && settings.mode != "realtime") {
+    throw InputError("--mode: '" + settings.mode + "' is neither lockstep nor realtime");
+  }
+  RunContext run;
+  run.map_dir = std::filesystem::absolute(settings.map_dir);
+  if (settings.scenario) run.scenario = std::filesystem::absolute(*settings.scenario);
+  run.seed = settings.seed.value_or(world.seed);
+  run.domain = transport::domain_for_run(settings.domain);
+  run.qos = std::filesystem::absolute(settings.qos_file.empty() ? transport::default_qos_file() : settings.qos_file);
+  run.discovery_server = settings.discovery_server;
+  run.udp_only = settings.udp_only;
+  run.log_level = settings.log_level;
+  run.cycles = settings.cycles;
+  run.mode = settings.mode;
+  run.cache_dir = settings.cache_dir.empty() ? std::filesystem::path() : std::filesystem::absolute(settings.cache_dir);
+  run.agents = settings.agents;
+  run.drop_data = parse_drops(settings.drops);
+  (void)scripted_brigades(world, settings.agents);  // refuses more agents than the scenario has
+  return run;
+}
 
 std::string group_of(const std::string& process) { return process.starts_with("agent_") ? "agents" : process; }
 

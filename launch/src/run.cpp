@@ -20,6 +20,7 @@
 #include "fais/kernel/run_record.hpp"
 #include "fais/launch/faults.hpp"
 #include "fais/launch/process.hpp"
+#include "fais/launch/record_folder.hpp"
 #include "fais/launch/roles.hpp"
 #include "fais/transport/endpoint.hpp"
 #include "fais/transport/participant.hpp"
@@ -31,44 +32,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using nlohmann::json;
 
-std::string local_time(const char* format) {
-  const std::time_t now = std::time(nullptr);
-  std::tm tm{};
-  localtime_r(&now, &tm);
-  std::ostringstream out;
-  out << std::put_time(&tm, format);
-  return out.str();
-}
-
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-/// The run folder and its run.json, rewritten whole at every change (write to a temporary
-/// file, then rename: a crash never leaves a half-written record).
-class RunRecord {
-public:
-  RunRecord(const std::filesystem::path& runs_dir, const std::string& map_name) {
-    const std::string stem = map_name + "-" + local_time("%Y%m%d-%H%M%S") + "-" + std::to_string(::getpid());
-    dir_ = std::filesystem::absolute(runs_dir / stem);
-    std::error_code ec;
-    std::filesystem::create_directories(dir_, ec);
-    if (ec) throw InputError(dir_.string() + ": cannot create the run folder: " + ec.message());
-  }
-  const std::filesystem::path& dir() const { return dir_; }
-  json& data() { return data_; }
-  void save() {
-    const auto tmp = dir_ / "run.json.tmp";
-    {
-      std::ofstream file(tmp);
-      file << data_.dump(2) << "\n";
-      if (!file) throw Error(tmp.string() + ": cannot write the run record");
-    }
-    std::filesystem::rename(tmp, dir_ / "run.json");
-  }
-
-private:
-  std::filesystem::path dir_;
-  json data_;
-};
 
 /// What a received world must equal: the one this launcher loaded from the files.
 std::string first_difference(const World& expected, const World& got) {
@@ -121,22 +85,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
   say("loading map " + options.map_dir.string());
   World world = gis::load_map_folder(options.map_dir, [&](const std::string& note) { say(note); }, options.scenario);
   const Config map_config = gis::load_map_config(options.map_dir);
-  RunContext run;
-  run.map_dir = std::filesystem::absolute(options.map_dir);
-  if (options.scenario) run.scenario = std::filesystem::absolute(*options.scenario);
-  // --seed drives the run's draws (comms noise, damage, the fire, transport loss); the map's
-  // floors and materials stay drawn from its random.seed, as the GIS does.
-  run.seed = options.seed.value_or(world.seed);
-  run.domain = transport::domain_for_run(options.domain);
-  run.qos = std::filesystem::absolute(options.qos_file.empty() ? transport::default_qos_file() : options.qos_file);
-  run.discovery_server = options.discovery_server;
-  run.udp_only = options.udp_only;
-  run.log_level = options.log_level;
-  run.cycles = options.cycles;
-  run.mode = options.mode;
-  run.cache_dir = options.cache_dir.empty() ? std::filesystem::path() : std::filesystem::absolute(options.cache_dir);
-  run.agents = options.agents;
-  run.drop_data = parse_drops(options.drops);
+  RunContext run = make_run_context(world, options);
   const std::string noise_cfg = options.noise.empty() ? std::string() : noise_config(options.noise, map_config);
   std::list<KillState> kills;
   for (const std::string& spec : options.kills) kills.push_back({parse_kill(spec), {}, false});
@@ -154,7 +103,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
     }
   }
 
-  RunRecord record(options.runs_dir, world.map.name);
+  RecordFolder record(options.runs_dir, world.map.name, "run.json");
   run.dir = record.dir();
   json& r = record.data();
   r["map"] = {{"name", world.map.name},
@@ -328,18 +277,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
     outcome = stop.stopped() ? "interrupted" : std::string("failed: ") + e.what();
   }
   stop_all();
-  if (std::filesystem::is_directory(run.dir / "drops")) {
-    json drops = json::object();
-    for (const auto& file : std::filesystem::directory_iterator(run.dir / "drops")) {
-      if (file.path().extension() != ".json") continue;
-      try {
-        drops[file.path().stem().string()] = json::parse(std::ifstream(file.path()));
-      } catch (const json::exception& e) {
-        drops[file.path().stem().string()] = {{"error", e.what()}};
-      }
-    }
-    r["transport_drops"] = drops;
-  }
+  if (auto drops = record.transport_drops()) r["transport_drops"] = *drops;
   r["status"] = outcome;
   r["exit_code"] = code;
   r["duration_s"] = seconds_since(t0);

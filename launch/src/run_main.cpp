@@ -21,7 +21,8 @@ int main(int argc, char** argv) {
   app.add_option("--mode", options.mode, "lockstep (default) or realtime")->check(CLI::IsMember({"lockstep", "realtime"}));
   app.add_option("--agents", options.agents, "scripted brigades to run: the scenario's first N fire brigades (default 0)")
       ->check(CLI::NonNegativeNumber);
-  app.add_option("--remote", options.remote, "process groups started elsewhere with `fais node`: firesim, agents");
+  app.add_option("--remote", options.remote, "process groups started elsewhere with `fais node`: firesim, agents")
+      ->delimiter(',');
   app.add_option("--noise", options.noise,
                  "channel noise: FAILURE/DROPOUT on every channel (e.g. 0.2/0.2) or CH=FAILURE/DROPOUT; repeatable");
   app.add_option("--drop", options.drops,

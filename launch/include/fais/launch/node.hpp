@@ -16,27 +16,14 @@
 #include <vector>
 
 #include "fais/core/stop_signal.hpp"
+#include "fais/launch/roles.hpp"
 
 namespace fais::launch {
 
 /// What `fais node` is told. The run's options must be the ones its `fais run` was given (map,
 /// scenario, seed, agents, mode, domain, QoS, discovery server, drops), or the processes here
 /// play a different run.
-struct NodeOptions {
-  std::filesystem::path map_dir;                  ///< the run's map folder, as a copy on this host
-  std::optional<std::filesystem::path> scenario;  ///< replaces map/scenario.xml
-  std::filesystem::path runs_dir = "runs";        ///< where node folders go
-  std::filesystem::path cache_dir;                ///< the fire simulator's view-factor cache; empty: none
-  std::filesystem::path qos_file;                 ///< empty: the loopback-only default
-  std::optional<int> domain;                      ///< the run's domain; empty: $FAIS_DOMAIN, else an error
-  std::optional<std::uint64_t> seed;              ///< the run's --seed; empty: the map's random.seed
-  std::optional<int> cycles;                      ///< the run's --cycles (recorded; the kernel counts them)
-  std::string mode = "lockstep";                  ///< the run's --mode (recorded; the kernel keeps time)
-  std::string log_level = "info";
-  std::string discovery_server;                   ///< ADDRESS:PORT; empty: the profile's discovery
-  bool udp_only = false;                          ///< every process leaves shared memory out
-  int agents = 0;                                 ///< the run's --agents: its scripted brigades
-  std::vector<std::string> drops;                 ///< the run's --drop specs (faults.hpp)
+struct NodeOptions : RunSettings {
   /// What to start here: "firesim", "agents" (all the run's scripted brigades) or "agent_<id>".
   std::vector<std::string> processes;
 };

@@ -16,6 +16,27 @@
 
 namespace fais::launch {
 
+/// The options a run's processes are built from, the same for `fais run` and for every `fais node`
+/// of that run: a node given other values plays a different run.
+struct RunSettings {
+  std::filesystem::path map_dir;                  ///< a RoboCup Rescue map folder
+  std::optional<std::filesystem::path> scenario;  ///< replaces map/scenario.xml
+  std::filesystem::path runs_dir = "runs";        ///< where run (and node) folders go
+  std::filesystem::path cache_dir;                ///< the fire simulator's view-factor cache; empty: none
+  std::filesystem::path qos_file;                 ///< empty: the loopback-only default
+  std::optional<int> domain;                      ///< empty: $FAIS_DOMAIN, else 1 + pid % 200
+  std::optional<std::uint64_t> seed;              ///< overrides the map's random.seed
+  std::optional<int> cycles;                      ///< overrides kernel.timesteps
+  std::string mode = "lockstep";                  ///< lockstep | realtime
+  std::string log_level = "info";
+  std::string discovery_server;                   ///< ADDRESS:PORT for every process; empty: the profile's discovery
+  bool udp_only = false;                          ///< every process leaves shared memory out (tshark sees only UDP)
+  /// Scripted brigades (agents/scripted): the first N fire brigades of the scenario. The FAIS
+  /// brigades and station come in later issues.
+  int agents = 0;
+  std::vector<std::string> drops;                 ///< --drop specs (faults.hpp)
+};
+
 /// What every process of a run shares.
 struct RunContext {
   std::filesystem::path map_dir;                  ///< absolute
@@ -37,6 +58,11 @@ struct RunContext {
   std::vector<std::filesystem::path> kernel_configs;  ///< cfg overlays for the kernel (--noise)
   int simulator_rejoin_ms = 60000;
 };
+
+/// The context of a run on `world` from `settings` (dir left empty: each host's own folder).
+/// --seed drives the run's draws (comms noise, damage, the fire, transport loss); the map's
+/// floors and materials stay drawn from its random.seed, as the GIS does. Throws InputError.
+RunContext make_run_context(const World& world, const RunSettings& settings);
 
 /// The group a process belongs to for --drop and --remote: "agents" for agent_<id>, else its name.
 std::string group_of(const std::string& process);

@@ -15,31 +15,16 @@
 #include <vector>
 
 #include "fais/core/stop_signal.hpp"
+#include "fais/launch/roles.hpp"
 
 namespace fais::launch {
 
-struct RunOptions {
-  std::filesystem::path map_dir;           ///< a RoboCup Rescue map folder
-  std::optional<std::filesystem::path> scenario;  ///< replaces map/scenario.xml
-  std::filesystem::path runs_dir = "runs"; ///< where run folders go
-  std::filesystem::path cache_dir;         ///< the fire simulator's view-factor cache; empty: none
-  std::filesystem::path qos_file;          ///< empty: the loopback-only default
-  std::optional<int> domain;               ///< empty: 1 + pid % 200
-  std::optional<std::uint64_t> seed;       ///< overrides the map's random.seed
-  std::optional<int> cycles;               ///< overrides kernel.timesteps
-  std::string mode = "lockstep";           ///< lockstep | realtime
-  std::string log_level = "info";
+struct RunOptions : RunSettings {
   int map_timeout_s = 60;                  ///< how long to wait for the GIS to serve the map
-  std::string discovery_server;            ///< ADDRESS:PORT for every process; empty: the profile's discovery
-  bool udp_only = false;                   ///< every process (and the launcher) leaves shared memory out
-  /// Scripted brigades (agents/scripted): the first N fire brigades of the scenario. The FAIS
-  /// brigades and station come in later issues.
-  int agents = 0;
   /// Process groups started elsewhere with `fais node` ("firesim", "agents"): not started here,
   /// but waited for by the kernel.
   std::vector<std::string> remote;
   std::vector<std::string> noise;          ///< --noise specs (faults.hpp)
-  std::vector<std::string> drops;          ///< --drop specs
   std::vector<std::string> kills;          ///< --kill specs
 };
 
