@@ -31,19 +31,6 @@ using nlohmann::json;
 constexpr int kCycles = 40;
 constexpr int kAgents = 4;
 
-/// sakae's scenario with its brigades at an entrance of each of its first kAgents fires.
-std::filesystem::path brigades_at_fires(const fais_test::ScratchDir& dir) {
-  const fais::World world = fais::gis::load_map_folder(fais_test::sakae(), {});
-  std::vector<EntityId> at;
-  for (EntityId fire : world.scenario.fires) {
-    const fais::Building* b = world.map.building(fire);
-    if (b != nullptr && !b->entrances().empty() && static_cast<int>(at.size()) < kAgents) at.push_back(b->entrances().front());
-  }
-  REQUIRE(static_cast<int>(at.size()) == kAgents);
-  fais_test::write_scenario(dir / "scenario.xml", at);
-  return dir / "scenario.xml";
-}
-
 /// One finished `fais run`: its output, run.json and folder.
 struct Run {
   std::string output;
@@ -102,7 +89,7 @@ TEST_CASE("20% of every agent's DATA dropped at the transport: no command is los
           "[e2e][faults][drop]") {
   const fais_test::DomainLease lease;
   const fais_test::ScratchDir dir("faults_drop");
-  brigades_at_fires(dir);
+  fais_test::write_brigades_at_fires(dir / "scenario.xml", kAgents);
   const Run clean = fais_run(dir, "clean", lease.domain(), {});
   const Run lossy = fais_run(dir, "lossy", lease.domain(), {"--drop", "agents=20"});
 
@@ -142,7 +129,7 @@ TEST_CASE("20% of every agent's DATA dropped at the transport: no command is los
 TEST_CASE("channel noise 0.2/0.2: the run completes and the record's drops are the seeded draws", "[e2e][faults][noise]") {
   const fais_test::DomainLease lease;
   const fais_test::ScratchDir dir("faults_noise");
-  brigades_at_fires(dir);
+  fais_test::write_brigades_at_fires(dir / "scenario.xml", kAgents);
   const Run noisy = fais_run(dir, "noisy", lease.domain(), {"--noise", "0.2/0.2"});
   REQUIRE(noisy.record["faults"]["noise"] == json::array({"0.2/0.2"}));
 
@@ -183,7 +170,7 @@ TEST_CASE("the fire simulator killed at cycle 20 and restarted resumes from its 
           "[e2e][faults][kill]") {
   const fais_test::DomainLease lease;
   const fais_test::ScratchDir dir("faults_kill");
-  brigades_at_fires(dir);
+  fais_test::write_brigades_at_fires(dir / "scenario.xml", kAgents);
   const Run whole = fais_run(dir, "whole", lease.domain(), {});
   const Run killed = fais_run(dir, "killed", lease.domain(), {"--kill", "firesim@20+2s"});
 
@@ -220,7 +207,7 @@ TEST_CASE("a scripted brigade killed at cycle 10 and restarted takes its brigade
           "[e2e][faults][kill]") {
   const fais_test::DomainLease lease;
   const fais_test::ScratchDir dir("faults_kill_agent");
-  brigades_at_fires(dir);
+  fais_test::write_brigades_at_fires(dir / "scenario.xml", kAgents);
   const fais::World world = fais::gis::load_map_folder(fais_test::sakae(), {}, dir / "scenario.xml");
   EntityId victim = fais::kNoEntity;
   for (const auto& a : world.scenario.agents) {

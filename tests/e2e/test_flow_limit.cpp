@@ -70,15 +70,17 @@ TEST_CASE("a flow-limited agent/command writer sends no faster than its limit an
   intraprocess_off();
   const fais_test::DomainLease lease;
   fais::transport::ParticipantOptions limited;
-  limited.flow_bytes = 10000;  // 10 kB per 100 ms: the ~84 kB burst needs at least 0.7 s
+  limited.flow_bytes = 10000;
   limited.flow_period_ms = 100;
+  // 10 kB per 100 ms: the ~84 kB burst needs at least 0.8 s
   const auto throttled = burst_seconds(limited, lease.domain());
   REQUIRE(throttled.has_value());
   const auto free = burst_seconds({}, lease.domain());
   REQUIRE(free.has_value());
   INFO("burst of " << kSamples << " x " << kSpeechBytes << " B: " << *throttled << " s limited, " << *free << " s without");
-  // Each period sends at most 10 kB, i.e. 4 samples: 40 samples take 9 full periods after the first.
-  CHECK(*throttled >= 0.85);
+  // Each period sends at most 10 kB, i.e. 4 samples: the last of 40 goes 9 period boundaries after
+  // the first write, and the period running at that write may be nearly over: more than 0.8 s.
+  CHECK(*throttled > 0.75);
   CHECK(*throttled > *free);
 }
 

@@ -35,25 +35,6 @@ constexpr int kAgents = 4;
 constexpr auto kRunTimeout = 90s;
 const std::string kSeed = "7";
 
-/// sakae's scenario with its brigades at an entrance of each of its first kAgents fires; returns
-/// the brigades' ids.
-std::vector<EntityId> brigades_at_fires(const fais_test::ScratchDir& dir) {
-  const fais::World world = fais::gis::load_map_folder(fais_test::sakae(), {});
-  std::vector<EntityId> at;
-  for (EntityId fire : world.scenario.fires) {
-    const fais::Building* b = world.map.building(fire);
-    if (b != nullptr && !b->entrances().empty() && static_cast<int>(at.size()) < kAgents) at.push_back(b->entrances().front());
-  }
-  REQUIRE(static_cast<int>(at.size()) == kAgents);
-  fais_test::write_scenario(dir / "scenario.xml", at);
-  const fais::World placed = fais::gis::load_map_folder(fais_test::sakae(), {}, dir / "scenario.xml");
-  std::vector<EntityId> ids;
-  for (const auto& a : placed.scenario.agents) {
-    if (a.kind == fais::AgentKind::kFireBrigade) ids.push_back(a.id);
-  }
-  return ids;
-}
-
 /// The run's options, given alike to fais run and to every fais node: that is the whole contract.
 std::vector<std::string> run_flags(const fais_test::ScratchDir& dir, int domain) {
   return {"--root", FAIS_SOURCE_DIR, "--map", fais_test::sakae().string(), "--scenario", (dir / "scenario.xml").string(), "--seed", kSeed,
@@ -229,7 +210,7 @@ TEST_CASE("three hosts with multicast discovery play the one-host run: same fire
           "[e2e][multihost][multicast]") {
   const fais_test::DomainLease lease;
   const fais_test::ScratchDir dir("multihost_multicast");
-  const auto brigades = brigades_at_fires(dir);
+  const auto brigades = fais_test::write_brigades_at_fires(dir / "scenario.xml", kAgents);
   const Finished one = one_host_run(dir, lease.domain());
 
   const fais_test::VirtualLan lan(lease.domain(), 3);  // before the processes: deleted after they end
@@ -241,7 +222,7 @@ TEST_CASE("three hosts discovering through a discovery server on h1 play the one
           "[e2e][multihost][discovery-server]") {
   const fais_test::DomainLease lease;
   const fais_test::ScratchDir dir("multihost_server");
-  const auto brigades = brigades_at_fires(dir);
+  const auto brigades = fais_test::write_brigades_at_fires(dir / "scenario.xml", kAgents);
   const Finished one = one_host_run(dir, lease.domain());
 
   const fais_test::VirtualLan lan(lease.domain(), 3);

@@ -59,6 +59,25 @@ inline void write_scenario(const std::filesystem::path& file, const std::vector<
   std::ofstream(file) << text;
 }
 
+/// Writes `file`: sakae's scenario with `n` brigades, one at an entrance of each of its first n
+/// fires, so they see fires and spray from the first cycles (the fault and multi-host tests, whose
+/// scores must then depend on every extinguish command). Returns the brigades' ids, ascending.
+inline std::vector<fais::EntityId> write_brigades_at_fires(const std::filesystem::path& file, std::size_t n) {
+  const fais::World world = fais::gis::load_map_folder(sakae(), {});
+  std::vector<fais::EntityId> at;
+  for (fais::EntityId fire : world.scenario.fires) {
+    const fais::Building* b = world.map.building(fire);
+    if (b != nullptr && !b->entrances().empty() && at.size() < n) at.push_back(b->entrances().front());
+  }
+  if (at.size() != n) throw std::runtime_error("sakae has fewer than " + std::to_string(n) + " fires with an entrance");
+  write_scenario(file, at);
+  std::vector<fais::EntityId> ids;
+  for (const auto& a : fais::gis::load_map_folder(sakae(), {}, file).scenario.agents) {
+    if (a.kind == fais::AgentKind::kFireBrigade) ids.push_back(a.id);
+  }
+  return ids;
+}
+
 /// Writes `file`: the default loopback profile (launch/qos/localhost.xml) without the shared
 /// memory transport, so a process using it talks UDP on 127.0.0.1 only. Returns `file`.
 inline std::filesystem::path udp_only_profile(const std::filesystem::path& file) {
