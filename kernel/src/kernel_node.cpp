@@ -194,7 +194,8 @@ SimulatorUpdates KernelNode::Impl::run_simulators(Kernel& kernel) {
   // answer for the one that was killed (issue 5).
   std::set<std::string> waiting = simulator_names;
   const auto deadline = Clock::now() + std::chrono::milliseconds(config.simulator_deadline_ms);
-  std::optional<Clock::time_point> gone_since;
+  bool gone = false;  // a waited-for simulator is not present
+  Clock::time_point gone_since{};
   auto present = [&](const std::string& name) {
     return std::any_of(simulators.begin(), simulators.end(), [&](const auto& s) { return s.second == name; });
   };
@@ -212,17 +213,18 @@ SimulatorUpdates KernelNode::Impl::run_simulators(Kernel& kernel) {
     const bool all_present = std::all_of(waiting.begin(), waiting.end(), present);
     const auto now = Clock::now();
     if (all_present) {
-      gone_since.reset();
+      gone = false;
       if (now >= deadline) break;
     } else {
-      if (!gone_since) {
+      if (!gone) {
+        gone = true;
         gone_since = now;
         if (config.mode == TimingMode::kLockstep) {
           log->warn("cycle {}: a simulator is gone; waiting up to {} ms for it to join again", kernel.cycle(), options.simulator_rejoin_ms);
         }
       }
       // Realtime goes on without it; lockstep keeps the cycle for a restart from its checkpoint.
-      if (config.mode != TimingMode::kLockstep || now >= *gone_since + std::chrono::milliseconds(options.simulator_rejoin_ms)) break;
+      if (config.mode != TimingMode::kLockstep || now >= gone_since + std::chrono::milliseconds(options.simulator_rejoin_ms)) break;
     }
     wait_until(all_present ? deadline : now + 200ms);
   }

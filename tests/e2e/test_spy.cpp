@@ -1,7 +1,8 @@
 // fais_spy against a running system (gis, kernel, firesim and one scripted brigade on maps/test,
 // on the test's private domain): `list --json` shows every topic of the topic table with its
-// type and QoS kind, and `echo` decodes samples of every kind of IDL construct. Also its exits
-// for an unknown topic and for bad flags.
+// type and QoS kind, and `echo` decodes samples (nested structs, enums by name, sequences of
+// structs and of a typedef, keyed transient-local topics). Also its exits for an unknown topic
+// and for bad flags.
 
 #include <catch2/catch.hpp>
 
@@ -10,7 +11,6 @@
 #include <functional>
 #include <map>
 #include <nlohmann/json.hpp>
-#include <optional>
 #include <regex>
 #include <set>
 

@@ -23,11 +23,13 @@ constexpr int kCycles = 100;
 
 /// Cyclone on loopback only, like every participant of ours: the lo interface, no multicast,
 /// unicast discovery to 127.0.0.1 on the ports of participant indices 0..60 (our profile
-/// announces itself to the same range, launch/qos/localhost.xml).
+/// announces itself to the same range, launch/qos/localhost.xml). It announces itself every
+/// 100 ms rather than every 30 s: it starts before the system, whose participants must hear it
+/// while the run lasts (without this it missed the 3-second run in 4 of 5 tries).
 std::string cyclone_uri() {
   return "CYCLONEDDS_URI=<CycloneDDS><Domain id=\"any\"><General><Interfaces><NetworkInterface name=\"lo\"/></Interfaces>"
          "<AllowMulticast>false</AllowMulticast></General><Discovery><ParticipantIndex>auto</ParticipantIndex>"
-         "<MaxAutoParticipantIndex>60</MaxAutoParticipantIndex><Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery>"
+         "<MaxAutoParticipantIndex>60</MaxAutoParticipantIndex><SPDPInterval>100ms</SPDPInterval><Peers><Peer address=\"127.0.0.1\"/></Peers></Discovery>"
          "</Domain></CycloneDDS>";
 }
 
