@@ -50,6 +50,10 @@ int main(int argc, char** argv) {
     return 1;
   }
 
+  /* Block until data arrives or the deadline: a waitset on the reader's data-available status. */
+  const dds_entity_t waitset = dds_create_waitset(participant);
+  dds_set_status_mask(reader, DDS_DATA_AVAILABLE_STATUS);
+  dds_waitset_attach(waitset, reader, reader);
   int got = 0;
   while (got < count && dds_time() < deadline) {
     void* samples[1] = {NULL};
@@ -69,7 +73,7 @@ int main(int argc, char** argv) {
       ++got;
     }
     if (n > 0) dds_return_loan(reader, samples, n);
-    if (n <= 0) dds_sleepfor(DDS_MSECS(10)); /* a poll, not synchronisation: the loop ends on COUNT or the deadline */
+    if (n <= 0) dds_waitset_wait_until(waitset, NULL, 0, deadline);
   }
   dds_delete(participant);
   if (got < count) {
