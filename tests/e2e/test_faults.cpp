@@ -62,27 +62,6 @@ Run fais_run(const fais_test::ScratchDir& dir, const std::string& tag, int domai
   return out;
 }
 
-/// The command table without the sender (a DDS identity, different in every run), sorted: within
-/// a cycle commands are recorded in arrival order.
-std::vector<std::string> commands_of(const Record& r) {
-  std::vector<std::string> out;
-  for (const auto& c : r.commands) {
-    out.push_back(std::to_string(c.cycle) + " " + std::to_string(c.row.agent) + " " + c.row.kind + " " + c.row.detail + " " +
-                  (c.row.accepted ? "ok" : "rejected " + c.row.reason));
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-int sprays(const Run& run) {
-  int n = 0;
-  for (const auto& e : std::filesystem::directory_iterator(run.folder)) {
-    const auto name = e.path().filename().string();
-    if (name.starts_with("agent_") && e.path().extension() == ".json") n += static_cast<int>(json::parse(read_file(e.path()))["sprayed"].size());
-  }
-  return n;
-}
-
 }  // namespace
 
 TEST_CASE("20% of every agent's DATA dropped at the transport: no command is lost and the score is the loss-free one",
@@ -118,10 +97,10 @@ TEST_CASE("20% of every agent's DATA dropped at the transport: no command is los
     if (c.cycle >= 3) CHECK(c.agents_answered == kAgents);  // commands are ignored before kernel.agents.ignoreuntil
   }
   // ...so the kernel saw the same commands, and the world went the same way.
-  CHECK(commands_of(a) == commands_of(b));
+  CHECK(fais_test::commands_of(a) == fais_test::commands_of(b));
   CHECK(a.states.size() == b.states.size());
   CHECK(a.messages.size() == b.messages.size());
-  REQUIRE(sprays(clean) > 0);  // the brigades' extinguishing is part of the score
+  REQUIRE(fais_test::sprays_in(clean.folder) > 0);  // the brigades' extinguishing is part of the score
   CHECK(clean.record["score"]["building_damage_score"] == lossy.record["score"]["building_damage_score"]);
   CHECK(clean.record["score"]["burnt_ratio"] == lossy.record["score"]["burnt_ratio"]);
 }

@@ -55,26 +55,6 @@ std::filesystem::path only_folder(const std::filesystem::path& runs) {
   return found.empty() ? std::filesystem::path() : found[0];
 }
 
-/// The command table without the sender (a DDS identity), sorted: a cycle's commands are
-/// recorded in arrival order.
-std::vector<std::string> commands_of(const Record& r) {
-  std::vector<std::string> out;
-  for (const auto& c : r.commands) {
-    out.push_back(std::to_string(c.cycle) + " " + std::to_string(c.row.agent) + " " + c.row.kind + " " + c.row.detail + " " +
-                  (c.row.accepted ? "ok" : "rejected " + c.row.reason));
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
-
-int sprays(const std::filesystem::path& folder) {
-  int n = 0;
-  for (const auto& e : std::filesystem::directory_iterator(folder)) {
-    const auto name = e.path().filename().string();
-    if (name.starts_with("agent_") && e.path().extension() == ".json") n += static_cast<int>(json::parse(read_file(e.path()))["sprayed"].size());
-  }
-  return n;
-}
 
 /// A finished run's folder and record.
 struct Finished {
@@ -94,7 +74,7 @@ Finished one_host_run(const fais_test::ScratchDir& dir, int domain) {
   out.record = json::parse(read_file(out.folder / "run.json"));
   REQUIRE(out.record["status"] == "complete");
   REQUIRE(out.record["score"]["cycles"] == kCycles);
-  REQUIRE(sprays(out.folder) > 0);  // the brigades' extinguishing is part of the score
+  REQUIRE(fais_test::sprays_in(out.folder) > 0);  // the brigades' extinguishing is part of the score
   return out;
 }
 
@@ -177,7 +157,7 @@ void check_three_hosts(const fais_test::VirtualLan& lan, const std::vector<Entit
   }
   CHECK(h2.record["host"]["net_namespace"] == lan.host(2).net_id());
   CHECK(h3.record["host"]["net_namespace"] == lan.host(3).net_id());
-  CHECK(sprays(h3.folder) > 0);
+  CHECK(fais_test::sprays_in(h3.folder) > 0);
 
   // The kernel on h1 took every brigade and the simulator in: from the other namespaces, so over the bridge.
   const Record r = Record::read(h1.folder / "run.sqlite");
@@ -199,7 +179,7 @@ void check_three_hosts(const fais_test::VirtualLan& lan, const std::vector<Entit
     CHECK(w.cycles[i].building_damage_score == r.cycles[i].building_damage_score);
     CHECK(w.cycles[i].buildings_on_fire == r.cycles[i].buildings_on_fire);
   }
-  CHECK(commands_of(w) == commands_of(r));
+  CHECK(fais_test::commands_of(w) == fais_test::commands_of(r));
   CHECK(h1.record["score"]["building_damage_score"] == one.record["score"]["building_damage_score"]);
   CHECK(h1.record["score"]["burnt_ratio"] == one.record["score"]["burnt_ratio"]);
 }

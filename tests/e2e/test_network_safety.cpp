@@ -15,32 +15,17 @@ using namespace std::chrono_literals;
 using fais::launch::Process;
 using fais_test::read_file;
 
-std::vector<std::string> traced(const std::filesystem::path& trace, std::vector<std::string> argv) {
-  std::vector<std::string> out = {"/usr/bin/strace", "-f", "-qq", "-e", "trace=sendto,sendmsg", "-o", trace.string()};
-  out.insert(out.end(), argv.begin(), argv.end());
-  return out;
-}
 
-/// Destination address -> number of sends, over every IPv4/IPv6 send in an strace log.
-std::map<std::string, int> destinations(const std::string& log) {
-  std::map<std::string, int> out;
-  const std::regex v4(R"re(inet_addr\("([0-9.]+)"\))re");
-  const std::regex v6(R"re(inet_pton\(AF_INET6, "([^"]+)")re");
-  for (const std::regex* re : {&v4, &v6}) {
-    for (auto it = std::sregex_iterator(log.begin(), log.end(), *re); it != std::sregex_iterator(); ++it) ++out[(*it)[1]];
-  }
-  return out;
-}
 
 TEST_CASE("every datagram the gis and a subscriber send goes to 127.0.0.1", "[e2e][network]") {
   REQUIRE(std::filesystem::exists("/usr/bin/strace"));  // installed by launch/bootstrap.sh
   const fais_test::ScratchDir dir("strace");
   const int domain = fais_test::private_domain();
   const auto map = fais_test::bundled_map("test");
-  Process gis("gis", traced(dir / "gis.trace", {FAIS_GIS_EXE, "--map", map.string(), "--domain", std::to_string(domain)}),
+  Process gis("gis", fais_test::traced(dir / "gis.trace", {FAIS_GIS_EXE, "--map", map.string(), "--domain", std::to_string(domain)}),
               dir / "gis.log");
   Process check("map_check",
-                traced(dir / "check.trace", {FAIS_MAP_CHECK_EXE, "--map", map.string(), "--domain", std::to_string(domain)}),
+                fais_test::traced(dir / "check.trace", {FAIS_MAP_CHECK_EXE, "--map", map.string(), "--domain", std::to_string(domain)}),
                 dir / "check.log");
   const auto exit = check.wait_until(std::chrono::steady_clock::now() + 60s);
   INFO("map_check log:\n" << read_file(dir / "check.log"));
@@ -50,7 +35,7 @@ TEST_CASE("every datagram the gis and a subscriber send goes to 127.0.0.1", "[e2
 
   for (const char* trace : {"gis.trace", "check.trace"}) {
     INFO(trace);
-    const auto sent = destinations(read_file(dir / trace));
+    const auto sent = fais_test::send_destinations(read_file(dir / trace));
     // The map did travel, so there were sends to check (a test that cannot fail is a defect).
     REQUIRE(sent.contains("127.0.0.1"));
     REQUIRE(sent.at("127.0.0.1") > 10);

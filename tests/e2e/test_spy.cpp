@@ -165,16 +165,6 @@ private:
   Process brigade_;
 };
 
-/// Destination address -> sends, over every IPv4/IPv6 send in an strace log.
-std::map<std::string, int> destinations(const std::string& log) {
-  std::map<std::string, int> out;
-  const std::regex v4(R"re(inet_addr\("([0-9.]+)"\))re");
-  const std::regex v6(R"re(inet_pton\(AF_INET6, "([^"]+)")re");
-  for (const std::regex* re : {&v4, &v6}) {
-    for (auto it = std::sregex_iterator(log.begin(), log.end(), *re); it != std::sregex_iterator(); ++it) ++out[(*it)[1]];
-  }
-  return out;
-}
 
 TEST_CASE("fais_spy lists every topic of the table with its type and echoes a running system's samples", "[e2e][spy]") {
   REQUIRE(std::filesystem::exists("/usr/bin/strace"));  // installed by launch/bootstrap.sh
@@ -323,7 +313,7 @@ TEST_CASE("fais_spy lists every topic of the table with its type and echoes a ru
   }
 
   // The spy's participant sent to loopback only.
-  const auto sent = destinations(read_file(dir / "list.trace"));
+  const auto sent = fais_test::send_destinations(read_file(dir / "list.trace"));
   REQUIRE(sent.contains("127.0.0.1"));
   for (const auto& [address, count] : sent) {
     INFO(count << " send(s) to " << address);

@@ -10,6 +10,8 @@
 #include <atomic>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -104,5 +106,24 @@ private:
 };
 
 inline std::filesystem::path bundled_map(const std::string& name) { return std::filesystem::path(FAIS_SOURCE_DIR) / "maps" / name; }
+
+/// `argv` run under strace, which logs every sendto/sendmsg of it and its children to `trace`
+/// (the network-safety checks: no datagram may leave the machine).
+inline std::vector<std::string> traced(const std::filesystem::path& trace, std::vector<std::string> argv) {
+  std::vector<std::string> out = {"/usr/bin/strace", "-f", "-qq", "-e", "trace=sendto,sendmsg", "-o", trace.string()};
+  out.insert(out.end(), argv.begin(), argv.end());
+  return out;
+}
+
+/// Destination address -> number of sends, over every IPv4/IPv6 send in an strace log.
+inline std::map<std::string, int> send_destinations(const std::string& log) {
+  std::map<std::string, int> out;
+  const std::regex v4(R"re(inet_addr\("([0-9.]+)"\))re");
+  const std::regex v6(R"re(inet_pton\(AF_INET6, "([^"]+)")re");
+  for (const std::regex* re : {&v4, &v6}) {
+    for (auto it = std::sregex_iterator(log.begin(), log.end(), *re); it != std::sregex_iterator(); ++it) ++out[(*it)[1]];
+  }
+  return out;
+}
 
 }  // namespace fais_test

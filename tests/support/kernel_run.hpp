@@ -13,6 +13,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <deque>
 #include <fstream>
@@ -138,6 +139,30 @@ struct Record {
     return nullptr;
   }
 };
+
+/// The command table without the sender (a DDS identity, different in every run), sorted: within
+/// a cycle commands are recorded in arrival order. Two runs that saw the same commands compare equal.
+inline std::vector<std::string> commands_of(const Record& r) {
+  std::vector<std::string> out;
+  for (const auto& c : r.commands) {
+    out.push_back(std::to_string(c.cycle) + " " + std::to_string(c.row.agent) + " " + c.row.kind + " " + c.row.detail + " " +
+                  (c.row.accepted ? "ok" : "rejected " + c.row.reason));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+/// Buildings sprayed by the scripted agents of a run folder (their agent_<id>.json reports).
+inline int sprays_in(const std::filesystem::path& folder) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(folder)) {
+    const auto name = e.path().filename().string();
+    if (name.starts_with("agent_") && e.path().extension() == ".json") {
+      n += static_cast<int>(nlohmann::json::parse(read_file(e.path()))["sprayed"].size());
+    }
+  }
+  return n;
+}
 
 /// Rows grouped by their cycle, in record order.
 template <class Row>
