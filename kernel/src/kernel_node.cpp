@@ -302,6 +302,10 @@ int KernelNode::run() {
   if (kernel.uncontrolled().size() < kernel.agents().size()) {
     n.senses.wait_for_readers(1, Clock::now() + 5s);
     n.cycles.wait_for_readers(1, Clock::now() + 5s);
+  } else if (n.cycles.matched_readers() == 0) {
+    // No agent, but a launcher may follow the run (fais run's progress lines and --kill read
+    // kernel/cycle and kernel/score): a short bounded wait, as a lone kernel has no reader.
+    n.cycles.wait_for_readers(1, Clock::now() + 2s);
   }
 
   std::optional<CycleReport> last;

@@ -145,7 +145,9 @@ TEST_CASE("channel noise 0.2/0.2: the run completes and the record's drops are t
   CHECK(noisy.record["messages"]["fates"]["dropped_input_failure"] == fates["dropped_input_failure"]);
 }
 
-TEST_CASE("the fire simulator killed at cycle 20 and restarted resumes from its checkpoint: same score",
+// (No ": " late in a test name: Catch2 v2's console reporter indents a wrapped name by the colon's
+// position and aborts when that passes the line width.)
+TEST_CASE("the fire simulator killed at cycle 20 and restarted resumes from its checkpoint, with the same score",
           "[e2e][faults][kill]") {
   const fais_test::DomainLease lease;
   const fais_test::ScratchDir dir("faults_kill");
@@ -156,7 +158,10 @@ TEST_CASE("the fire simulator killed at cycle 20 and restarted resumes from its 
   const json& events = killed.record["faults"]["events"];
   INFO("fault events: " << events.dump());
   REQUIRE(events.size() == 2);
-  CHECK(events[0]["cycle"] == 20);
+  // The launcher kills as soon as it sees cycle 20 begin; a lockstep kernel may be a cycle or two
+  // further by then (on a loaded machine it was 21), and run.json says when it really happened.
+  CHECK(events[0]["cycle"] >= 20);
+  CHECK(events[0]["cycle"] <= 25);
   CHECK_THAT(events[0]["event"].get<std::string>(), Catch::StartsWith("killed firesim"));
   CHECK_THAT(events[1]["event"].get<std::string>(), Catch::StartsWith("restarted firesim"));
   // The restarted simulator read its checkpoint and the kernel took it back.
