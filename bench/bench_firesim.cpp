@@ -57,12 +57,25 @@ int bench_firesim(const std::filesystem::path& maps, int cycles) {
       model.step();
       steps.push_back(ms_since(t0));
     }
+    // The checkpoint a simulator of a run writes after every cycle (issue 5: --kill restarts):
+    // the whole state, written to a temporary file and renamed.
+    std::vector<double> saves, states;
+    std::size_t checkpoint_bytes = 0;
+    for (int i = 0; i < 20; ++i) {
+      t0 = Clock::now();
+      const std::string state = model.save();
+      states.push_back(ms_since(t0));
+      t0 = Clock::now();
+      model.save_file(cache / "checkpoint");
+      saves.push_back(ms_since(t0));
+    }
+    checkpoint_bytes = std::filesystem::file_size(cache / "checkpoint");
     const auto row = sim_fire::summarise(model, world.map);
     std::printf("firesim %-6s %4zu buildings %7llu rays  view factors cold %7.1f ms  cached %5.2f ms (%s)  model %5.1f ms  "
-                "step median %.3f ms  p95 %.3f ms  max %.3f ms  final score %.4f\n",
+                "step median %.3f ms  p95 %.3f ms  max %.3f ms  final score %.4f  checkpoint %zu kB: state %.2f ms, state + file %.2f ms (medians)\n",
                 name, world.map.buildings.size(), static_cast<unsigned long long>(rays), cold_ms, cached_ms,
                 sim_fire::to_string(second.status), model_ms, percentile(steps, 0.5), percentile(steps, 0.95),
-                percentile(steps, 1.0), row.damage_score);
+                percentile(steps, 1.0), row.damage_score, checkpoint_bytes / 1024, percentile(states, 0.5), percentile(saves, 0.5));
   }
   std::error_code ignored;
   std::filesystem::remove_all(cache, ignored);

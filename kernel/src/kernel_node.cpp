@@ -82,6 +82,8 @@ struct KernelNode::Impl {
   KernelConfig config;
   std::map<std::string, std::string> simulators;  ///< participant -> name, of those present
   std::set<std::string> simulator_names;          ///< every simulator that ever joined
+  std::optional<msg::SimCommands> previous_sim_commands;  ///< the last cycle's, for a rejoining simulator
+  bool simulator_rejoined = false;                ///< one joined again since the last run_simulators
   std::vector<msg::SimUpdate> early_updates;      ///< updates for a cycle not yet waited for
   int invalid_samples = 0;
 };
@@ -116,6 +118,7 @@ int KernelNode::Impl::handle_sim_connects(Kernel& kernel) {
   int joined = 0;
   for (auto& [request, origin] : sim_connects.take_with_origin()) {
     const bool back = simulator_names.contains(request.name());
+    simulator_rejoined = simulator_rejoined || back;
     simulators[origin.participant] = request.name();
     simulator_names.insert(request.name());
     // No DDS identity in the detail: runs compare.
@@ -189,6 +192,17 @@ SimulatorUpdates KernelNode::Impl::run_simulators(Kernel& kernel) {
   SimulatorUpdates merged;
   if (simulator_names.empty()) return merged;
   const msg::SimCommands commands_of_cycle = wire::to_wire(kernel.simulator_commands(), kernel.cycle(), kSender);
+  // A simulator restarted from its checkpoint may be a cycle behind: it sends its update before
+  // it writes its checkpoint. The previous cycle's commands let it redo that cycle exactly (it
+  // ignores commands of cycles it has already simulated).
+  auto replay_to_rejoined = [&] {
+    if (previous_sim_commands) sim_commands.write(*previous_sim_commands);
+    sim_commands.write(commands_of_cycle);
+  };
+  if (simulator_rejoined) {
+    simulator_rejoined = false;
+    if (previous_sim_commands) sim_commands.write(*previous_sim_commands);
+  }
   sim_commands.write(commands_of_cycle);
   // Waited for by name: a simulator restarted from its checkpoint is a new participant that must
   // answer for the one that was killed (issue 5).
@@ -208,7 +222,10 @@ SimulatorUpdates KernelNode::Impl::run_simulators(Kernel& kernel) {
     }
     if (waiting.empty()) break;
     // A (re)joined simulator's reader missed this cycle's commands: VOLATILE topic.
-    if (handle_sim_connects(kernel) > 0) sim_commands.write(commands_of_cycle);
+    if (handle_sim_connects(kernel) > 0) {
+      simulator_rejoined = false;
+      replay_to_rejoined();
+    }
     handle_lost(kernel);
     const bool all_present = std::all_of(waiting.begin(), waiting.end(), present);
     const auto now = Clock::now();
@@ -232,6 +249,7 @@ SimulatorUpdates KernelNode::Impl::run_simulators(Kernel& kernel) {
     log->warn("cycle {}: no update from simulator {}", kernel.cycle(), name);
     kernel.record_event("simulator_timeout", kNoEntity, name);
   }
+  previous_sim_commands = commands_of_cycle;
   return merged;
 }
 

@@ -86,7 +86,7 @@ Kill parse_kill(const std::string& spec) {
   Kill kill;
   kill.spec = spec;
   const auto at = spec.find('@');
-  if (at == std::string::npos || at == 0) throw InputError("--kill '" + spec + "': expected PROCESS@CYCLE[+DELAY], e.g. firesim@20+2s");
+  if (at == std::string::npos || at == 0) throw InputError("--kill '" + spec + "': expected PROCESS@CYCLE[:after-update][+DELAY], e.g. firesim@20+2s");
   kill.process = spec.substr(0, at);
   if (kill.process != "firesim" && !kill.process.starts_with("agent_")) {
     throw InputError("--kill '" + spec + "': only firesim and agent_<id> can be killed and restarted");
@@ -103,6 +103,11 @@ Kill parse_kill(const std::string& spec) {
       delay.resize(delay.size() - 1);
     }
     kill.delay = std::chrono::milliseconds(static_cast<long long>(whole_number(delay, "--kill '" + spec + "' delay")) * scale);
+  }
+  if (rest.ends_with(":after-update")) {
+    if (kill.process != "firesim") throw InputError("--kill '" + spec + "': only firesim has an after-update crash point");
+    kill.after_update = true;
+    rest.resize(rest.size() - std::string_view(":after-update").size());
   }
   kill.cycle = whole_number(rest, "--kill '" + spec + "' cycle");
   if (kill.cycle < 1) throw InputError("--kill '" + spec + "': cycles start at 1");

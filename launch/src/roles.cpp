@@ -89,6 +89,7 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
     add({"--map", run.map_dir.string(), "--seed", std::to_string(run.seed), "--checkpoint", (run.dir / "firesim.checkpoint").string()});
     if (!run.cache_dir.empty()) add({"--cache", run.cache_dir.string()});
     if (restart) add({"--resume"});
+    if (!restart && run.firesim_crash_after_update) add({"--crash-after-update", std::to_string(*run.firesim_crash_after_update)});
   } else if (process.starts_with("agent_")) {
     const std::string id = process.substr(6);
     // Spray as much as one brigade may per cycle, from as far as allowed (resq-fire.cfg).

@@ -97,6 +97,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
   }
   for (const auto& k : kills) {
     if (remote.contains(group_of(k.kill.process))) throw InputError("--kill '" + k.kill.spec + "': that process runs elsewhere (--remote)");
+    if (k.kill.after_update) run.firesim_crash_after_update = k.kill.cycle;
     if (k.kill.process.starts_with("agent_") &&
         std::find(brigades.begin(), brigades.end(), std::atoi(k.kill.process.c_str() + 6)) == brigades.end()) {
       throw InputError("--kill '" + k.kill.spec + "': no scripted agent " + k.kill.process + " in this run (--agents)");
@@ -219,7 +220,18 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
       }
       for (KillState& k : kills) {
         if (k.done || shutdown_seen) continue;
-        if (!k.restart_at && begun >= k.kill.cycle) {
+        if (!k.restart_at && k.kill.after_update) {
+          // The fire simulator crashes by itself at the point (--crash-after-update).
+          Process* victim = find(k.kill.process);
+          if (victim == nullptr) throw Error("--kill " + k.kill.spec + ": " + k.kill.process + " is not running");
+          const auto status = victim->poll();
+          if (!status) continue;
+          note_exit(*victim, *status);
+          processes.remove_if([&](const Process& p) { return &p == victim; });
+          k.restart_at = Clock::now() + k.kill.delay;
+          fault_event(k.kill.process + " crashed (" + status->describe() + ") after sending its update of cycle " +
+                      std::to_string(k.kill.cycle) + ", before its checkpoint");
+        } else if (!k.restart_at && begun >= k.kill.cycle) {
           Process* victim = find(k.kill.process);
           if (victim == nullptr) throw Error("--kill " + k.kill.spec + ": " + k.kill.process + " is not running");
           victim->signal(SIGKILL);

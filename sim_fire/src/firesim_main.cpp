@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
   app.add_option("--cache", options.cache_dir, "view-factor cache folder (default: none)");
   app.add_option("--checkpoint", options.checkpoint_file, "write the whole state here after every cycle");
   app.add_flag("--resume", options.resume, "start from --checkpoint (a restart after a kill)");
+  app.add_option("--crash-after-update", options.crash_after_update,
+                 "fault injection: exit (code 70) right after this cycle's update is acknowledged, before its checkpoint");
   app.add_flag("--standalone", alone, "run the model alone from the scenario's fires, no DDS");
   app.add_option("--cycles", standalone.cycles, "--standalone: cycles to run")->check(CLI::PositiveNumber);
   app.add_option("--csv", standalone.csv, "--standalone: write the per-cycle rows here");

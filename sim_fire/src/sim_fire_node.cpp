@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -199,8 +200,17 @@ int SimFireNode::run() {
         r.reason(x.verdict == ExtinguishVerdict::kAccepted ? "" : to_string(x.verdict));
         update.extinguish().push_back(r);
       }
-      if (!n.options.checkpoint_file.empty()) write_checkpoint(n.options.checkpoint_file, model, update);
+      // The kernel waits for the update, not for the checkpoint: send first (the checkpoint took
+      // 2.7 ms a cycle on sakae, more than the step). A kill between the two leaves the previous
+      // cycle's checkpoint, and the kernel replays that cycle's commands to a rejoining simulator.
       n.updates.write(update);
+      if (n.options.crash_after_update == cycle) {
+        n.updates.wait_for_acknowledgments(Clock::now() + 5s);
+        n.log->warn("cycle {}: crashing after the update, before the checkpoint (--crash-after-update)", cycle);
+        n.log->flush();
+        std::_Exit(70);
+      }
+      if (!n.options.checkpoint_file.empty()) write_checkpoint(n.options.checkpoint_file, model, update);
       last_update = std::move(update);
       n.log->debug("cycle {}: {} buildings changed", cycle, report.buildings.size());
     }

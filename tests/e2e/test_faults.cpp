@@ -145,6 +145,30 @@ TEST_CASE("channel noise 0.2/0.2: the run completes and the record's drops are t
   CHECK(noisy.record["messages"]["fates"]["dropped_input_failure"] == fates["dropped_input_failure"]);
 }
 
+/// The parts of a run restarted from firesim's checkpoint that must equal the uninterrupted run:
+/// the kernel took the simulator back once, never went on without it, and every cycle's fire and
+/// the score are the same.
+void check_same_fire(const Run& whole, const Run& killed) {
+  const std::string firesim_log = read_file(killed.folder / "firesim.log");
+  CHECK_THAT(firesim_log, Catch::Contains("resumed from"));
+  const Record r = Record::read(killed.folder / "run.sqlite");
+  int rejoins = 0, timeouts = 0;
+  for (const auto& e : r.events) {
+    rejoins += e.row.kind == "simulator_rejoin";
+    timeouts += e.row.kind == "simulator_timeout";
+  }
+  CHECK(rejoins == 1);
+  CHECK(timeouts == 0);
+  const Record w = Record::read(whole.folder / "run.sqlite");
+  REQUIRE(w.cycles.size() == r.cycles.size());
+  for (std::size_t i = 0; i < w.cycles.size(); ++i) {
+    INFO("cycle " << w.cycles[i].cycle);
+    CHECK(w.cycles[i].building_damage_score == r.cycles[i].building_damage_score);
+    CHECK(w.cycles[i].buildings_on_fire == r.cycles[i].buildings_on_fire);
+  }
+  CHECK(whole.record["score"]["building_damage_score"] == killed.record["score"]["building_damage_score"]);
+}
+
 // (No ": " late in a test name: Catch2 v2's console reporter indents a wrapped name by the colon's
 // position and aborts when that passes the line width.)
 TEST_CASE("the fire simulator killed at cycle 20 and restarted resumes from its checkpoint, with the same score",
@@ -160,31 +184,32 @@ TEST_CASE("the fire simulator killed at cycle 20 and restarted resumes from its 
   REQUIRE(events.size() == 2);
   // The launcher kills as soon as it sees cycle 20 begin; a lockstep kernel may be a cycle or two
   // further by then (on a loaded machine it was 21), and run.json says when it really happened.
+  // (The next test crashes it at an exact point while the brigades spray.)
   CHECK(events[0]["cycle"] >= 20);
   CHECK(events[0]["cycle"] <= 25);
   CHECK_THAT(events[0]["event"].get<std::string>(), Catch::StartsWith("killed firesim"));
   CHECK_THAT(events[1]["event"].get<std::string>(), Catch::StartsWith("restarted firesim"));
-  // The restarted simulator read its checkpoint and the kernel took it back.
-  const std::string firesim_log = read_file(killed.folder / "firesim.log");
-  CHECK_THAT(firesim_log, Catch::Contains("resumed from"));
-  const Record r = Record::read(killed.folder / "run.sqlite");
-  int rejoins = 0, timeouts = 0;
-  for (const auto& e : r.events) {
-    rejoins += e.row.kind == "simulator_rejoin";
-    timeouts += e.row.kind == "simulator_timeout";
-  }
-  CHECK(rejoins == 1);
-  CHECK(timeouts == 0);
+  check_same_fire(whole, killed);
+}
 
-  // Every cycle's fire is the uninterrupted run's, and so is the score.
-  const Record w = Record::read(whole.folder / "run.sqlite");
-  REQUIRE(w.cycles.size() == r.cycles.size());
-  for (std::size_t i = 0; i < w.cycles.size(); ++i) {
-    INFO("cycle " << w.cycles[i].cycle);
-    CHECK(w.cycles[i].building_damage_score == r.cycles[i].building_damage_score);
-    CHECK(w.cycles[i].buildings_on_fire == r.cycles[i].buildings_on_fire);
-  }
-  CHECK(whole.record["score"]["building_damage_score"] == killed.record["score"]["building_damage_score"]);
+TEST_CASE("the fire simulator crashing after its update and before its checkpoint redoes that cycle exactly",
+          "[e2e][faults][kill]") {
+  const fais_test::DomainLease lease;
+  const fais_test::ScratchDir dir("faults_crash");
+  fais_test::write_brigades_at_fires(dir / "scenario.xml", kAgents);
+  const Run whole = fais_run(dir, "whole", lease.domain(), {});
+  const Run crashed = fais_run(dir, "crashed", lease.domain(), {"--kill", "firesim@8:after-update+1s"});
+
+  const json& events = crashed.record["faults"]["events"];
+  INFO("fault events: " << events.dump());
+  REQUIRE(events.size() == 2);
+  CHECK_THAT(events[0]["event"].get<std::string>(), Catch::StartsWith("firesim crashed (exit code 70) after sending its update of cycle 8"));
+  // The kernel had cycle 8's update; the checkpoint on disk was cycle 7's, so the restarted
+  // simulator redid cycle 8 from the commands the kernel replays to it. Cycle 8 is in the
+  // brigades' first spraying (commands count from cycle 3; a full tank lasts about a dozen
+  // cycles), so a cycle redone without its extinguish actions would change the fire.
+  CHECK_THAT(read_file(crashed.folder / "firesim.log"), Catch::Contains("at cycle 7"));
+  check_same_fire(whole, crashed);
 }
 
 TEST_CASE("a scripted brigade killed at cycle 10 and restarted takes its brigade back and the run goes on",

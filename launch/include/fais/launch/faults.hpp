@@ -22,11 +22,15 @@ std::string noise_config(const std::vector<std::string>& specs, const Config& ma
 /// --drop: "GROUP=PERCENT" (GROUP gis, kernel, firesim or agents) or "PERCENT" (= agents).
 std::map<std::string, int> parse_drops(const std::vector<std::string>& specs);
 
-/// --kill "PROCESS@CYCLE[+DELAY]": SIGKILL the process when the kernel begins CYCLE, start it
-/// again DELAY later (default 2s; "500ms", "3s"). PROCESS is firesim or agent_<id>.
+/// --kill "PROCESS@CYCLE[:after-update][+DELAY]": SIGKILL the process when the launcher sees the
+/// kernel begin CYCLE, start it again DELAY later (default 2s; "500ms", "3s"). PROCESS is firesim
+/// or agent_<id>. ":after-update" (firesim only) crashes it at an exact point instead: right after
+/// its update of CYCLE reached the kernel and before its checkpoint of CYCLE is written, the
+/// moment a restart from the checkpoint is hardest.
 struct Kill {
   std::string process;
   int cycle = 0;
+  bool after_update = false;
   std::chrono::milliseconds delay{2000};
   std::string spec;  ///< as given
 };

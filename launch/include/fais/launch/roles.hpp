@@ -57,6 +57,7 @@ struct RunContext {
   std::map<std::string, int> drop_data;
   std::vector<std::filesystem::path> kernel_configs;  ///< cfg overlays for the kernel (--noise)
   int simulator_rejoin_ms = 60000;
+  std::optional<int> firesim_crash_after_update;  ///< --kill firesim@N:after-update: its first run crashes there
 };
 
 /// The context of a run on `world` from `settings` (dir left empty: each host's own folder).

@@ -25,6 +25,9 @@ struct SimFireNodeOptions {
   /// a killed simulator restarted with `resume` continues exactly (issue 5). Empty: none.
   std::filesystem::path checkpoint_file;
   bool resume = false;                      ///< start from checkpoint_file instead of cycle 0
+  /// Fault injection (fais run --kill firesim@N:after-update): once the update of this cycle is
+  /// acknowledged, exit at once with code 70, before writing the cycle's checkpoint.
+  std::optional<int> crash_after_update;
 };
 
 class SimFireNode {
