@@ -195,15 +195,12 @@ SimulatorUpdates KernelNode::Impl::run_simulators(Kernel& kernel) {
   // A simulator restarted from its checkpoint may be a cycle behind: it sends its update before
   // it writes its checkpoint. The previous cycle's commands let it redo that cycle exactly (it
   // ignores commands of cycles it has already simulated).
-  auto replay_to_rejoined = [&] {
-    if (previous_sim_commands) sim_commands.write(*previous_sim_commands);
+  auto send_commands = [&] {
+    if (simulator_rejoined && previous_sim_commands) sim_commands.write(*previous_sim_commands);
+    simulator_rejoined = false;
     sim_commands.write(commands_of_cycle);
   };
-  if (simulator_rejoined) {
-    simulator_rejoined = false;
-    if (previous_sim_commands) sim_commands.write(*previous_sim_commands);
-  }
-  sim_commands.write(commands_of_cycle);
+  send_commands();
   // Waited for by name: a simulator restarted from its checkpoint is a new participant that must
   // answer for the one that was killed (issue 5).
   std::set<std::string> waiting = simulator_names;
@@ -222,10 +219,7 @@ SimulatorUpdates KernelNode::Impl::run_simulators(Kernel& kernel) {
     }
     if (waiting.empty()) break;
     // A (re)joined simulator's reader missed this cycle's commands: VOLATILE topic.
-    if (handle_sim_connects(kernel) > 0) {
-      simulator_rejoined = false;
-      replay_to_rejoined();
-    }
+    if (handle_sim_connects(kernel) > 0) send_commands();
     handle_lost(kernel);
     const bool all_present = std::all_of(waiting.begin(), waiting.end(), present);
     const auto now = Clock::now();
