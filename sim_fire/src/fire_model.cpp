@@ -108,7 +108,9 @@ bool inflammable(const Building& b, const FireConfig& c) {
 struct Writer {
   std::string out;
   void word(std::uint64_t v) {
-    for (int i = 0; i < 8; ++i) out.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
+    char bytes[8];  // little-endian on every host, so a checkpoint reads back anywhere
+    for (int i = 0; i < 8; ++i) bytes[i] = static_cast<char>((v >> (8 * i)) & 0xFF);
+    out.append(bytes, 8);
   }
   void io(double v) { word(std::bit_cast<std::uint64_t>(v)); }
   void io(std::uint64_t v) { word(v); }
@@ -158,8 +160,22 @@ std::uint64_t fnv1a(std::string_view bytes) {
   for (const char ch : bytes) h = (h ^ static_cast<unsigned char>(ch)) * 0x100000001b3ull;
   return h;
 }
+/// The checkpoint's checksum: FNV-1a's step over 64-bit little-endian words (the checkpoint is
+/// made of words) instead of bytes, 8 times fewer multiplications: a sakae checkpoint is 552 kB
+/// and is written every cycle (issue 5).
+std::uint64_t word_checksum(std::string_view bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  std::size_t i = 0;
+  for (; i + 8 <= bytes.size(); i += 8) {
+    std::uint64_t w = 0;
+    for (int b = 0; b < 8; ++b) w |= static_cast<std::uint64_t>(static_cast<unsigned char>(bytes[i + b])) << (8 * b);
+    h = (h ^ w) * 0x100000001b3ull;
+  }
+  for (; i < bytes.size(); ++i) h = (h ^ static_cast<unsigned char>(bytes[i])) * 0x100000001b3ull;
+  return h;
+}
 constexpr std::string_view kMagic = "FAISFIRE";
-constexpr std::uint64_t kVersion = 1;
+constexpr std::uint64_t kVersion = 2;  // 2: word_checksum
 
 }  // namespace
 
@@ -574,7 +590,7 @@ std::string FireModel::save() const {
   w.out.append(kMagic);
   w.word(kVersion), w.word(impl_->fingerprint);
   transfer(w, std::as_const(*impl_));
-  w.word(fnv1a(w.out));
+  w.word(word_checksum(w.out));
   return std::move(w.out);
 }
 
@@ -582,7 +598,7 @@ void FireModel::restore(std::string_view bytes) {
   if (bytes.size() < kMagic.size() + 8 || bytes.substr(0, kMagic.size()) != kMagic)
     throw InputError("checkpoint: not a FAIS fire checkpoint");
   Reader tail{bytes.substr(bytes.size() - 8)};
-  if (tail.word() != fnv1a(bytes.substr(0, bytes.size() - 8))) throw InputError("checkpoint: checksum mismatch");
+  if (tail.word() != word_checksum(bytes.substr(0, bytes.size() - 8))) throw InputError("checkpoint: checksum mismatch");
   Reader r{bytes.substr(0, bytes.size() - 8), kMagic.size()};
   if (r.word() != kVersion) throw InputError("checkpoint: unknown version");
   if (r.word() != impl_->fingerprint) throw InputError("checkpoint: made for another map, config or seed");
