@@ -155,17 +155,7 @@ int run_node(const NodeOptions& options, StopLatch& stop, std::ostream& out) {
   // Reverse start order, as fais run stops its processes.
   for (auto it = processes.rbegin(); it != processes.rend(); ++it) note_exit(*it, it->stop());
 
-  // What each lossy process dropped, as fais run gathers it into run.json.
-  if (auto drops = record.transport_drops()) r["transport_drops"] = *drops;
-  r["status"] = outcome;
-  r["exit_code"] = code;
-  r["duration_s"] = seconds_since(t0);
-  r["finished"] = local_time("%Y-%m-%dT%H:%M:%S%z");
-  record.save();
-  std::ostringstream end;
-  end << std::fixed << std::setprecision(1) << "node " << (code == kExitOk ? "finished" : "FAILED") << " in " << seconds_since(t0)
-      << " s: " << outcome << "; record " << record.dir().string();
-  say(end.str());
+  say(record.finish("node", outcome, code, seconds_since(t0)));
   return code;
 }
 

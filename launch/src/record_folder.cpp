@@ -37,6 +37,20 @@ void RecordFolder::save() {
   std::filesystem::rename(tmp, dir_ / file_);
 }
 
+std::string RecordFolder::finish(const std::string& what, const std::string& outcome, int exit_code, double seconds) {
+  // What each lossy process dropped (--drop), next to the outcome.
+  if (auto drops = transport_drops()) data_["transport_drops"] = *drops;
+  data_["status"] = outcome;
+  data_["exit_code"] = exit_code;
+  data_["duration_s"] = seconds;
+  data_["finished"] = local_time("%Y-%m-%dT%H:%M:%S%z");
+  save();
+  std::ostringstream end;
+  end << std::fixed << std::setprecision(1) << what << (exit_code == 0 ? " finished" : " FAILED") << " in " << seconds
+      << " s: " << outcome << "; record " << dir_.string();
+  return end.str();
+}
+
 std::optional<nlohmann::json> RecordFolder::transport_drops() const {
   if (!std::filesystem::is_directory(dir_ / "drops")) return std::nullopt;
   nlohmann::json drops = nlohmann::json::object();

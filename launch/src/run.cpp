@@ -289,17 +289,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
     outcome = stop.stopped() ? "interrupted" : std::string("failed: ") + e.what();
   }
   stop_all();
-  if (auto drops = record.transport_drops()) r["transport_drops"] = *drops;
-  r["status"] = outcome;
-  r["exit_code"] = code;
-  r["duration_s"] = seconds_since(t0);
-  r["finished"] = local_time("%Y-%m-%dT%H:%M:%S%z");
-  record.save();
-
-  std::ostringstream end;
-  end << std::fixed << std::setprecision(1) << "run " << (code == kExitOk ? "finished" : "FAILED") << " in "
-      << seconds_since(t0) << " s: " << outcome << "; record " << record.dir().string();
-  say(end.str());
+  say(record.finish("run", outcome, code, seconds_since(t0)));
   return code;
 }
 

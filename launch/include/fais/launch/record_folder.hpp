@@ -20,6 +20,9 @@ public:
   const std::filesystem::path& dir() const { return dir_; }
   nlohmann::json& data() { return data_; }
   void save();
+  /// The end of a launcher's record: the transport drops, status, exit code, duration and end
+  /// time, saved; returns the end line "<what> finished|FAILED in S s: <outcome>; record <dir>".
+  std::string finish(const std::string& what, const std::string& outcome, int exit_code, double seconds);
   /// Reads the --drop-report files of the folder's drops/ into one object by process (an
   /// unreadable one says so), or nullopt when there is no drops/ folder.
   std::optional<nlohmann::json> transport_drops() const;
