@@ -122,11 +122,15 @@ ExitStatus Process::stop(std::chrono::milliseconds grace) {
   return wait_until(std::chrono::steady_clock::now() + std::chrono::seconds(5)).value_or(ExitStatus{});
 }
 
-std::filesystem::path sibling_executable(const std::string& name) {
+std::filesystem::path executable_dir() {
   std::error_code ec;
   const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
   if (ec) throw Error("cannot find the running executable: " + ec.message());
-  const auto path = self.parent_path() / name;
+  return self.parent_path();
+}
+
+std::filesystem::path sibling_executable(const std::string& name) {
+  const auto path = executable_dir() / name;
   if (!std::filesystem::exists(path)) throw Error("cannot find " + path.string() + "; is the build complete?");
   return path;
 }

@@ -18,6 +18,7 @@ RunContext make_run_context(const World& world, const RunSettings& settings) {
     throw InputError("--mode: '" + settings.mode + "' is neither lockstep nor realtime");
   }
   RunContext run;
+  run.bin_dir = executable_dir();
   run.map_dir = std::filesystem::absolute(settings.map_dir);
   if (settings.scenario) run.scenario = std::filesystem::absolute(*settings.scenario);
   run.seed = settings.seed.value_or(world.seed);
@@ -73,7 +74,7 @@ std::filesystem::path drop_report_file(const RunContext& run, const std::string&
 
 std::vector<std::string> process_argv(const RunContext& run, const std::string& process, bool restart) {
   const std::string exe = process.starts_with("agent_") ? "scripted_agent" : process;
-  std::vector<std::string> argv = {sibling_executable(exe).string()};
+  std::vector<std::string> argv = {(run.bin_dir / exe).string()};
   auto add = [&](std::initializer_list<std::string> more) { argv.insert(argv.end(), more); };
 
   if (process == "gis") {

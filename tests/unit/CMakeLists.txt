@@ -11,3 +11,14 @@ fais_add_unit_test(NAME fais_gis_unit_tests
   LIBS fais::gis_core)
 target_compile_definitions(fais_gis_unit_tests PRIVATE FAIS_MAP_EXE="$<TARGET_FILE:fais_map>")
 add_dependencies(fais_gis_unit_tests fais_map)
+
+# fais::launch's option parsing: fault specs and the run context's command lines (issue 5).
+fais_add_unit_test(NAME fais_launch_unit_tests
+  SOURCES launch/test_faults_options.cpp
+  LIBS fais::launch fais::gis_core)
+
+# fais::transport_qos: the participant recipe (loopback profile, --udp-only, --drop-data,
+# --discovery-server, --flow-limit); looks at the QoS only, creates no participant.
+fais_add_unit_test(NAME fais_transport_qos_unit_tests
+  SOURCES common/test_participant_qos.cpp
+  LIBS fais::transport_qos)

@@ -55,5 +55,7 @@ private:
 /// Resolves a FAIS executable next to the running one (build/bin), so the launcher and the tests
 /// start the binaries of the same build.
 std::filesystem::path sibling_executable(const std::string& name);
+/// The folder of the running executable.
+std::filesystem::path executable_dir();
 
 }  // namespace fais::launch

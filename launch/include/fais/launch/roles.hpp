@@ -39,6 +39,7 @@ struct RunSettings {
 
 /// What every process of a run shares.
 struct RunContext {
+  std::filesystem::path bin_dir;                  ///< where the FAIS executables are (make_run_context: next to this one)
   std::filesystem::path map_dir;                  ///< absolute
   std::optional<std::filesystem::path> scenario;  ///< absolute; replaces map/scenario.xml
   std::filesystem::path dir;                      ///< this host's run folder: logs, record, reports, checkpoints
@@ -60,7 +61,8 @@ struct RunContext {
   std::optional<int> firesim_crash_after_update;  ///< --kill firesim@N:after-update: its first run crashes there
 };
 
-/// The context of a run on `world` from `settings` (dir left empty: each host's own folder).
+/// The context of a run on `world` from `settings` (dir left empty: each host's own folder;
+/// bin_dir the running executable's folder, build/bin).
 /// --seed drives the run's draws (comms noise, damage, the fire, transport loss); the map's
 /// floors and materials stay drawn from its random.seed, as the GIS does. Throws InputError.
 RunContext make_run_context(const World& world, const RunSettings& settings);
