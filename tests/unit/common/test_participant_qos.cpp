@@ -61,7 +61,7 @@ TEST_CASE("the default profile is shared memory plus UDP restricted to 127.0.0.1
   CHECK(qos.flow_controllers().empty());
 }
 
-TEST_CASE("--udp-only leaves shared memory out", "[transport][qos]") {
+TEST_CASE("option --udp-only leaves shared memory out", "[transport][qos]") {
   fais::transport::ParticipantOptions options;
   options.udp_only = true;
   const auto qos = fais::transport::participant_qos(options);
@@ -69,7 +69,7 @@ TEST_CASE("--udp-only leaves shared memory out", "[transport][qos]") {
   CHECK(count_of<rtps::UDPv4TransportDescriptor>(qos) == 1);
 }
 
-TEST_CASE("--drop-data puts the lossy test transport in place of UDP and keeps the whitelist", "[transport][qos]") {
+TEST_CASE("option --drop-data puts the lossy test transport in place of UDP and keeps the whitelist", "[transport][qos]") {
   fais::transport::ParticipantOptions options;
   options.drop_data_percent = 100;
   std::shared_ptr<fais::transport::TransportFaults> faults;
@@ -101,7 +101,7 @@ TEST_CASE("--drop-data puts the lossy test transport in place of UDP and keeps t
   CHECK(counts.dropped == 2);
 }
 
-TEST_CASE("--drop-data draws are seeded: the same seed drops the same samples", "[transport][qos]") {
+TEST_CASE("option --drop-data draws are seeded: the same seed drops the same samples", "[transport][qos]") {
   auto drops_of = [](std::uint64_t seed) {
     fais::transport::ParticipantOptions options;
     options.drop_data_percent = 30;
@@ -125,7 +125,7 @@ TEST_CASE("--drop-data draws are seeded: the same seed drops the same samples", 
   CHECK(a.size() < 350);
 }
 
-TEST_CASE("--discovery-server makes the participant a client of that server only", "[transport][qos]") {
+TEST_CASE("option --discovery-server makes the participant a client of that server only", "[transport][qos]") {
   fais::transport::ParticipantOptions options;
   options.discovery_server = "10.250.1.1:11811";
   const auto qos = fais::transport::participant_qos(options);
@@ -138,7 +138,7 @@ TEST_CASE("--discovery-server makes the participant a client of that server only
   CHECK(qos.wire_protocol().builtin.initialPeersList.empty());
 }
 
-TEST_CASE("--flow-limit adds the budget's flow controller", "[transport][qos]") {
+TEST_CASE("option --flow-limit adds the budget's flow controller", "[transport][qos]") {
   fais::transport::ParticipantOptions options;
   options.flow_bytes = 12608;
   options.flow_period_ms = 50;

@@ -29,7 +29,7 @@ std::string value(const std::string& cfg, const std::string& key) {
 
 }  // namespace
 
-TEST_CASE("--noise F/D sets input failure and dropout on every channel and output noise off", "[launch][faults]") {
+TEST_CASE("option --noise F/D sets input failure and dropout on every channel and output noise off", "[launch][faults]") {
   const fais::Config config = fais::gis::load_map_config(map("sakae"));  // 2 channels (comms-03-midle.cfg)
   const std::string cfg = fais::launch::noise_config({"0.2/0.1"}, config);
   for (const char* ch : {"0", "1"}) {
@@ -44,7 +44,7 @@ TEST_CASE("--noise F/D sets input failure and dropout on every channel and outpu
   CHECK(value(cfg, "comms.channels.2.noise.input.failure.use") == "(missing)");
 }
 
-TEST_CASE("--noise CH=F/D names one channel; later specs win; 0 switches a stage off", "[launch][faults]") {
+TEST_CASE("option --noise CH=F/D names one channel, later specs win, and 0 switches a stage off", "[launch][faults]") {
   const fais::Config config = fais::gis::load_map_config(map("sakae"));
   const std::string cfg = fais::launch::noise_config({"0.3/0.3", "1=0/0.5"}, config);
   CHECK(value(cfg, "comms.channels.0.noise.input.failure.p") == "0.3");
@@ -60,7 +60,7 @@ TEST_CASE("bad --noise specs name the spec and the fault", "[launch][faults]") {
   CHECK_THROWS_AS(fais::launch::noise_config({"x=0.1/0.1"}, config), InputError);
 }
 
-TEST_CASE("--drop takes [GROUP=]PERCENT for the four groups", "[launch][faults]") {
+TEST_CASE("option --drop takes [GROUP=]PERCENT for the four groups", "[launch][faults]") {
   const auto drops = fais::launch::parse_drops({"20", "firesim=10", "kernel=0"});
   CHECK(drops.at("agents") == 20);
   CHECK(drops.at("firesim") == 10);
@@ -71,7 +71,7 @@ TEST_CASE("--drop takes [GROUP=]PERCENT for the four groups", "[launch][faults]"
   CHECK_THROWS_WITH(fais::launch::parse_drops({"agents=-1"}), Contains("not a whole number"));
 }
 
-TEST_CASE("--kill PROCESS@CYCLE[:after-update][+DELAY]", "[launch][faults]") {
+TEST_CASE("option --kill PROCESS@CYCLE[:after-update][+DELAY]", "[launch][faults]") {
   const auto k = fais::launch::parse_kill("firesim@20");
   CHECK(k.process == "firesim");
   CHECK(k.cycle == 20);
