@@ -43,3 +43,48 @@ function(fais_add_unit_test)
     catch_discover_tests(${A_NAME} PROPERTIES LABELS "${A_LABELS}" TIMEOUT 300)
   endif()
 endfunction()
+
+# fais_generate_idl(OUT <root> LIBRARY <target> COMMENT <text> [TYPEOBJECT] [SOURCES_OF suffix...]):
+# generates idl/{common,gis,kernel,agent,fire}.idl with ONE fastddsgen call (each costs ~2.5 s of
+# JVM start-up, G5) into <root>/fais/msg, so code includes "fais/msg/gis.h", and builds the
+# generated .cxx files whose suffix is in SOURCES_OF (default: all) as static library <target>.
+# Nothing generated is committed (STYLE 5.4). No fais_warnings: the code is not ours to fix.
+function(fais_generate_idl)
+  cmake_parse_arguments(A "TYPEOBJECT" "OUT;LIBRARY;COMMENT" "SOURCES_OF" ${ARGN})
+  find_program(FASTDDSGEN fastddsgen REQUIRED)
+  set(idl_dir ${PROJECT_SOURCE_DIR}/idl)
+  set(gen_dir ${A_OUT}/fais/msg)
+  set(names common gis kernel agent fire)
+  set(suffixes .h .cxx PubSubTypes.h PubSubTypes.cxx)
+  set(flags -replace -cs)
+  if(A_TYPEOBJECT)
+    list(APPEND suffixes TypeObject.h TypeObject.cxx)
+    list(APPEND flags -typeobject)
+  endif()
+  if(NOT A_SOURCES_OF)
+    set(A_SOURCES_OF .cxx PubSubTypes.cxx TypeObject.cxx)
+  endif()
+  set(idl_files "")
+  set(outputs "")
+  set(sources "")
+  foreach(n ${names})
+    list(APPEND idl_files ${idl_dir}/${n}.idl)
+    foreach(suffix ${suffixes})
+      list(APPEND outputs ${gen_dir}/${n}${suffix})
+      # Headers always (so everything is generated before anything compiles), .cxx as chosen.
+      if(suffix IN_LIST A_SOURCES_OF OR suffix MATCHES "\\.h$")
+        list(APPEND sources ${gen_dir}/${n}${suffix})
+      endif()
+    endforeach()
+  endforeach()
+  add_custom_command(OUTPUT ${outputs}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${gen_dir}
+    COMMAND ${FASTDDSGEN} ${flags} -d ${gen_dir} -I ${idl_dir} ${idl_files}
+    DEPENDS ${idl_files}
+    COMMENT "${A_COMMENT}"
+    VERBATIM)
+  add_library(${A_LIBRARY} STATIC ${sources})
+  target_include_directories(${A_LIBRARY} SYSTEM PUBLIC ${A_OUT})
+  target_link_libraries(${A_LIBRARY} PUBLIC fastrtps fastcdr)
+  set_target_properties(${A_LIBRARY} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endfunction()

@@ -18,6 +18,7 @@
 #include "fais/gis/map_loader.hpp"
 #include "fais/kernel/comms_model.hpp"
 #include "kernel_run.hpp"
+#include "run_compare.hpp"
 
 namespace {
 
@@ -160,12 +161,7 @@ void check_same_fire(const Run& whole, const Run& killed) {
   CHECK(rejoins == 1);
   CHECK(timeouts == 0);
   const Record w = Record::read(whole.folder / "run.sqlite");
-  REQUIRE(w.cycles.size() == r.cycles.size());
-  for (std::size_t i = 0; i < w.cycles.size(); ++i) {
-    INFO("cycle " << w.cycles[i].cycle);
-    CHECK(w.cycles[i].building_damage_score == r.cycles[i].building_damage_score);
-    CHECK(w.cycles[i].buildings_on_fire == r.cycles[i].buildings_on_fire);
-  }
+  fais_test::check_same_fire_each_cycle(w, r);
   CHECK(whole.record["score"]["building_damage_score"] == killed.record["score"]["building_damage_score"]);
 }
 

@@ -18,6 +18,7 @@
 
 #include "fais/gis/map_loader.hpp"
 #include "kernel_run.hpp"
+#include "run_compare.hpp"
 #include "netns.hpp"
 
 namespace {
@@ -173,12 +174,7 @@ void check_three_hosts(const fais_test::VirtualLan& lan, const std::vector<Entit
 
   // Cycle for cycle the one-host run's fire and commands, so its score.
   const Record w = Record::read(one.folder / "run.sqlite");
-  REQUIRE(w.cycles.size() == r.cycles.size());
-  for (std::size_t i = 0; i < w.cycles.size(); ++i) {
-    INFO("cycle " << w.cycles[i].cycle);
-    CHECK(w.cycles[i].building_damage_score == r.cycles[i].building_damage_score);
-    CHECK(w.cycles[i].buildings_on_fire == r.cycles[i].buildings_on_fire);
-  }
+  fais_test::check_same_fire_each_cycle(w, r);
   CHECK(fais_test::commands_of(w) == fais_test::commands_of(r));
   CHECK(h1.record["score"]["building_damage_score"] == one.record["score"]["building_damage_score"]);
   CHECK(h1.record["score"]["burnt_ratio"] == one.record["score"]["burnt_ratio"]);

@@ -5,35 +5,11 @@
 # none). Those classes have the same names as fais::msgs' without TypeObjects, so the spy links
 # neither fais::msgs nor fais::transport (an ODR clash); its participant QoS comes from
 # fais::transport_qos, the recipe every FAIS participant uses.
-find_program(FASTDDSGEN fastddsgen REQUIRED)
-
-set(spy_gen_root ${CMAKE_CURRENT_BINARY_DIR}/generated)
-set(spy_gen_dir ${spy_gen_root}/fais/msg)
-set(spy_idl_names common gis kernel agent fire)
-set(spy_idl_files "")
-set(spy_gen_files "")
-set(spy_type_objects "")
-foreach(n ${spy_idl_names})
-  list(APPEND spy_idl_files ${PROJECT_SOURCE_DIR}/idl/${n}.idl)
-  foreach(suffix .h .cxx PubSubTypes.h PubSubTypes.cxx TypeObject.h TypeObject.cxx)
-    list(APPEND spy_gen_files ${spy_gen_dir}/${n}${suffix})
-  endforeach()
-  list(APPEND spy_type_objects ${spy_gen_dir}/${n}TypeObject.cxx)
-endforeach()
-
-# One call: each costs ~2.5 s of JVM start-up (G5).
-add_custom_command(OUTPUT ${spy_gen_files}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${spy_gen_dir}
-  COMMAND ${FASTDDSGEN} -replace -cs -typeobject -d ${spy_gen_dir} -I ${PROJECT_SOURCE_DIR}/idl ${spy_idl_files}
-  DEPENDS ${spy_idl_files}
-  COMMENT "fastddsgen -typeobject (for fais_spy): ${spy_idl_names}"
-  VERBATIM)
-
-# Only the TypeObject sources: the spy reads through DynamicData and never uses the generated
-# classes or their PubSubTypes. No fais_warnings: generated code.
-add_library(fais_spy_types STATIC ${spy_type_objects})
-target_include_directories(fais_spy_types SYSTEM PUBLIC ${spy_gen_root})
-target_link_libraries(fais_spy_types PUBLIC fastrtps fastcdr)
+#
+# Only the TypeObject sources are compiled: the spy reads through DynamicData and never uses the
+# generated classes or their PubSubTypes.
+fais_generate_idl(OUT ${CMAKE_CURRENT_BINARY_DIR}/generated LIBRARY fais_spy_types TYPEOBJECT SOURCES_OF TypeObject.cxx
+  COMMENT "fastddsgen -typeobject (for fais_spy)")
 
 fais_add_process(NAME fais_spy
   SOURCES main.cpp cli.cpp discovery.cpp list.cpp echo.cpp dynamic_json.cpp type_registry.cpp
