@@ -2,7 +2,7 @@
 # by `./fais run` and the multi-process tests); fais_run is `./fais run`.
 fais_add_library(NAME fais_launch ALIAS fais::launch
   SOURCES src/process.cpp src/run.cpp src/roles.cpp src/faults.cpp src/record_folder.cpp
-  PUBLIC_LIBS fais::core nlohmann_json::nlohmann_json
+  PUBLIC_LIBS fais::core fais::gis_core nlohmann_json::nlohmann_json
   PRIVATE_LIBS fais::gis_node fais::transport fais::kernel_record fais::kernel_comms fais::kernel_core nlohmann_json::nlohmann_json)
 
 fais_add_process(NAME fais_run SOURCES src/run_main.cpp LIBS fais::launch fais::transport CLI11::CLI11)

@@ -13,13 +13,16 @@ int main(int argc, char** argv) {
   CLI::App app{"gis: serves a RoboCup Rescue map folder and its scenario over DDS", "gis"};
   std::filesystem::path map_dir;
   fais::transport::NodeFlags flags;
-  std::optional<std::filesystem::path> scenario;
+  fais::gis::LoadOptions load;
   app.add_option("--map", map_dir, "map folder (map/map.gml, map/scenario.xml, config/)")->required();
-  app.add_option("--scenario", scenario, "a scenario file instead of the folder's map/scenario.xml");
+  app.add_option("--scenario", load.scenario, "a scenario file instead of the folder's map/scenario.xml");
+  app.add_option("--seed", load.seed, "the map's random.seed for this run (floors and materials are drawn from it)");
   fais::transport::add_node_flags(app, flags);
   return fais::transport::guarded_main(app, argc, argv, [&] {
     auto log = fais::make_process_logger("gis", flags.log_level);
-    fais::World world = fais::gis::load_map_folder(map_dir, [&](const std::string& note) { log->info("{}", note); }, scenario);
+    load.notes = [&](const std::string& note) { log->info("{}", note); };
+    load.warnings = [&](const std::string& warning) { log->warn("{}", warning); };
+    fais::World world = fais::gis::load_map_folder(map_dir, load);
     fais::transport::Participant participant(flags.participant("gis"));
     fais::gis::GisNode node(participant, std::move(world), stop, log);
     const int code = node.run();

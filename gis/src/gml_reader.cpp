@@ -42,6 +42,10 @@ public:
   [[noreturn]] void fail(std::size_t offset, const std::string& fault) const {
     throw InputError(name_ + ":" + std::to_string(line_of(offset)) + ": " + fault);
   }
+  /// "<file>:<line>" of an element, for a warning.
+  std::string where(const pugi::xml_node& at) const {
+    return name_ + ":" + std::to_string(line_of(static_cast<std::size_t>(std::max<std::ptrdiff_t>(at.offset_debug(), 0))));
+  }
   [[noreturn]] void fail(const pugi::xml_node& at, const std::string& fault) const {
     fail(static_cast<std::size_t>(std::max<std::ptrdiff_t>(at.offset_debug(), 0)), fault);
   }
@@ -106,9 +110,13 @@ struct GmlEdge {
 };
 
 /// Reads one building or road face: the outline from its directed edges and which are passable.
+/// Each edge keeps its own two ends (the server's createEdges); the outline is the first edge's
+/// start node, then every edge's end node but the last (which closes the ring), as the server's
+/// GML reader builds it. A gap between consecutive edges therefore never stops the server: it is
+/// one warning here, and the outline is the server's.
 template <typename AreaT>
 AreaT read_face(const GmlFile& f, const pugi::xml_node& element, const std::unordered_map<EntityId, Point>& nodes,
-                const std::unordered_map<EntityId, GmlEdge>& edges) {
+                const std::unordered_map<EntityId, GmlEdge>& edges, const Notes& warnings) {
   AreaT area;
   area.id = id_attr(f, element);
   const pugi::xml_node face = child(element, "Face");
@@ -132,17 +140,20 @@ AreaT read_face(const GmlFile& f, const pugi::xml_node& element, const std::unor
     }
     from_nodes.push_back(a);
     to_nodes.push_back(b);
+    area.apexes.push_back(area.edges.empty() ? edge.start : area.edges.back().end);
     area.edges.push_back(edge);
-    area.apexes.push_back(edge.start);
   }
   if (area.edges.size() < 3) f.fail(face, "area " + std::to_string(area.id) + " has " + std::to_string(area.edges.size()) + " edges; a polygon needs 3");
-  // The outline must be one closed ring: each edge starts where the previous one ended.
+  // One warning per face: the first place where an edge does not start where the previous ended.
   for (std::size_t i = 0; i < to_nodes.size(); ++i) {
     const std::size_t next = (i + 1) % to_nodes.size();
     if (to_nodes[i] != from_nodes[next] && area.edges[i].end != area.edges[next].start) {
-      f.fail(face, "polygon of area " + std::to_string(area.id) + " does not close: edge " + std::to_string(i + 1) +
-                       " ends at node " + std::to_string(to_nodes[i]) + " but edge " + std::to_string(next + 1) +
-                       " starts at node " + std::to_string(from_nodes[next]));
+      if (warnings) {
+        warnings(f.where(face) + ": polygon of area " + std::to_string(area.id) + " does not close: edge " + std::to_string(i + 1) +
+                 " ends at node " + std::to_string(to_nodes[i]) + " but edge " + std::to_string(next + 1) + " starts at node " +
+                 std::to_string(from_nodes[next]) + "; outline built from the edges' end nodes, as the server does");
+      }
+      break;
     }
   }
   area.area_m2 = std::abs(signed_area_mm2(area.apexes)) / 1e6;
@@ -161,7 +172,7 @@ int int_attr(const GmlFile& f, const pugi::xml_node& n, std::string_view name, i
 
 }  // namespace
 
-Map read_gml(const std::filesystem::path& file) {
+Map read_gml(const std::filesystem::path& file, const GmlOptions& options) {
   const GmlFile f(file);
   const pugi::xml_node root = f.doc().document_element();
   if (!root || local(root.name()) != "map") f.fail(0, "root element is not rcr:map");
@@ -204,9 +215,13 @@ Map read_gml(const std::filesystem::path& file) {
   if (raw_nodes.empty()) f.fail(root, "map has no nodes");
 
   // Metres -> integer mm with the minimum at 0,0, as gis2's ScaleConversion(minX, minY, 1000,
-  // 1000). We round to the nearest mm where the server truncates: "3.160" is 3159.999... in
-  // binary, and truncation would move such points by 1 mm for no reason.
-  auto to_mm = [](double v, double min) { return static_cast<std::int32_t>(std::lround((v - min) * 1000.0)); };
+  // 1000) followed by the (int) casts of GMLWorldModelCreator.createEdges: truncation (every value
+  // is >= 0 here, so toward zero is down). fais.gis.round-coordinates rounds instead.
+  const bool round_to_mm = options.round_to_mm;
+  auto to_mm = [round_to_mm](double v, double min) {
+    const double mm = (v - min) * 1000.0;
+    return static_cast<std::int32_t>(round_to_mm ? std::lround(mm) : static_cast<long>(mm));
+  };
   std::unordered_map<EntityId, Point> nodes;
   nodes.reserve(raw_nodes.size());
   for (const auto& [id, p] : raw_nodes) nodes.emplace(id, Point{to_mm(p.x, min_x), to_mm(p.y, min_y)});
@@ -239,7 +254,7 @@ Map read_gml(const std::filesystem::path& file) {
   std::unordered_map<EntityId, pugi::xml_node> area_element;
   for (pugi::xml_node b : child(root, "buildinglist").children()) {
     if (b.type() != pugi::node_element) continue;
-    Building building = read_face<Building>(f, b, nodes, edges);
+    Building building = read_face<Building>(f, b, nodes, edges, options.warnings);
     claim(area_ids, b, building.id);
     const pugi::xml_node face = child(b, "Face");
     building.floors = int_attr(f, face, "floors", 1);
@@ -254,7 +269,7 @@ Map read_gml(const std::filesystem::path& file) {
   }
   for (pugi::xml_node r : child(root, "roadlist").children()) {
     if (r.type() != pugi::node_element) continue;
-    Road road = read_face<Road>(f, r, nodes, edges);
+    Road road = read_face<Road>(f, r, nodes, edges, options.warnings);
     claim(area_ids, r, road.id);
     area_element.emplace(road.id, r);
     map.roads.push_back(std::move(road));

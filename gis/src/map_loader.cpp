@@ -87,41 +87,61 @@ void ensure_fire_station(Map& map, Scenario& scenario, const Notes& notes) {
   }
 }
 
-Config load_map_config(const std::filesystem::path& map_dir) {
+Config load_map_config(const std::filesystem::path& map_dir, std::optional<std::uint64_t> seed) {
   const auto dir = map_dir / "config";
   if (!std::filesystem::is_directory(dir)) throw InputError(dir.string() + ": no config folder in the map folder");
-  if (std::filesystem::exists(dir / "kernel.cfg")) return Config::load(dir / "kernel.cfg");
-  std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) {
-    if (e.path().extension() == ".cfg") files.push_back(e.path());
-  }
-  std::sort(files.begin(), files.end());
-  if (files.empty()) throw InputError(dir.string() + ": no .cfg files");
   Config c;
-  for (const auto& f : files) c.merge_file(f);
+  if (std::filesystem::exists(dir / "kernel.cfg")) {
+    c = Config::load(dir / "kernel.cfg");
+  } else {
+    std::vector<std::filesystem::path> files;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) {
+      if (e.path().extension() == ".cfg") files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    if (files.empty()) throw InputError(dir.string() + ": no .cfg files");
+    for (const auto& f : files) c.merge_file(f);
+  }
+  // The server has one random.seed for every component (common.cfg: "Random seed for all
+  // components"); --seed is that key, so it reseeds the city as well as the fire.
+  if (seed) c.set("random.seed", std::to_string(*seed), "--seed");
   return c;
 }
 
-World load_map_folder(const std::filesystem::path& map_dir, const Notes& notes,
-                      const std::optional<std::filesystem::path>& scenario) {
+World load_map_folder(const std::filesystem::path& map_dir, const LoadOptions& options) {
   if (!std::filesystem::is_directory(map_dir)) throw InputError(map_dir.string() + ": not a map folder (no such directory)");
-  const Config config = load_map_config(map_dir);
+  const Config config = load_map_config(map_dir, options.seed);
   // gis.cfg may name other files; paths in it are the server author's machine, so only the
   // file names are used, inside this folder's map/.
   const std::string gml_name = std::filesystem::path(config.get_string("gis.map.file", "map.gml")).filename().string();
   const std::string scen_name = std::filesystem::path(config.get_string("gis.map.scenario", "scenario.xml")).filename().string();
   World world;
-  world.map = read_gml(map_dir / "map" / gml_name);
+  const Notes warn = [&](const std::string& line) {
+    world.warnings.push_back(line);
+    if (options.warnings) options.warnings(line);
+  };
+  GmlOptions gml;
+  gml.round_to_mm = config.get_bool("fais.gis.round-coordinates", false);
+  gml.warnings = warn;
+  world.map = read_gml(map_dir / "map" / gml_name, gml);
   world.map.name = std::filesystem::weakly_canonical(map_dir).filename().string();
   const std::int64_t seed = config.get_int("random.seed", 0);
   world.seed = static_cast<std::uint64_t>(seed);
   place_floors_and_materials(world.map, config, world.seed);
-  world.scenario = read_scenario(scenario.value_or(map_dir / "map" / scen_name), world.map, notes);
-  ensure_fire_station(world.map, world.scenario, notes);
+  world.scenario = read_scenario(options.scenario.value_or(map_dir / "map" / scen_name), world.map, options.notes, warn);
+  ensure_fire_station(world.map, world.scenario, options.notes);
   std::stable_sort(world.scenario.agents.begin(), world.scenario.agents.end(), [](const AgentStart& a, const AgentStart& b) {
     return a.kind != b.kind ? a.kind == AgentKind::kFireStation : a.id < b.id;
   });
   return world;
+}
+
+World load_map_folder(const std::filesystem::path& map_dir, const Notes& notes,
+                      const std::optional<std::filesystem::path>& scenario) {
+  LoadOptions options;
+  options.scenario = scenario;
+  options.notes = notes;
+  return load_map_folder(map_dir, options);
 }
 
 Summary summarise(const World& world) {
@@ -149,6 +169,7 @@ Summary summarise(const World& world) {
     for (const AreaEdge& e : r.edges) out.passable_edges += e.passable();
   }
   out.graph_components = static_cast<std::size_t>(RoadGraph(m).components().count);
+  out.warnings = world.warnings.size();
   return out;
 }
 
@@ -172,7 +193,8 @@ std::string format_summary(const World& world, const Summary& s) {
   o.precision(0);
   o << "  ground area    " << s.ground_area_m2 << " m2\n"
     << "  floor area     " << s.floor_area_m2 << " m2\n"
-    << "  road graph     " << s.buildings + s.roads << " areas in " << s.graph_components << " connected component(s)\n";
+    << "  road graph     " << s.buildings + s.roads << " areas in " << s.graph_components << " connected component(s)\n"
+    << "  warnings       " << s.warnings << (s.warnings ? " (faults the server tolerates, handled as it does)" : "") << "\n";
   return o.str();
 }
 

@@ -12,7 +12,10 @@ int main(int argc, char** argv) {
   }
   try {
     const auto t0 = std::chrono::steady_clock::now();
-    const fais::World world = fais::gis::load_map_folder(argv[1], [](const std::string& note) { std::cout << note << "\n"; });
+    fais::gis::LoadOptions load;
+    load.notes = [](const std::string& note) { std::cout << note << "\n"; };
+    load.warnings = [](const std::string& warning) { std::cout << "warning: " << warning << "\n"; };
+    const fais::World world = fais::gis::load_map_folder(argv[1], load);
     const auto summary = fais::gis::summarise(world);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     std::cout << fais::gis::format_summary(world, summary) << "  loaded in     " << static_cast<int>(ms) << " ms\n";

@@ -74,7 +74,7 @@ const char* use_name(BuildingUse u) {
 
 }  // namespace
 
-Scenario read_scenario(const std::filesystem::path& file, Map& map, const Notes& notes) {
+Scenario read_scenario(const std::filesystem::path& file, Map& map, const Notes& notes, const Notes& warnings) {
   ScenarioFile f{file.string(), {}, {}};
   {
     std::ifstream in(file, std::ios::binary);
@@ -119,41 +119,58 @@ Scenario read_scenario(const std::filesystem::path& file, Map& map, const Notes&
       if (building == nullptr) f.fail(e, kind + " at " + std::to_string(loc) + ": location is a road, expected a building");
       return *building;
     };
+    // The server's scenario keeps a set of ids per kind (gis2/GisScenario), so the same entry
+    // twice is the same entry: it counts once, with a warning. Two different uses of one building
+    // (a refuge that is also a fire station) cannot be both, and stay an error.
+    auto repeated = [&] {
+      if (warnings) {
+        warnings(f.name + ":" + std::to_string(f.line_of(e)) + ": " + kind + " at " + std::to_string(loc) +
+                 " is listed again; counted once, as the server does");
+      }
+    };
     auto make = [&](BuildingUse use) {
       Building& b = need_building();
-      // A second refuge (or station) on the same building would make two agents or two refuges
-      // of one building.
+      if (b.use == use) {
+        repeated();
+        return false;
+      }
       if (b.use != BuildingUse::kOrdinary) {
         f.fail(e, kind + " at " + std::to_string(loc) + ": building is already " + use_name(b.use));
       }
       b.use = use;
+      return true;
     };
     if (kind == "refuge") {
-      make(BuildingUse::kRefuge);
-      s.refuges.push_back({loc, int_attr(f, e, "bedCapacity", 1000), int_attr(f, e, "refillCapacity", 1000)});
+      if (make(BuildingUse::kRefuge)) {
+        s.refuges.push_back({loc, int_attr(f, e, "bedCapacity", 1000), int_attr(f, e, "refillCapacity", 1000)});
+      }
     } else if (kind == "fire") {
       need_building();
-      if (std::find(s.fires.begin(), s.fires.end(), loc) != s.fires.end()) f.fail(e, "fire at " + std::to_string(loc) + ": building already ignited");
-      s.fires.push_back(loc);
+      if (std::find(s.fires.begin(), s.fires.end(), loc) != s.fires.end()) {
+        repeated();
+      } else {
+        s.fires.push_back(loc);
+      }
     } else if (kind == "hydrant") {
       Road* road = map.road(loc);
       if (road == nullptr) f.fail(e, "hydrant at " + std::to_string(loc) + ": location is a building, expected a road");
-      if (road->hydrant) f.fail(e, "hydrant at " + std::to_string(loc) + ": road already has a hydrant");
-      road->hydrant = true;
-      s.hydrants.push_back(loc);
+      if (road->hydrant) {
+        repeated();
+      } else {
+        road->hydrant = true;
+        s.hydrants.push_back(loc);
+      }
     } else if (kind == "gasstation") {
-      make(BuildingUse::kGasStation);
-      building->importance = 5;  // GisScenario: a gas station's importance is 5
-      s.gas_stations.push_back(loc);
+      if (make(BuildingUse::kGasStation)) {
+        building->importance = 5;  // GisScenario: a gas station's importance is 5
+        s.gas_stations.push_back(loc);
+      }
     } else if (kind == "firestation") {
-      make(BuildingUse::kFireStation);
-      s.agents.push_back({loc, AgentKind::kFireStation, loc});
+      if (make(BuildingUse::kFireStation)) s.agents.push_back({loc, AgentKind::kFireStation, loc});
     } else if (kind == "policeoffice") {
-      make(BuildingUse::kPoliceOffice);  // a centre building, but not an agent of ours
-      s.ignored[kind] += 1;
+      if (make(BuildingUse::kPoliceOffice)) s.ignored[kind] += 1;  // a centre building, but not an agent of ours
     } else if (kind == "ambulancecentre") {
-      make(BuildingUse::kAmbulanceCentre);
-      s.ignored[kind] += 1;
+      if (make(BuildingUse::kAmbulanceCentre)) s.ignored[kind] += 1;
     } else if (kind == "firebrigade") {
       brigade_locations.push_back(loc);
     } else if (kind == "policeforce" || kind == "ambulanceteam" || kind == "civilian") {

@@ -275,7 +275,7 @@ KernelNode::~KernelNode() = default;
 
 int KernelNode::run() {
   Impl& n = *impl_;
-  Config config = gis::load_map_config(n.options.map_dir);
+  Config config = gis::load_map_config(n.options.map_dir, n.options.seed);
   if (!n.options.closures_file.empty()) config.merge_file(n.options.closures_file);
   for (const auto& file : n.options.config_files) config.merge_file(file);
   n.config = KernelConfig::from(config);

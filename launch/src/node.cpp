@@ -85,7 +85,7 @@ int run_node(const NodeOptions& options, StopLatch& stop, std::ostream& out) {
   // The run's context as fais run makes it (make_run_context), but `dir` is this host's
   // node folder, where its processes keep their logs, reports and checkpoints.
   say("loading map " + options.map_dir.string());
-  const World world = gis::load_map_folder(options.map_dir, [&](const std::string& note) { say(note); }, options.scenario);
+  const World world = gis::load_map_folder(options.map_dir, map_load_options(options, say));
   RunContext run = make_run_context(world, options);
   const std::vector<EntityId> brigades = scripted_brigades(world, options.agents);
   const std::vector<std::string> names = expand_processes(options.processes, brigades);

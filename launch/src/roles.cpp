@@ -36,6 +36,15 @@ RunContext make_run_context(const World& world, const RunSettings& settings) {
   return run;
 }
 
+gis::LoadOptions map_load_options(const RunSettings& settings, const std::function<void(const std::string&)>& say) {
+  gis::LoadOptions load;
+  load.scenario = settings.scenario;
+  load.seed = settings.seed;
+  load.notes = say;
+  load.warnings = [say](const std::string& line) { say("warning: " + line); };
+  return load;
+}
+
 std::string group_of(const std::string& process) { return process.starts_with("agent_") ? "agents" : process; }
 
 std::vector<EntityId> scripted_brigades(const World& world, int n) {
@@ -78,7 +87,7 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
   auto add = [&](std::initializer_list<std::string> more) { argv.insert(argv.end(), more); };
 
   if (process == "gis") {
-    add({"--map", run.map_dir.string()});
+    add({"--map", run.map_dir.string(), "--seed", std::to_string(run.seed)});
     if (run.scenario) add({"--scenario", run.scenario->string()});
   } else if (process == "kernel") {
     add({"--map", run.map_dir.string(), "--mode", run.mode, "--record", (run.dir / "run.sqlite").string(), "--summary",
@@ -94,7 +103,7 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
   } else if (process.starts_with("agent_")) {
     const std::string id = process.substr(6);
     // Spray as much as one brigade may per cycle, from as far as allowed (resq-fire.cfg).
-    const Config config = gis::load_map_config(run.map_dir);
+    const Config config = gis::load_map_config(run.map_dir, run.seed);
     add({"--want", id, "--seed", std::to_string(run.seed + static_cast<std::uint64_t>(std::stoll(id))), "--report",
          (run.dir / (process + ".json")).string(), "--spray", std::to_string(config.get_int("fire.extinguish.max-sum", 1000)),
          "--spray-range", std::to_string(config.get_int("fire.extinguish.max-distance", 50000)), "--timeout", "120"});

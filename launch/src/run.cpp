@@ -83,8 +83,8 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
 
   // Validate everything before starting anything: a bad map or option is one line and exit 2.
   say("loading map " + options.map_dir.string());
-  World world = gis::load_map_folder(options.map_dir, [&](const std::string& note) { say(note); }, options.scenario);
-  const Config map_config = gis::load_map_config(options.map_dir);
+  World world = gis::load_map_folder(options.map_dir, map_load_options(options, say));
+  const Config map_config = gis::load_map_config(options.map_dir, options.seed);
   RunContext run = make_run_context(world, options);
   const std::string noise_cfg = options.noise.empty() ? std::string() : noise_config(options.noise, map_config);
   std::list<KillState> kills;

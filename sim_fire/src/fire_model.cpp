@@ -248,7 +248,7 @@ void FireModel::Impl::extinguish(StepReport& report) {
 }
 
 void FireModel::Impl::burn(EnergyAccount& account) {
-  const bool java = config.same_gaussian_for_all;
+  const bool java = !config.independent_burn_rates;
   for (std::size_t i = 0; i < buildings.size(); ++i) {
     BuildingState& b = buildings[i];
     b.prev_burned = 0;
@@ -383,7 +383,7 @@ FireModel::FireModel(const Map& map, const Scenario& scenario, const FireConfig&
                            .total_wall_area_m2 = wall_area_m2(src, config.count_closing_wall), .cells = {},
                            .fuel = k.energy_per_m3 * volume});
     m.index.emplace(src.id, i);
-    m.streams.push_back(config.same_gaussian_for_all ? java_stream(seed) : fais_stream(seed, src.id));
+    m.streams.push_back(config.independent_burn_rates ? fais_stream(seed, src.id) : java_stream(seed));
   }
   m.init_air(map);
   for (const Road& r : map.roads)
@@ -407,7 +407,7 @@ FireModel::FireModel(const Map& map, const Scenario& scenario, const FireConfig&
   for (const BrigadeTank& t : m.brigades) m.reported_water.push_back(t.water_l);
   // What a checkpoint must match: the static state built above and the constants of the step.
   Writer w;
-  w.word(seed), w.word(config.same_gaussian_for_all), w.word(m.nx), w.word(m.ny), w.word(n);
+  w.word(seed), w.word(!config.independent_burn_rates), w.word(m.nx), w.word(m.ny), w.word(n);
   for (const double v : {config.air_cell_heat_capacity, config.air_to_air_flow, config.air_to_building_flow,
                          config.energy_loss, config.radiation_coefficient, config.water_thermal_capacity,
                          config.gamma, config.burn_rate_average, config.burn_rate_sd})

@@ -94,7 +94,13 @@ FireConfig FireConfig::from(const Config& config) {
   c.ambulance_centre_inflammable = flag("resq-fire.ambulance_center_inflammable",
                                         "resq-fire.ambulancecenter_inflammable", c.ambulance_centre_inflammable);
   c.count_closing_wall = config.get_bool("fais.fire.count-closing-wall", c.count_closing_wall);
-  c.same_gaussian_for_all = config.get_bool("fais.fire.same-gaussian-for-all", c.same_gaussian_for_all);
+  if (const auto old = config.origin("fais.fire.same-gaussian-for-all")) {
+    // Renamed when the default became the server's: say so rather than ignore a user's choice.
+    throw InputError(old->file + ":" + std::to_string(old->line) +
+                     ": fais.fire.same-gaussian-for-all is gone; the server's single sequence is the default now, "
+                     "and fais.fire.independent-burn-rates: true gives each building its own");
+  }
+  c.independent_burn_rates = config.get_bool("fais.fire.independent-burn-rates", c.independent_burn_rates);
   return c;
 }
 

@@ -27,12 +27,16 @@ int main(int argc, char** argv) {
   app.add_flag("--standalone", alone, "run the model alone from the scenario's fires, no DDS");
   app.add_option("--cycles", standalone.cycles, "--standalone: cycles to run")->check(CLI::PositiveNumber);
   app.add_option("--csv", standalone.csv, "--standalone: write the per-cycle rows here");
+  std::string seeds;
+  app.add_option("--seeds", seeds, "--standalone: seeds A-B, one city and one run each; mean and sd per cycle")
+      ->excludes("--seed");
   fais::transport::add_node_flags(app, flags);
   return fais::transport::guarded_main(app, argc, argv, [&] {
     if (alone) {
       standalone.map_dir = options.map_dir;
       standalone.seed = options.seed;
       standalone.cache_dir = options.cache_dir;
+      if (!seeds.empty()) standalone.seeds = fais::sim_fire::parse_seed_range(seeds);
       return fais::sim_fire::run_standalone_command(standalone, stop, std::cout);
     }
     if (options.resume && options.checkpoint_file.empty()) throw fais::InputError("--resume needs --checkpoint FILE");

@@ -112,7 +112,7 @@ SimFireNode::~SimFireNode() = default;
 
 int SimFireNode::run() {
   Impl& n = *impl_;
-  const Config config = gis::load_map_config(n.options.map_dir);
+  const Config config = gis::load_map_config(n.options.map_dir, n.options.seed);
   const FireConfig fire_config = FireConfig::from(config);
   const RadiationConfig radiation = RadiationConfig::from(config);
 

@@ -1,6 +1,11 @@
 #include "fais/sim_fire/standalone.hpp"
 
+#include <charconv>
 #include <chrono>
+#include <cmath>
+#include <fstream>
+#include <string_view>
+#include <vector>
 #include <cstdio>
 #include <ostream>
 
@@ -10,11 +15,122 @@
 
 namespace fais::sim_fire {
 
-int run_standalone_command(const StandaloneOptions& options, StopLatch& stop, std::ostream& out) {
+namespace {
+
+/// Mean and sample standard deviation of one figure across the seeds' runs.
+struct Spread {
+  double mean = 0, sd = 0;
+};
+Spread spread(const std::vector<double>& v) {
+  Spread s;
+  if (v.empty()) return s;
+  for (double x : v) s.mean += x;
+  s.mean /= static_cast<double>(v.size());
+  if (v.size() > 1) {
+    double ss = 0;
+    for (double x : v) ss += (x - s.mean) * (x - s.mean);
+    s.sd = std::sqrt(ss / static_cast<double>(v.size() - 1));
+  }
+  return s;
+}
+
+int run_seed_range(const StandaloneOptions& options, StopLatch& stop, std::ostream& out) {
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  const World world = gis::load_map_folder(options.map_dir);
-  const Config config = gis::load_map_config(options.map_dir);
+  const auto [first, last] = *options.seeds;
+  const std::uint64_t count = last - first + 1;
+  std::vector<std::vector<CycleRow>> runs;
+  std::string map_name;
+  char line[200];
+  for (std::uint64_t seed = first; seed <= last && !stop.stopped(); ++seed) {
+    gis::LoadOptions load;
+    load.seed = seed;  // a new city: floors and materials drawn from this seed
+    const World world = gis::load_map_folder(options.map_dir, load);
+    const Config config = gis::load_map_config(options.map_dir, seed);
+    map_name = world.map.name;
+    ViewFactors factors = load_or_compute(world.map, RadiationConfig::from(config), seed, options.cache_dir);
+    runs.push_back(run_standalone(world, config, seed, options.cycles, std::move(factors)));
+    const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double left = elapsed / static_cast<double>(runs.size()) * static_cast<double>(count - runs.size());
+    std::snprintf(line, sizeof line, "firesim: seed %llu (%zu/%llu): final score %.4f, %u burning, %u burnt out; %.1f s, about %.0f s left",
+                  static_cast<unsigned long long>(seed), runs.size(), static_cast<unsigned long long>(count),
+                  runs.back().empty() ? 1.0 : runs.back().back().damage_score, runs.back().empty() ? 0U : runs.back().back().burning,
+                  runs.back().empty() ? 0U : runs.back().back().burnt_out, elapsed, left);
+    out << line << std::endl;
+  }
+  if (runs.size() < count) out << "firesim: interrupted after " << runs.size() << " of " << count << " seeds" << std::endl;
+  if (runs.empty()) return kExitOk;
+
+  const int cycles = static_cast<int>(runs.front().size());
+  struct Row {
+    int cycle;
+    Spread burning, burnt_out, score;
+  };
+  std::vector<Row> rows;
+  for (int c = 0; c < cycles; ++c) {
+    std::vector<double> burning, burnt_out, score;
+    for (const auto& run : runs) {
+      burning.push_back(run[static_cast<std::size_t>(c)].burning);
+      burnt_out.push_back(run[static_cast<std::size_t>(c)].burnt_out);
+      score.push_back(run[static_cast<std::size_t>(c)].damage_score);
+    }
+    rows.push_back({c + 1, spread(burning), spread(burnt_out), spread(score)});
+  }
+  out << "firesim: " << map_name << ", seeds " << first << "-" << first + runs.size() - 1
+      << ", mean and standard deviation over " << runs.size() << " cities\n"
+      << "cycle   burning         burnt out       score" << std::endl;
+  const int step = std::max(1, cycles / 10);
+  for (const Row& r : rows) {
+    if (r.cycle % step != 0 && r.cycle != 50 && r.cycle != 100 && r.cycle != cycles) continue;
+    std::snprintf(line, sizeof line, "%5d   %6.1f +- %-5.1f  %6.1f +- %-5.1f  %.4f +- %.4f", r.cycle, r.burning.mean,
+                  r.burning.sd, r.burnt_out.mean, r.burnt_out.sd, r.score.mean, r.score.sd);
+    out << line << std::endl;
+  }
+  if (!options.csv.empty()) {
+    std::ofstream csv(options.csv, std::ios::trunc);
+    csv << "cycle,seeds,burning_mean,burning_sd,burnt_out_mean,burnt_out_sd,score_mean,score_sd\n";
+    for (const Row& r : rows) {
+      std::snprintf(line, sizeof line, "%d,%zu,%.4f,%.4f,%.4f,%.4f,%.6f,%.6f\n", r.cycle, runs.size(), r.burning.mean,
+                    r.burning.sd, r.burnt_out.mean, r.burnt_out.sd, r.score.mean, r.score.sd);
+      csv << line;
+    }
+    if (!csv.flush()) throw Error("cannot write " + options.csv.string());
+    out << "firesim: wrote " << rows.size() << " rows to " << options.csv.string() << std::endl;
+  }
+  std::snprintf(line, sizeof line, "firesim: %zu seeds in %.1f s", runs.size(),
+                std::chrono::duration<double>(Clock::now() - t0).count());
+  out << line << std::endl;
+  return kExitOk;
+}
+
+}  // namespace
+
+std::pair<std::uint64_t, std::uint64_t> parse_seed_range(const std::string& text) {
+  const auto dash = text.find('-');
+  auto number = [&](std::string_view s) {
+    std::uint64_t v = 0;
+    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (s.empty() || ec != std::errc() || end != s.data() + s.size()) {
+      throw InputError("--seeds '" + text + "': expected A-B with A <= B, two non-negative integers");
+    }
+    return v;
+  };
+  const std::string_view all(text);
+  const std::uint64_t a = number(all.substr(0, dash));
+  const std::uint64_t b = dash == std::string_view::npos ? a : number(all.substr(dash + 1));
+  if (b < a) throw InputError("--seeds '" + text + "': the first seed is after the last");
+  if (b - a >= 100000) throw InputError("--seeds '" + text + "': more than 100000 seeds");
+  return {a, b};
+}
+
+int run_standalone_command(const StandaloneOptions& options, StopLatch& stop, std::ostream& out) {
+  if (options.seeds) return run_seed_range(options, stop, out);
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  gis::LoadOptions load;
+  load.seed = options.seed;
+  const World world = gis::load_map_folder(options.map_dir, load);
+  const Config config = gis::load_map_config(options.map_dir, options.seed);
   const FireConfig fire_config = FireConfig::from(config);
   const std::uint64_t seed = options.seed.value_or(world.seed);
   CacheOutcome cache;

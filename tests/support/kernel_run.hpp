@@ -64,7 +64,7 @@ inline void write_scenario(const std::filesystem::path& file, const std::vector<
 /// fires, so they see fires and spray from the first cycles (the fault and multi-host tests, whose
 /// scores must then depend on every extinguish command). Returns the brigades' ids, ascending.
 inline std::vector<fais::EntityId> write_brigades_at_fires(const std::filesystem::path& file, std::size_t n) {
-  const fais::World world = fais::gis::load_map_folder(sakae(), {});
+  const fais::World world = fais::gis::load_map_folder(sakae());
   std::vector<fais::EntityId> at;
   for (fais::EntityId fire : world.scenario.fires) {
     const fais::Building* b = world.map.building(fire);

@@ -120,12 +120,9 @@ TEST_CASE("map.gml bad number is an InputError naming the line and the text", "[
   });
 }
 
-TEST_CASE("map.gml polygon that does not close is an InputError naming the area's face",
+TEST_CASE("map.gml polygon of fewer than 3 edges is an InputError naming the area's face",
           "[unit][gis][bad_input]") {
   require_faults("bad_polygon", {
-      // 956's first side runs 771 -> 419 and the next starts at 419; turned round it ends at 771.
-      {kGml, R"(<rcr:building gml:id="956">)", R"(orientation="-" xlink:href="#772")",
-       R"(orientation="+" xlink:href="#772")", "<gml:Face", "polygon of area 956 does not close"},
       {kGml, R"(<rcr:building gml:id="956">)",
        R"(<gml:directedEdge orientation="-" xlink:href="#564"/>
         <gml:directedEdge orientation="-" xlink:href="#563"/>
@@ -181,8 +178,6 @@ TEST_CASE("scenario.xml location that is not an area of the right kind is an Inp
        "hydrant at 248: location is a building, expected a road"},
       {kScenario, kFire, "<rcr:fire", R"(<rcr:gasstation rcr:location="255"/><rcr:fire)", "",
        "gasstation at 255: building is already a refuge"},
-      {kScenario, kFire, "<rcr:fire", R"(<rcr:fire rcr:location="248"/><rcr:fire)", "",
-       "fire at 248: building already ignited"},
   });
 }
 

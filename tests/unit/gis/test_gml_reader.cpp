@@ -59,7 +59,8 @@ TEST_CASE("read_gml counts agree with an independent scan of every bundled map",
 void check_geometry(const std::string& name) {
   const fais_test::ScannedGml& scan = scanned_gml(name);
   const fais::Map& sut = bundled_gml(name);
-  auto mm = [](double m) { return static_cast<std::int32_t>(std::lround(m * 1000.0)); };
+  // Truncated to the mm, as the server's (int) casts (fais.gis.round-coordinates is off).
+  auto mm = [](double m) { return static_cast<std::int32_t>(m * 1000.0); };
 
   REQUIRE(sut.extent == fais::Point{mm(scan.max_x - scan.min_x), mm(scan.max_y - scan.min_y)});
   std::size_t checked_buildings = 0;

@@ -131,7 +131,7 @@ TEST_CASE("FireConfig reads sakae's resq-fire.cfg", "[unit][sim_fire]") {
   REQUIRE_FALSE(sut.refuge_inflammable);
   REQUIRE_FALSE(sut.fire_station_inflammable);
   REQUIRE_FALSE(sut.count_closing_wall);
-  REQUIRE_FALSE(sut.same_gaussian_for_all);
+  REQUIRE_FALSE(sut.independent_burn_rates);
 }
 
 TEST_CASE("FireConfig names the file, line and key of a bad value", "[unit][sim_fire]") {
@@ -207,7 +207,7 @@ TEST_CASE("One burn step turns init fuel x T/1000 x g of fuel into energy", "[un
 TEST_CASE("The server's burn-rate draws are java.util.Random(seed)'s Gaussians for every building",
           "[unit][sim_fire]") {
   FireConfig server;
-  server.same_gaussian_for_all = true;
+  server.independent_burn_rates = false;
   const auto world = world_of({square(1, 0, 0), square(2, 100000, 0)}, {1, 2});
   auto sut = FireModel(world, server, {}, kSeed);
 
@@ -456,7 +456,7 @@ TEST_CASE("write_csv writes a header and one line per cycle", "[unit][sim_fire]"
 TEST_CASE("Fuel never rises and the energy account balances every step", "[unit][sim_fire]") {
   const bool server_draws = GENERATE(false, true);
   FireConfig config;
-  config.same_gaussian_for_all = server_draws;
+  config.independent_burn_rates = !server_draws;
   auto sut = FireModel(block(5, {7, 19}), config, block_factors(5), kSeed);
   std::vector<double> fuel(25);
 
@@ -522,7 +522,7 @@ TEST_CASE("More water never leaves a building hotter than less water", "[unit][s
 TEST_CASE("A restored checkpoint continues exactly as the saved model", "[unit][sim_fire]") {
   const bool server_draws = GENERATE(false, true);
   FireConfig config;
-  config.same_gaussian_for_all = server_draws;
+  config.independent_burn_rates = !server_draws;
   const auto world = block(4, {6});
   auto sut = FireModel(world, config, block_factors(4), kSeed);
   for (int c = 0; c < 25; ++c) sut.step();

@@ -172,19 +172,19 @@ TEST_CASE("RadiationConfig reads the server's ray keys and FAIS's shared-wall sw
   fais::Config config;
   config.set("resq-fire.ray_rate", "0.002");
   config.set("resq-fire.max_ray_distance", "150000");
-  config.set("fais.fire.ignore-touching-walls", "false");
+  config.set("fais.fire.ignore-touching-walls", "true");
   config.set("fais.fire.inner-face-wins", "true");
 
   const RadiationConfig sut = RadiationConfig::from(config);
 
   REQUIRE(sut.ray_rate == 0.002);
   REQUIRE(sut.max_ray_distance_mm == 150000);
-  REQUIRE_FALSE(sut.ignore_touching_walls);
+  REQUIRE(sut.ignore_touching_walls);
   REQUIRE(sut.inner_face_wins);
   const RadiationConfig from_empty = RadiationConfig::from(fais::Config{});
   REQUIRE(from_empty.ray_rate == defaults.ray_rate);
   REQUIRE(from_empty.max_ray_distance_mm == defaults.max_ray_distance_mm);
-  REQUIRE(from_empty.ignore_touching_walls);
+  REQUIRE_FALSE(from_empty.ignore_touching_walls);
   REQUIRE_FALSE(from_empty.inner_face_wins);
   const RadiationConfig from_map = RadiationConfig::from(fais::gis::load_map_config(fs::path(FAIS_SOURCE_DIR) / "maps/test"));
   REQUIRE(from_map.ray_rate == 0.0025);

@@ -128,7 +128,10 @@ struct Scenario {
 struct World {
   Map map;
   Scenario scenario;
-  std::uint64_t seed = 0; ///< random.seed of the map's config
+  std::uint64_t seed = 0; ///< random.seed of the map's config (or the run's --seed, which replaces it)
+  /// Faults in the map folder that the loader tolerated as the server does, one line each
+  /// ("<file>:<line>: ..."). Only where the files were read: not sent over DDS.
+  std::vector<std::string> warnings;
 };
 
 }  // namespace fais

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -13,6 +14,7 @@
 
 #include "fais/core/config.hpp"
 #include "fais/core/world.hpp"
+#include "fais/gis/map_loader.hpp"
 
 namespace fais::launch {
 
@@ -63,9 +65,14 @@ struct RunContext {
 
 /// The context of a run on `world` from `settings` (dir left empty: each host's own folder;
 /// bin_dir the running executable's folder, build/bin).
-/// --seed drives the run's draws (comms noise, damage, the fire, transport loss); the map's
-/// floors and materials stay drawn from its random.seed, as the GIS does. Throws InputError.
+/// --seed is the map's random.seed for every process and every draw: the city's floors and
+/// materials (the gis is given it too), the fire, the kernel's comms noise and damage, the
+/// scripted agents, transport loss. Throws InputError.
 RunContext make_run_context(const World& world, const RunSettings& settings);
+
+/// How `fais run` and `fais node` load the map folder: the settings' scenario and seed, notes and
+/// warnings to `say` (warnings prefixed "warning: ").
+gis::LoadOptions map_load_options(const RunSettings& settings, const std::function<void(const std::string&)>& say);
 
 /// The group a process belongs to for --drop and --remote: "agents" for agent_<id>, else its name.
 std::string group_of(const std::string& process);

@@ -62,11 +62,11 @@ struct FireConfig {
   /// fais.fire.count-closing-wall. false (default, the server): the wall from the last apex back to
   /// the first is cast from but its area is not in totalWallArea, so it radiates nothing.
   bool count_closing_wall = false;
-  /// fais.fire.same-gaussian-for-all. false (default, FAIS): each building draws g from its own
-  /// stream seeded from (seed, building id), so buildings burn independently. true (the server):
-  /// every building replays the one java.util.Random(seed) Gaussian sequence, bit for bit, so the
-  /// k-th burning step of every building has the same g.
-  bool same_gaussian_for_all = false;
+  /// fais.fire.independent-burn-rates. false (default, the server): every building replays the
+  /// one java.util.Random(seed) Gaussian sequence, bit for bit, so the k-th burning step of every
+  /// building has the same g. true (FAIS's switch): each building draws g from its own stream
+  /// seeded from (seed, building id), so buildings burn independently.
+  bool independent_burn_rates = false;
 
   /// Reads every key above; absent keys keep the defaults.
   static FireConfig from(const Config& config);

@@ -21,11 +21,11 @@ struct RadiationConfig {
   double ray_rate = 0.0025;
   double max_ray_distance_mm = 200000;
   /// Where two buildings share a wall each has its own copy, which passes through the start of
-  /// every ray leaving the other copy. true (FAIS's choice): hits closer than 1 mm to the ray's
-  /// start are ignored, so a ray crosses the shared wall to whatever lies beyond. false: the
-  /// server's behaviour, where such a hit counts or not by floating-point rounding
-  /// (rcrs-model.md 9). Key fais.fire.ignore-touching-walls.
-  bool ignore_touching_walls = true;
+  /// every ray leaving the other copy. false (default, the server): such a hit counts or not by
+  /// floating-point rounding (rcrs-model.md 9). true (FAIS's switch): hits closer than 1 mm to the
+  /// ray's start are ignored, so a ray crosses the shared wall to whatever lies beyond. Key
+  /// fais.fire.ignore-touching-walls.
+  bool ignore_touching_walls = false;
   /// The other end of the same problem: a ray from inside A that reaches the A|B wall hits both
   /// copies at distances that differ only by rounding, so the nearest is a coin flip between a
   /// self hit and a hit on B. true: among hits within 1 mm of
