@@ -116,7 +116,8 @@ struct GmlEdge {
 /// one warning here, and the outline is the server's.
 template <typename AreaT>
 AreaT read_face(const GmlFile& f, const pugi::xml_node& element, const std::unordered_map<EntityId, Point>& nodes,
-                const std::unordered_map<EntityId, GmlEdge>& edges, const Notes& warnings) {
+                const std::unordered_map<EntityId, Centroid>& exact, const std::unordered_map<EntityId, GmlEdge>& edges,
+                bool round_to_mm, const Notes& warnings) {
   AreaT area;
   area.id = id_attr(f, element);
   const pugi::xml_node face = child(element, "Face");
@@ -156,9 +157,32 @@ AreaT read_face(const GmlFile& f, const pugi::xml_node& element, const std::unor
       break;
     }
   }
-  area.area_m2 = std::abs(signed_area_mm2(area.apexes)) / 1e6;
-  const Centroid c = centroid(area.apexes);
-  area.centroid = {static_cast<std::int32_t>(std::lround(c.x)), static_cast<std::int32_t>(std::lround(c.y))};
+  // Area and centroid from the file's coordinates, not the mm grid: the server computes both on
+  // the converted doubles (GMLWorldModelCreator.convertShapeToPoints) and casts the centroid to int.
+  std::vector<Centroid> outline;
+  outline.reserve(from_nodes.size());
+  outline.push_back(exact.at(from_nodes.front()));
+  for (std::size_t i = 0; i + 1 < to_nodes.size(); ++i) outline.push_back(exact.at(to_nodes[i]));
+  double twice = 0, cx = 0, cy = 0;
+  const double ox = outline[0].x, oy = outline[0].y;  // about the first vertex, for precision
+  for (std::size_t i = 0; i < outline.size(); ++i) {
+    const double ax = outline[i].x - ox, ay = outline[i].y - oy;
+    const double bx = outline[(i + 1) % outline.size()].x - ox, by = outline[(i + 1) % outline.size()].y - oy;
+    const double cross = ax * by - bx * ay;
+    twice += cross;
+    cx += (ax + bx) * cross;
+    cy += (ay + by) * cross;
+  }
+  area.area_m2 = std::abs(twice) / 2 / 1e6;
+  Centroid c{ox, oy};
+  if (twice != 0) {
+    c = {ox + cx / (3 * twice), oy + cy / (3 * twice)};
+  } else {  // a sliver: the vertex mean, so it still has a position
+    c = {0, 0};
+    for (const Centroid& p : outline) c = {c.x + p.x / static_cast<double>(outline.size()), c.y + p.y / static_cast<double>(outline.size())};
+  }
+  auto to_grid = [round_to_mm](double v) { return static_cast<std::int32_t>(round_to_mm ? std::lround(v) : static_cast<long>(v)); };
+  area.centroid = {to_grid(c.x), to_grid(c.y)};
   return area;
 }
 
@@ -223,8 +247,13 @@ Map read_gml(const std::filesystem::path& file, const GmlOptions& options) {
     return static_cast<std::int32_t>(round_to_mm ? std::lround(mm) : static_cast<long>(mm));
   };
   std::unordered_map<EntityId, Point> nodes;
+  std::unordered_map<EntityId, Centroid> exact;  // the same in mm before the cast
   nodes.reserve(raw_nodes.size());
-  for (const auto& [id, p] : raw_nodes) nodes.emplace(id, Point{to_mm(p.x, min_x), to_mm(p.y, min_y)});
+  exact.reserve(raw_nodes.size());
+  for (const auto& [id, p] : raw_nodes) {
+    nodes.emplace(id, Point{to_mm(p.x, min_x), to_mm(p.y, min_y)});
+    exact.emplace(id, Centroid{(p.x - min_x) * 1000.0, (p.y - min_y) * 1000.0});
+  }
 
   std::unordered_map<EntityId, GmlEdge> edges;
   for (pugi::xml_node e : child(root, "edgelist").children()) {
@@ -254,7 +283,7 @@ Map read_gml(const std::filesystem::path& file, const GmlOptions& options) {
   std::unordered_map<EntityId, pugi::xml_node> area_element;
   for (pugi::xml_node b : child(root, "buildinglist").children()) {
     if (b.type() != pugi::node_element) continue;
-    Building building = read_face<Building>(f, b, nodes, edges, options.warnings);
+    Building building = read_face<Building>(f, b, nodes, exact, edges, round_to_mm, options.warnings);
     claim(area_ids, b, building.id);
     const pugi::xml_node face = child(b, "Face");
     building.floors = int_attr(f, face, "floors", 1);
@@ -269,7 +298,7 @@ Map read_gml(const std::filesystem::path& file, const GmlOptions& options) {
   }
   for (pugi::xml_node r : child(root, "roadlist").children()) {
     if (r.type() != pugi::node_element) continue;
-    Road road = read_face<Road>(f, r, nodes, edges, options.warnings);
+    Road road = read_face<Road>(f, r, nodes, exact, edges, round_to_mm, options.warnings);
     claim(area_ids, r, road.id);
     area_element.emplace(road.id, r);
     map.roads.push_back(std::move(road));

@@ -16,9 +16,9 @@ using fais_test::scanned_gml;
 
 using fais_test::kBundledMaps;
 
-// Half a millimetre: a centroid is rounded to the mm grid, so it may sit up to 0.5 mm from the
-// exact one; the slack covers double vs long double arithmetic.
-constexpr double kCentroidToleranceMm = 0.5 + 1e-6;
+// One millimetre: a centroid is truncated to the mm grid, as the server's (int) cast, so it may
+// sit up to 1 mm below the exact one; the slack covers double vs long double arithmetic.
+constexpr double kCentroidToleranceMm = 1.0 + 1e-6;
 
 // The file's coordinates have three decimals, so in mm they are integers and twice an area is an
 // integer number of mm^2: areas come in steps of 5e-7 m^2. Adding 1e-7 m^2 (well under a step,

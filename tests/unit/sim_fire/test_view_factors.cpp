@@ -384,7 +384,7 @@ TEST_CASE("A changed ray rate, seed or shared-wall rule uses another file and ne
   const int change = GENERATE(0, 1, 2);
   const RadiationConfig config = change == 0   ? config_with(0.002)
                                  : change == 1 ? RadiationConfig{}
-                                               : config_with(RadiationConfig{}.ray_rate, false);
+                                               : config_with(RadiationConfig{}.ray_rate, true);
   const std::uint64_t seed = change == 1 ? kOtherSeed : kSeed;
 
   const ViewFactors sut = load_or_compute(map, config, seed, dir.path(), &changed);
