@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "e2e.hpp"
@@ -75,3 +76,56 @@ TEST_CASE("fais run exits 2 on a missing map and starts nothing", "[e2e][run][ba
 }
 
 }  // namespace
+
+namespace {
+
+/// A whole run of `map` for 30 cycles (no agents), with `extra` options; its kernel cycle table.
+/// run.json must record `seed` as the run's seed.
+std::vector<fais::kernel::CycleRow> cycles_of_run(const fais_test::ScratchDir& dir, const std::string& tag,
+                                                  const std::filesystem::path& map, std::vector<std::string> extra,
+                                                  std::uint64_t seed) {
+  auto argv = run_argv(map, dir / tag);
+  argv.back() = "30";  // --cycles
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  Process run("fais_run", argv, dir / (tag + ".log"));
+  const auto exit = run.wait_until(std::chrono::steady_clock::now() + 90s);
+  INFO("fais_run output:\n" << read_file(dir / (tag + ".log")));
+  REQUIRE(exit.has_value());
+  REQUIRE(exit->ok());
+  std::vector<std::filesystem::path> folders;
+  for (const auto& e : std::filesystem::directory_iterator(dir / tag)) folders.push_back(e.path());
+  REQUIRE(folders.size() == 1);
+  const auto record = nlohmann::json::parse(read_file(folders[0] / "run.json"));
+  CHECK(record["options"]["seed"].get<std::uint64_t>() == seed);
+  return fais::kernel::RunRecord::read_cycles(folders[0] / "run.sqlite");
+}
+
+}  // namespace
+
+TEST_CASE("fais run --seed S plays the world of random.seed S: the same record, and another seed another city",
+          "[e2e][run][seed]") {
+  // Sakae draws floors and materials from random.seed (gis.cfg), so the seed changes the city.
+  constexpr std::uint64_t kSeed = 11;
+  const fais_test::ScratchDir dir("run_seed");
+  const std::filesystem::path copy = dir / "sakae";
+  std::filesystem::copy(fais_test::bundled_map("sakae"), copy, std::filesystem::copy_options::recursive);
+  const std::filesystem::path common = copy / "config" / "common.cfg";
+  std::string cfg = read_file(common);
+  const auto at = cfg.find("random.seed");
+  REQUIRE(at != std::string::npos);
+  cfg.replace(at, cfg.find('\n', at) - at, "random.seed: " + std::to_string(kSeed));
+  { std::ofstream(common, std::ios::trunc) << cfg; }
+
+  const auto by_option = cycles_of_run(dir, "option", fais_test::bundled_map("sakae"), {"--seed", std::to_string(kSeed)}, kSeed);
+  const auto by_config = cycles_of_run(dir, "config", copy, {}, kSeed);
+  const auto other = cycles_of_run(dir, "other", fais_test::bundled_map("sakae"), {"--seed", std::to_string(kSeed + 1)}, kSeed + 1);
+
+  REQUIRE(by_option.size() == 30);
+  REQUIRE(by_config.size() == by_option.size());
+  for (std::size_t i = 0; i < by_option.size(); ++i) {
+    INFO("cycle " << by_option[i].cycle);
+    CHECK(by_option[i].building_damage_score == by_config[i].building_damage_score);
+    CHECK(by_option[i].buildings_on_fire == by_config[i].buildings_on_fire);
+  }
+  CHECK(other.back().building_damage_score != by_option.back().building_damage_score);
+}
