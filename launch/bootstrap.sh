@@ -28,6 +28,12 @@ fais_missing_packages() {
   [ ${#missing[@]} -eq 0 ] || printf '%s\n' "${missing[@]}"
 }
 
+# A tty gets one line rewritten in place; a pipe or file gets a few whole lines, so logs stay clean.
+fais_progress() {
+  if [ -t 2 ]; then printf '\r\033[K[fais] %s' "$*" >&2; else printf '[fais] %s\n' "$*" >&2; fi
+}
+fais_progress_end() { if [ -t 2 ]; then printf '\n' >&2; fi; }
+
 fais_install() {
   local missing
   mapfile -t missing < <(fais_missing_packages)
@@ -39,12 +45,37 @@ fais_install() {
     return 1
   fi
   fais_log "installing ${#missing[@]} missing Debian package(s): ${missing[*]}"
-  local t0=$SECONDS
-  DEBIAN_FRONTEND=noninteractive apt-get update -q >/dev/null
-  DEBIAN_FRONTEND=noninteractive $line -q >/dev/null
+  local t0=$SECONDS log=${TMPDIR:-/tmp}/fais-apt.$$.log
+  fais_progress "apt-get update ..."
+  if ! DEBIAN_FRONTEND=noninteractive apt-get update -q >"$log" 2>&1; then
+    fais_progress_end; cat "$log" >&2; fais_log "apt-get update failed"; return 1
+  fi
+  # apt's machine-readable status (APT::Status-Fd) says which package it is at and how far along;
+  # its human output goes to the log, shown only on failure.
+  local last=-1 kind pkg pct desc
+  while IFS=: read -r kind pkg pct desc; do
+    case "$kind" in
+      dlstatus|pmstatus) ;;
+      *) continue ;;
+    esac
+    pct=${pct%%.*}
+    # A tty sees every step; a pipe one line per tenth.
+    if [ -t 2 ] || [ $((pct / 10)) -ne "$last" ]; then
+      last=$((pct / 10))
+      fais_progress "installing: ${pct}% ($([ "$kind" = dlstatus ] && echo downloading || echo "$desc"), $((SECONDS - t0)) s)"
+    fi
+  done < <(DEBIAN_FRONTEND=noninteractive $line -q -o APT::Status-Fd=3 3>&1 >>"$log" 2>&1 || true)
+  fais_progress_end
+  # Whatever apt's exit, the packages are there or not.
+  if [ -n "$(fais_missing_packages)" ]; then
+    tail -40 "$log" >&2; fais_log "installing failed; the full log is $log"; return 1
+  fi
+  rm -f "$log"
   fais_log "installed in $((SECONDS - t0)) s"
 }
 
+# Builds the given targets (default: everything). Each command builds only what it runs, so a
+# first `./fais run` does not wait for the tests, the bench or the spy.
 fais_build() {
   if [ ! -f "$FAIS_BUILD_DIR/build.ninja" ]; then
     fais_log "configuring $FAIS_BUILD_DIR"
@@ -54,18 +85,39 @@ fais_build() {
   elif [ -n "${FAIS_CMAKE_ARGS:-}" ]; then
     cmake "$FAIS_BUILD_DIR" ${FAIS_CMAKE_ARGS} >/dev/null
   fi
-  fais_log "building (ninja -j$(nproc)) ..."
-  local t0=$SECONDS
-  # Ninja prints one progress line per step; keep the last one visible, the rest only on failure.
-  if ! cmake --build "$FAIS_BUILD_DIR" -j"$(nproc)" >"$FAIS_BUILD_DIR/fais-build.log" 2>&1; then
-    grep -E 'error|FAILED' -A3 "$FAIS_BUILD_DIR/fais-build.log" | head -60 >&2 || true
-    fais_log "build failed; the full log is $FAIS_BUILD_DIR/fais-build.log"
+  local targets=("$@") t0=$SECONDS
+  # Nothing to do is the common case: ask ninja first, so a second run prints nothing and starts at once.
+  if ninja -C "$FAIS_BUILD_DIR" -n "${targets[@]}" 2>/dev/null | grep -q '^ninja: no work to do'; then
+    return 0
+  fi
+  local what=${targets[*]:-everything}
+  fais_log "building $what (ninja -j$(nproc)) ..."
+  # ninja's own count of steps done and to do, with the time so far (NINJA_STATUS); the full output
+  # goes to the log, shown only on failure.
+  local log="$FAIS_BUILD_DIR/fais-build.log" lastpct=-1 status done total rest
+  : >"$log"
+  while IFS= read -r status; do
+    printf '%s\n' "$status" >>"$log"
+    [[ $status =~ ^\[([0-9]+)/([0-9]+)\]\ (.*)$ ]] || continue
+    done=${BASH_REMATCH[1]} total=${BASH_REMATCH[2]} rest=${BASH_REMATCH[3]}
+    local pct=$((100 * done / total))
+    if [ -t 2 ] || [ $((pct / 10)) -ne "$lastpct" ]; then
+      lastpct=$((pct / 10))
+      rest=${rest##* }
+      fais_progress "building: $done/$total steps, $((SECONDS - t0)) s (${rest##*/})"
+    fi
+  done < <(NINJA_STATUS='[%f/%t] ' cmake --build "$FAIS_BUILD_DIR" -j"$(nproc)" ${targets[@]:+--target "${targets[@]}"} 2>&1; echo "fais-build-exit $?")
+  fais_progress_end
+  if ! tail -1 "$log" | grep -qx 'fais-build-exit 0'; then
+    grep -E 'error|FAILED' -A3 "$log" | head -60 >&2 || true
+    fais_log "build failed; the full log is $log"
     return 1
   fi
   fais_log "built in $((SECONDS - t0)) s"
 }
 
+# Installs what is missing and builds the given targets (default: everything).
 fais_bootstrap() {
   fais_install
-  fais_build
+  fais_build "$@"
 }
