@@ -32,7 +32,16 @@ fais_missing_packages() {
 fais_progress() {
   if [ -t 2 ]; then printf '\r\033[K[fais] %s' "$*" >&2; else printf '[fais] %s\n' "$*" >&2; fi
 }
-fais_progress_end() { if [ -t 2 ]; then printf '\n' >&2; fi; }
+fais_progress_end() { if [ -t 2 ]; then printf '\n' >&2; fi; FAIS_PROGRESS_TENTH=-1; }
+
+# fais_progress_at PERCENT TEXT: every step on a tty, the first step of each tenth when piped.
+FAIS_PROGRESS_TENTH=-1
+fais_progress_at() {
+  if [ -t 2 ] || [ $(($1 / 10)) -ne "$FAIS_PROGRESS_TENTH" ]; then
+    FAIS_PROGRESS_TENTH=$(($1 / 10))
+    fais_progress "$2"
+  fi
+}
 
 fais_install() {
   local missing
@@ -52,18 +61,14 @@ fais_install() {
   fi
   # apt's machine-readable status (APT::Status-Fd) says which package it is at and how far along;
   # its human output goes to the log, shown only on failure.
-  local last=-1 kind pkg pct desc
+  local kind pkg pct desc
   while IFS=: read -r kind pkg pct desc; do
     case "$kind" in
       dlstatus|pmstatus) ;;
       *) continue ;;
     esac
     pct=${pct%%.*}
-    # A tty sees every step; a pipe one line per tenth.
-    if [ -t 2 ] || [ $((pct / 10)) -ne "$last" ]; then
-      last=$((pct / 10))
-      fais_progress "installing: ${pct}% ($([ "$kind" = dlstatus ] && echo downloading || echo "$desc"), $((SECONDS - t0)) s)"
-    fi
+    fais_progress_at "$pct" "installing: ${pct}% ($([ "$kind" = dlstatus ] && echo downloading || echo "$desc"), $((SECONDS - t0)) s)"
   done < <(DEBIAN_FRONTEND=noninteractive $line -q -o APT::Status-Fd=3 3>&1 >>"$log" 2>&1 || true)
   fais_progress_end
   # Whatever apt's exit, the packages are there or not.
@@ -94,18 +99,14 @@ fais_build() {
   fais_log "building $what (ninja -j$(nproc)) ..."
   # ninja's own count of steps done and to do, with the time so far (NINJA_STATUS); the full output
   # goes to the log, shown only on failure.
-  local log="$FAIS_BUILD_DIR/fais-build.log" lastpct=-1 status done total rest
+  local log="$FAIS_BUILD_DIR/fais-build.log" status done total rest
   : >"$log"
   while IFS= read -r status; do
     printf '%s\n' "$status" >>"$log"
     [[ $status =~ ^\[([0-9]+)/([0-9]+)\]\ (.*)$ ]] || continue
     done=${BASH_REMATCH[1]} total=${BASH_REMATCH[2]} rest=${BASH_REMATCH[3]}
-    local pct=$((100 * done / total))
-    if [ -t 2 ] || [ $((pct / 10)) -ne "$lastpct" ]; then
-      lastpct=$((pct / 10))
-      rest=${rest##* }
-      fais_progress "building: $done/$total steps, $((SECONDS - t0)) s (${rest##*/})"
-    fi
+    rest=${rest##* }
+    fais_progress_at $((100 * done / total)) "building: $done/$total steps, $((SECONDS - t0)) s (${rest##*/})"
   done < <(NINJA_STATUS='[%f/%t] ' cmake --build "$FAIS_BUILD_DIR" -j"$(nproc)" ${targets[@]:+--target "${targets[@]}"} 2>&1; echo "fais-build-exit $?")
   fais_progress_end
   if ! tail -1 "$log" | grep -qx 'fais-build-exit 0'; then

@@ -1,22 +1,25 @@
 #include "fais/core/geometry.hpp"
 
 namespace fais {
+namespace {
 
-double signed_area_mm2(std::span<const Point> polygon) {
+template <typename P>
+double signed_area_of(std::span<const P> polygon) {
   const std::size_t n = polygon.size();
   if (n < 3) return 0.0;
   // Shoelace in long double: sakae's coordinates reach 1.3e6 mm, so cross products reach ~1e12
   // and exact integer sums would fit int64, but the centroid below needs fractions anyway.
   long double twice = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const Point& a = polygon[i];
-    const Point& b = polygon[(i + 1) % n];
+    const P& a = polygon[i];
+    const P& b = polygon[(i + 1) % n];
     twice += static_cast<long double>(a.x) * b.y - static_cast<long double>(b.x) * a.y;
   }
   return static_cast<double>(twice / 2);
 }
 
-Centroid centroid(std::span<const Point> polygon) {
+template <typename P>
+Centroid centroid_of(std::span<const P> polygon) {
   const std::size_t n = polygon.size();
   if (n == 0) return {};
   long double twice = 0, cx = 0, cy = 0;
@@ -32,7 +35,7 @@ Centroid centroid(std::span<const Point> polygon) {
   }
   if (twice == 0) {
     long double sx = 0, sy = 0;
-    for (const Point& p : polygon) {
+    for (const P& p : polygon) {
       sx += p.x;
       sy += p.y;
     }
@@ -40,5 +43,12 @@ Centroid centroid(std::span<const Point> polygon) {
   }
   return {static_cast<double>(ox + cx / (3 * twice)), static_cast<double>(oy + cy / (3 * twice))};
 }
+
+}  // namespace
+
+double signed_area_mm2(std::span<const Point> polygon) { return signed_area_of(polygon); }
+double signed_area_mm2(std::span<const Centroid> polygon) { return signed_area_of(polygon); }
+Centroid centroid(std::span<const Point> polygon) { return centroid_of(polygon); }
+Centroid centroid(std::span<const Centroid> polygon) { return centroid_of(polygon); }
 
 }  // namespace fais

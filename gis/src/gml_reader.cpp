@@ -163,24 +163,8 @@ AreaT read_face(const GmlFile& f, const pugi::xml_node& element, const std::unor
   outline.reserve(from_nodes.size());
   outline.push_back(exact.at(from_nodes.front()));
   for (std::size_t i = 0; i + 1 < to_nodes.size(); ++i) outline.push_back(exact.at(to_nodes[i]));
-  double twice = 0, cx = 0, cy = 0;
-  const double ox = outline[0].x, oy = outline[0].y;  // about the first vertex, for precision
-  for (std::size_t i = 0; i < outline.size(); ++i) {
-    const double ax = outline[i].x - ox, ay = outline[i].y - oy;
-    const double bx = outline[(i + 1) % outline.size()].x - ox, by = outline[(i + 1) % outline.size()].y - oy;
-    const double cross = ax * by - bx * ay;
-    twice += cross;
-    cx += (ax + bx) * cross;
-    cy += (ay + by) * cross;
-  }
-  area.area_m2 = std::abs(twice) / 2 / 1e6;
-  Centroid c{ox, oy};
-  if (twice != 0) {
-    c = {ox + cx / (3 * twice), oy + cy / (3 * twice)};
-  } else {  // a sliver: the vertex mean, so it still has a position
-    c = {0, 0};
-    for (const Centroid& p : outline) c = {c.x + p.x / static_cast<double>(outline.size()), c.y + p.y / static_cast<double>(outline.size())};
-  }
+  area.area_m2 = std::abs(signed_area_mm2(std::span<const Centroid>(outline))) / 1e6;
+  const Centroid c = centroid(std::span<const Centroid>(outline));
   auto to_grid = [round_to_mm](double v) { return static_cast<std::int32_t>(round_to_mm ? std::lround(v) : static_cast<long>(v)); };
   area.centroid = {to_grid(c.x), to_grid(c.y)};
   return area;

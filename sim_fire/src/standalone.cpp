@@ -40,14 +40,20 @@ int run_seed_range(const StandaloneOptions& options, StopLatch& stop, std::ostre
   const auto [first, last] = *options.seeds;
   const std::uint64_t count = last - first + 1;
   std::vector<std::vector<CycleRow>> runs;
-  std::string map_name;
+  // The files are read once; each seed only draws its own city on a copy, as load_map_folder
+  // does after reading them: random.seed set, floors and materials drawn from it.
+  gis::LoadOptions load;
+  load.seed = first;
+  const World first_city = gis::load_map_folder(options.map_dir, load);
+  const Config first_config = gis::load_map_config(options.map_dir, first);
+  const std::string& map_name = first_city.map.name;
   char line[200];
   for (std::uint64_t seed = first; seed <= last && !stop.stopped(); ++seed) {
-    gis::LoadOptions load;
-    load.seed = seed;  // a new city: floors and materials drawn from this seed
-    const World world = gis::load_map_folder(options.map_dir, load);
-    const Config config = gis::load_map_config(options.map_dir, seed);
-    map_name = world.map.name;
+    World world = first_city;
+    Config config = first_config;
+    config.set("random.seed", std::to_string(seed), "--seeds");
+    world.seed = seed;
+    gis::place_floors_and_materials(world.map, config, seed);
     ViewFactors factors = load_or_compute(world.map, RadiationConfig::from(config), seed, options.cache_dir);
     runs.push_back(run_standalone(world, config, seed, options.cycles, std::move(factors)));
     const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -19,9 +19,9 @@ using fais_test::read_file;
 
 constexpr int kCycles = 7;
 
-std::vector<std::string> run_argv(const std::filesystem::path& map, const std::filesystem::path& runs) {
+std::vector<std::string> run_argv(const std::filesystem::path& map, const std::filesystem::path& runs, int cycles = kCycles) {
   return {FAIS_RUN_EXE, "--root", FAIS_SOURCE_DIR, "--map", map.string(), "--runs", runs.string(), "--domain",
-          std::to_string(fais_test::private_domain()), "--cycles", std::to_string(kCycles)};
+          std::to_string(fais_test::private_domain()), "--cycles", std::to_string(cycles)};
 }
 
 TEST_CASE("fais run brings up gis and kernel on the test map and leaves a readable run record", "[e2e][run]") {
@@ -84,8 +84,7 @@ namespace {
 std::vector<fais::kernel::CycleRow> cycles_of_run(const fais_test::ScratchDir& dir, const std::string& tag,
                                                   const std::filesystem::path& map, std::vector<std::string> extra,
                                                   std::uint64_t seed) {
-  auto argv = run_argv(map, dir / tag);
-  argv.back() = "30";  // --cycles
+  auto argv = run_argv(map, dir / tag, 30);
   argv.insert(argv.end(), extra.begin(), extra.end());
   Process run("fais_run", argv, dir / (tag + ".log"));
   const auto exit = run.wait_until(std::chrono::steady_clock::now() + 90s);

@@ -4,10 +4,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -15,9 +11,8 @@
 
 #include "../common/temp_dir.hpp"
 #include "bundled_maps.hpp"
+#include "fais_map_run.hpp"
 #include "fais/core/error.hpp"
-
-extern char** environ;
 
 namespace {
 
@@ -26,48 +21,10 @@ using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
 using fais_test::kBundledMaps;
 
-struct Run {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-/// Runs fais_map with `args`, its stdout and stderr sent to files in a scratch folder, and waits
-/// for it to exit.
-Run run_fais_map(const std::vector<std::string>& args) {
-  const fais_test::TempDir dir("fais_map_run");
-  const std::string out_file = (dir / "stdout").string(), err_file = (dir / "stderr").string();
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<std::string> argv_strings{FAIS_MAP_EXE};
-  argv_strings.insert(argv_strings.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& s : argv_strings) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, FAIS_MAP_EXE, &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) throw std::runtime_error(std::string("cannot start ") + FAIS_MAP_EXE);
-  int status = 0;
-  if (waitpid(pid, &status, 0) != pid) throw std::runtime_error("waitpid failed");
-  Run r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = fais_test::read_text(out_file);
-  r.err = fais_test::read_text(err_file);
-  return r;
-}
-
-std::vector<std::string> lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
 
 /// The value after a summary label ("  buildings      37" -> "37"), or "" when no line has it.
 std::string summary_value(const std::string& out, const std::string& label) {
-  for (const std::string& line : lines(out)) {
+  for (const std::string& line : fais_test::lines_of(out)) {
     const std::string lead = "  " + label + " ";
     if (line.rfind(lead, 0) != 0) continue;
     return line.substr(line.find_first_not_of(' ', lead.size()));
@@ -80,7 +37,7 @@ TEST_CASE("fais_map on the test map exits 0 and prints its figures", "[unit][gis
   const std::size_t kPassable = fais_test::scanned_gml("test").passable_sides();
   const std::size_t kAreas = kTest.buildings + kTest.roads;
 
-  const Run sut = run_fais_map({fais_test::map_dir("test").string()});
+  const fais_test::FaisMapRun sut = fais_test::run_fais_map({fais_test::map_dir("test").string()});
 
   INFO("stdout:\n" << sut.out << "stderr:\n" << sut.err);
   REQUIRE(sut.exit_code == fais::kExitOk);
@@ -110,11 +67,11 @@ TEST_CASE("fais_map on a broken map exits 2 with one stderr line naming the file
   const int line = fais_test::replace_in_file(gml, kEdge + "\"#419\"/>", kEdge + "\"#999999\"/>") + 1;
   const std::string kWhere = gml.string() + ":" + std::to_string(line) + ": ";
 
-  const Run sut = run_fais_map({dir.path().string()});
+  const fais_test::FaisMapRun sut = fais_test::run_fais_map({dir.path().string()});
 
   INFO("stdout:\n" << sut.out << "stderr:\n" << sut.err);
   REQUIRE(sut.exit_code == fais::kExitBadInput);
-  const auto err = lines(sut.err);
+  const auto err = fais_test::lines_of(sut.err);
   REQUIRE(err.size() == 1);
   REQUIRE_THAT(err[0], StartsWith("error: " + kWhere) && Contains("unknown node 999999"));
   REQUIRE(summary_value(sut.out, "buildings").empty());
@@ -126,11 +83,11 @@ TEST_CASE("fais_map on a map with a bad config value exits 2 naming the cfg line
   const fs::path common = dir / "config/common.cfg";
   const int line = fais_test::replace_in_file(common, "random.seed: 1023", "random.seed: soon");
 
-  const Run sut = run_fais_map({dir.path().string()});
+  const fais_test::FaisMapRun sut = fais_test::run_fais_map({dir.path().string()});
 
   INFO("stderr:\n" << sut.err);
   REQUIRE(sut.exit_code == fais::kExitBadInput);
-  const auto err = lines(sut.err);
+  const auto err = fais_test::lines_of(sut.err);
   REQUIRE(err.size() == 1);
   REQUIRE_THAT(err[0], StartsWith("error: " + common.string() + ":" + std::to_string(line) + ": ") &&
                            Contains("random.seed"));
@@ -140,11 +97,11 @@ TEST_CASE("fais_map on a missing folder or without one exits 2", "[unit][gis][fa
   const fais_test::TempDir dir("fais_map_missing");
   const std::string absent = (dir / "nowhere").string();
 
-  const Run missing = run_fais_map({absent});
-  const Run no_args = run_fais_map({});
+  const fais_test::FaisMapRun missing = fais_test::run_fais_map({absent});
+  const fais_test::FaisMapRun no_args = fais_test::run_fais_map({});
 
   REQUIRE(missing.exit_code == fais::kExitBadInput);
-  REQUIRE(lines(missing.err).size() == 1);
+  REQUIRE(fais_test::lines_of(missing.err).size() == 1);
   REQUIRE_THAT(missing.err, StartsWith("error: " + absent + ": "));
   REQUIRE(no_args.exit_code == fais::kExitBadInput);
   REQUIRE_THAT(no_args.err, StartsWith("usage: "));

@@ -6,10 +6,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-
 #include <algorithm>
 #include <filesystem>
 #include <map>
@@ -21,9 +17,8 @@
 #include "../common/input_error.hpp"
 #include "../common/temp_dir.hpp"
 #include "bundled_maps.hpp"
+#include "fais_map_run.hpp"
 #include "fais/core/error.hpp"
-
-extern char** environ;
 
 namespace {
 
@@ -304,55 +299,19 @@ TEST_CASE("Two different uses of one building are still an InputError", "[unit][
 
 // ---- e: fais map prints the warnings ------------------------------------------------------------
 
-struct Run {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-Run run_fais_map(const std::vector<std::string>& args) {
-  const fais_test::TempDir dir("server_rules_fais_map");
-  const std::string out_file = (dir / "stdout").string(), err_file = (dir / "stderr").string();
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<std::string> argv_strings{FAIS_MAP_EXE};
-  argv_strings.insert(argv_strings.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& s : argv_strings) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int spawned = posix_spawn(&pid, FAIS_MAP_EXE, &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0) throw std::runtime_error(std::string("cannot start ") + FAIS_MAP_EXE);
-  int status = 0;
-  if (waitpid(pid, &status, 0) != pid) throw std::runtime_error("waitpid failed");
-  Run r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = fais_test::read_text(out_file);
-  r.err = fais_test::read_text(err_file);
-  return r;
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
 
 TEST_CASE("fais map on a map with a gap prints the warning and counts it, and exits 0", "[unit][gis][server_rules]") {
   const GapMap gap;
   const std::string kWarning = "warning: " + gap.gml.string() + ":" + std::to_string(gap.face_line) +
                                ": polygon of area 956 does not close";
 
-  const Run sut = run_fais_map({gap.copy.path().string()});
-  const Run clean = run_fais_map({fais_test::map_dir("test").string()});
+  const fais_test::FaisMapRun sut = fais_test::run_fais_map({gap.copy.path().string()});
+  const fais_test::FaisMapRun clean = fais_test::run_fais_map({fais_test::map_dir("test").string()});
 
   INFO("stdout:\n" << sut.out << "stderr:\n" << sut.err);
   REQUIRE(sut.exit_code == fais::kExitOk);
   REQUIRE(sut.err.empty());
-  const auto out = lines_of(sut.out);
+  const auto out = fais_test::lines_of(sut.out);
   REQUIRE(std::count_if(out.begin(), out.end(), [](const std::string& l) { return l.rfind("warning: ", 0) == 0; }) == 1);
   REQUIRE(std::any_of(out.begin(), out.end(), [&](const std::string& l) { return l.rfind(kWarning, 0) == 0; }));
   REQUIRE(std::any_of(out.begin(), out.end(), [](const std::string& l) { return l.rfind("  warnings       1", 0) == 0; }));

@@ -224,8 +224,7 @@ TEST_CASE("The server's burn-rate draws are java.util.Random(seed)'s Gaussians f
 
 TEST_CASE("FAIS's burn-rate streams differ between buildings and follow the seed", "[unit][sim_fire]") {
   const auto world = world_of({square(1, 0, 0), square(2, 100000, 0)}, {1, 2});
-  FireConfig independent;
-  independent.independent_burn_rates = true;
+  const FireConfig independent = [] { FireConfig c; c.independent_burn_rates = true; return c; }();
   auto sut = FireModel(world, independent, {}, kSeed);
   auto same_seed = FireModel(world, independent, {}, kSeed);
   auto other_seed = FireModel(world, independent, {}, kSeed + 1);

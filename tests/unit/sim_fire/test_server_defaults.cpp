@@ -82,6 +82,20 @@ constexpr double kRayRate = 0.25;  // 1 ray per 4 mm: ~30000 rays per building, 
 /// What the rounding adds must stand clear of the sampling noise (standard error ~0.002 here).
 constexpr double kClearly = 0.005;
 
+/// The shared-wall map's view factors under the server's radiation rules and with one switch on.
+struct RadiationPair {
+  RadiationConfig server, fais_switch;
+  ViewFactors by_server, by_switch;
+};
+RadiationPair compare_radiation(const char* key) {
+  const fais::Map map = shared_wall_map();
+  RadiationPair p{RadiationConfig::from(fais::Config{}), RadiationConfig::from(config_with(key, "true")), {}, {}};
+  p.server.ray_rate = p.fais_switch.ray_rate = kRayRate;
+  p.by_server = compute_view_factors(map, p.server, kSeed);
+  p.by_switch = compute_view_factors(map, p.fais_switch, kSeed);
+  return p;
+}
+
 // ---- ignore-touching-walls ------------------------------------------------------------------------
 
 TEST_CASE("ignore-touching-walls is off by default: a ray leaving a shared wall can stop on the neighbour's copy",
@@ -91,17 +105,11 @@ TEST_CASE("ignore-touching-walls is off by default: a ray leaving a shared wall 
   // the switch (hits nearer than 1 mm ignored), cross into A and end as A's self hits. The same holds
   // from B to A. Rays into the other building end on it either way, and C (clear of both) is
   // unaffected by where a shared wall's rays stop.
-  const fais::Map map = shared_wall_map();
-  RadiationConfig server = RadiationConfig::from(fais::Config{});
-  RadiationConfig fais_switch = RadiationConfig::from(config_with("fais.fire.ignore-touching-walls", "true"));
-  server.ray_rate = fais_switch.ray_rate = kRayRate;
+  const auto [server, fais_switch, by_server, by_switch] = compare_radiation("fais.fire.ignore-touching-walls");
 
   REQUIRE_FALSE(server.ignore_touching_walls);
   REQUIRE(fais_switch.ignore_touching_walls);
   REQUIRE(server.inner_face_wins == fais_switch.inner_face_wins);
-
-  const ViewFactors by_server = compute_view_factors(map, server, kSeed);
-  const ViewFactors by_switch = compute_view_factors(map, fais_switch, kSeed);
 
   INFO("A->B server " << fraction(by_server, 0, 1) << ", switch " << fraction(by_switch, 0, 1));
   INFO("B->A server " << fraction(by_server, 1, 0) << ", switch " << fraction(by_switch, 1, 0));
@@ -120,17 +128,11 @@ TEST_CASE("inner-face-wins is off by default: a ray from inside reaching a share
   // A ray crossing A towards the shared wall hits A's copy and B's copy at distances that differ by
   // rounding only. Server: the nearer wins, so B gets about half of them. Switch: A's copy, met from
   // A's inside, wins and the ray is A's self hit. So A gives B more by default.
-  const fais::Map map = shared_wall_map();
-  RadiationConfig server = RadiationConfig::from(fais::Config{});
-  RadiationConfig fais_switch = RadiationConfig::from(config_with("fais.fire.inner-face-wins", "true"));
-  server.ray_rate = fais_switch.ray_rate = kRayRate;
+  const auto [server, fais_switch, by_server, by_switch] = compare_radiation("fais.fire.inner-face-wins");
 
   REQUIRE_FALSE(server.inner_face_wins);
   REQUIRE(fais_switch.inner_face_wins);
   REQUIRE(server.ignore_touching_walls == fais_switch.ignore_touching_walls);
-
-  const ViewFactors by_server = compute_view_factors(map, server, kSeed);
-  const ViewFactors by_switch = compute_view_factors(map, fais_switch, kSeed);
 
   INFO("A->B server " << fraction(by_server, 0, 1) << ", switch " << fraction(by_switch, 0, 1));
   INFO("B->A server " << fraction(by_server, 1, 0) << ", switch " << fraction(by_switch, 1, 0));

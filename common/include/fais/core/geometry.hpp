@@ -26,15 +26,19 @@ inline Point midpoint(Point a, Point b) {
           static_cast<std::int32_t>(std::lround((static_cast<double>(a.y) + b.y) / 2.0))};
 }
 
-/// Signed area of a simple polygon (shoelace) in mm^2; positive when counter-clockwise.
-double signed_area_mm2(std::span<const Point> polygon);
-
-/// Area centroid of a simple polygon, in mm (not rounded). Falls back to the vertex mean for a
-/// polygon of zero area, so degenerate slivers still get a position.
+/// A point in mm off the grid: a centroid, or a GML coordinate before it is cast to the grid.
 struct Centroid {
   double x = 0;
   double y = 0;
 };
+
+/// Signed area of a simple polygon (shoelace) in mm^2; positive when counter-clockwise.
+double signed_area_mm2(std::span<const Point> polygon);
+double signed_area_mm2(std::span<const Centroid> polygon);
+
+/// Area centroid of a simple polygon, in mm (not rounded). Falls back to the vertex mean for a
+/// polygon of zero area, so degenerate slivers still get a position.
 Centroid centroid(std::span<const Point> polygon);
+Centroid centroid(std::span<const Centroid> polygon);
 
 }  // namespace fais
