@@ -3,6 +3,7 @@
 // adjacent areas (or towards --goal), says a voice message and tells a radio message. --forge
 // makes it also send, once each, the bad commands the kernel must reject. At the end it writes a
 // JSON report: senses received per cycle, positions, and every message heard.
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -66,9 +67,26 @@ int main(int argc, char** argv) {
   app.add_option("--spray", spray_l, "litres per cycle to spray on the nearest burning building in range (0: never)");
   app.add_option("--spray-range", spray_range_mm, "how near a burning building must be, mm (fire.extinguish.max-distance)");
   fais::transport::add_node_flags(app, flags);
+  const auto started = Clock::now();
+  // Wall time since start and CPU time so far: where a full team's start-up goes (issue 11).
+  auto since_start = [&] {
+    rusage usage{};
+    ::getrusage(RUSAGE_SELF, &usage);
+    const auto cpu_ms = (usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) * 1000 + (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1000;
+    return std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - started).count()) + " ms (cpu " +
+           std::to_string(cpu_ms) + " ms)";
+  };
   return fais::transport::guarded_main(app, argc, argv, [&] {
     fais::transport::Participant participant(flags.participant("scripted_agent"));
-    fais::transport::Reader<msg::AgentSense> senses(participant);
+    std::cout << "scripted_agent: participant up at " << since_start() << std::endl;
+    // Its own sense only (kernel/sense is partitioned by agent): made before asking when the
+    // agent knows which it wants, so the kernel's writer has matched it by the first cycle.
+    std::unique_ptr<fais::transport::Reader<msg::AgentSense>> senses;
+    auto read_senses_of = [&](fais::EntityId agent) {
+      senses = std::make_unique<fais::transport::Reader<msg::AgentSense>>(
+          participant, std::function<void()>{}, fais::transport::Partition{fais::transport::agent_partition(agent)});
+    };
+    if (wanted >= 0) read_senses_of(wanted);
     fais::transport::Reader<msg::KernelCycle> cycles(participant);
     fais::transport::Reader<msg::AgentConnectReply> replies(participant);
     fais::transport::Writer<msg::AgentConnect> connect(participant);
@@ -77,6 +95,7 @@ int main(int argc, char** argv) {
     fais::gis::ReceiveHooks hooks;
     hooks.keep_going = [&] { return !stop.stopped(); };
     const fais::World world = fais::gis::receive_world(participant, Clock::now() + 60s, hooks);
+    std::cout << "scripted_agent: map received at " << since_start() << std::endl;
     const fais::RoadGraph graph(world.map);
     std::mt19937_64 rng(seed);
 
@@ -119,7 +138,8 @@ int main(int argc, char** argv) {
         send_ask();
       }
     }
-    std::cout << "scripted_agent: controls agent " << me << std::endl;
+    if (me != wanted) read_senses_of(me);
+    std::cout << "scripted_agent: controls agent " << me << " at " << since_start() << std::endl;
 
     nlohmann::json report;
     report["agent"] = me;
@@ -127,16 +147,21 @@ int main(int argc, char** argv) {
     report["heard"] = nlohmann::json::array();
     report["sprayed"] = nlohmann::json::array();
     std::map<fais::EntityId, int> fieryness;  // what this agent has seen of each building
+    int foreign_senses = 0;                    // senses of other agents that reached this reader
     bool shutdown = false;
     int forged = 0;
     auto last_sense = Clock::now();
     while (!shutdown && !stop.stopped()) {
-      senses.wait(Clock::now() + 200ms);
+      senses->wait(Clock::now() + 200ms);
       for (const auto& c : cycles.take()) {
         if (c.phase() == msg::CYCLE_PHASE_SHUTDOWN) shutdown = true;
       }
-      for (const msg::AgentSense& sense : senses.take()) {
-        if (sense.agent() != me) continue;
+      for (const msg::AgentSense& sense : senses->take()) {
+        if (sense.agent() != me) {
+          // The partition keeps other agents' senses off this reader; one here is a fault.
+          ++foreign_senses;
+          continue;
+        }
         last_sense = Clock::now();
         const int cycle = static_cast<int>(sense.header().cycle());
         report["senses"].push_back({{"cycle", cycle}, {"area", sense.self().position()},
@@ -249,6 +274,7 @@ int main(int argc, char** argv) {
       }
       if (Clock::now() - last_sense > std::chrono::seconds(timeout_s)) throw fais::Error("no sense for " + std::to_string(timeout_s) + " s");
     }
+    report["foreign_senses"] = foreign_senses;
     if (!report_file.empty()) std::ofstream(report_file) << report.dump(1) << "\n";
     std::cout << "scripted_agent: " << report["senses"].size() << " senses, " << report["heard"].size() << " messages heard\n";
     if (const std::string drops = flags.report_drops(participant); !drops.empty()) std::cout << "scripted_agent: " << drops << "\n";

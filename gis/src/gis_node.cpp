@@ -15,8 +15,9 @@ const std::string kSender = "gis";
 }
 
 struct GisNode::Writers {
-  explicit Writers(transport::Participant& p) : map_info(p), buildings(p), roads(p), scenario(p), status(p) {}
+  explicit Writers(transport::Participant& p) : map_info(p), parts(p), buildings(p), roads(p), scenario(p), status(p) {}
   transport::Writer<msg::MapInfo> map_info;
+  transport::Writer<msg::WorldPart> parts;
   transport::Writer<msg::Building> buildings;
   transport::Writer<msg::Road> roads;
   transport::Writer<msg::Scenario> scenario;
@@ -36,13 +37,15 @@ int GisNode::run() {
   };
   // Status last: a reader that sees READY knows how many buildings and roads to wait for.
   write(writers_->map_info.write(transport::map_info_to_wire(world_, kSender)), "gis/map_info", kNoEntity);
+  const std::vector<msg::WorldPart> parts = transport::world_parts(world_, kSender);
+  for (const msg::WorldPart& p : parts) write(writers_->parts.write(p), "gis/world_part", static_cast<EntityId>(p.index()));
   for (const Building& b : world_.map.buildings) write(writers_->buildings.write(transport::to_wire(b, kSender)), "gis/building", b.id);
   for (const Road& r : world_.map.roads) write(writers_->roads.write(transport::to_wire(r, kSender)), "gis/road", r.id);
   write(writers_->scenario.write(transport::scenario_to_wire(world_.scenario, kSender)), "gis/scenario", kNoEntity);
-  write(writers_->status.write(transport::ready_status(world_, kSender)), "gis/status", kNoEntity);
+  write(writers_->status.write(transport::ready_status(world_, parts.size(), kSender)), "gis/status", kNoEntity);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-  log_->info("serving map {} on domain {}: {} buildings, {} roads, {} agents (published in {:.1f} ms)", world_.map.name,
-             participant_.domain(), world_.map.buildings.size(), world_.map.roads.size(), world_.scenario.agents.size(), ms);
+  log_->info("serving map {} on domain {}: {} buildings, {} roads in {} parts, {} agents (published in {:.1f} ms)", world_.map.name,
+             participant_.domain(), world_.map.buildings.size(), world_.map.roads.size(), parts.size(), world_.scenario.agents.size(), ms);
 
   stop_.wait();
   log_->info("stopping");

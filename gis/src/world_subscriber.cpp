@@ -11,14 +11,14 @@ namespace fais::gis {
 
 World receive_world(transport::Participant& participant, transport::Deadline deadline, const ReceiveHooks& hooks) {
   const auto& progress = hooks.progress;
-  // One wakeup for five readers; declared first so the readers, whose DDS threads call `wake`,
+  // The map in parts, not per entity (idl/gis.idl): tens of samples per late joiner, not thousands.
+  // One wakeup for four readers; declared first so the readers, whose DDS threads call `wake`,
   // are destroyed before it.
   transport::Wakeup wakeup;
   auto wake = [&] { wakeup.notify(); };
   transport::Reader<msg::GisStatus> status(participant, wake);
   transport::Reader<msg::MapInfo> info(participant, wake);
-  transport::Reader<msg::Building> buildings(participant, wake);
-  transport::Reader<msg::Road> roads(participant, wake);
+  transport::Reader<msg::WorldPart> parts(participant, wake);
   transport::Reader<msg::Scenario> scenario(participant, wake);
 
   transport::WorldAssembler assembler;
@@ -26,8 +26,7 @@ World receive_world(transport::Participant& participant, transport::Deadline dea
   for (;;) {
     for (auto& s : status.take()) assembler.add(s);
     for (auto& s : info.take()) assembler.add(s);
-    for (auto& s : buildings.take()) assembler.add(s);
-    for (auto& s : roads.take()) assembler.add(s);
+    for (auto& s : parts.take()) assembler.add(s);
     for (auto& s : scenario.take()) assembler.add(s);
     const bool done = assembler.complete();
     if (progress && (done || transport::Clock::now() - last_progress >= std::chrono::milliseconds(200))) {

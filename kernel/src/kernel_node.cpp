@@ -33,7 +33,7 @@ struct KernelNode::Impl {
   Impl(transport::Participant& p, KernelNodeOptions o, StopLatch& s, std::shared_ptr<spdlog::logger> l)
       : participant(p), options(std::move(o)), stop(s), log(std::move(l)),
         connects(p, [this] { wake(); }), commands(p, [this] { wake(); }), sim_connects(p, [this] { wake(); }),
-        sim_updates(p, [this] { wake(); }), replies(p), sim_replies(p), cycles(p), senses(p), sim_commands(p), deltas(p),
+        sim_updates(p, [this] { wake(); }), replies(p), sim_replies(p), cycles(p), sim_commands(p), deltas(p),
         scores(p) {
     participant.on_participant_lost([this](const std::string& who) {
       {
@@ -74,7 +74,11 @@ struct KernelNode::Impl {
   transport::Writer<msg::AgentConnectReply> replies;
   transport::Writer<msg::SimConnectReply> sim_replies;
   transport::Writer<msg::KernelCycle> cycles;
-  transport::Writer<msg::AgentSense> senses;
+  /// One writer per agent, each in the agent's partition (TopicTraits<msg::AgentSense>): an
+  /// agent process receives its own sense only. Made for every scenario agent as soon as the
+  /// map is known, before the agents join: a writer made while 60 agents discover took seconds
+  /// to match, made first 0.08 s (toolchain.md 15a).
+  std::map<EntityId, std::unique_ptr<transport::Writer<msg::AgentSense>>> senses;
   transport::Writer<msg::SimCommands> sim_commands;
   transport::Writer<msg::WorldDelta> deltas;
   transport::Writer<msg::Score> scores;
@@ -302,6 +306,10 @@ int KernelNode::run() {
     record->set_run("status", "starting");
   }
   Kernel kernel(world, config, n.config, seed, closures, record ? &*record : nullptr);
+  for (const AgentBody& agent : kernel.agents()) {
+    n.senses.emplace(agent.id, std::make_unique<transport::Writer<msg::AgentSense>>(
+                                   n.participant, transport::Partition{transport::agent_partition(agent.id)}));
+  }
   n.log->info("map {}: {} agents to control, {} cycles, {} mode, seed {}", world.map.name, kernel.uncontrolled().size(),
               n.config.timesteps, to_string(n.config.mode), seed);
   if (!n.wait_for_start(kernel)) {
@@ -312,8 +320,13 @@ int KernelNode::run() {
   // kernel/sense and kernel/cycle are VOLATILE: give the agents' readers a bounded moment to
   // match, or the first senses would be lost. (Agents create their readers before connecting.)
   if (kernel.uncontrolled().size() < kernel.agents().size()) {
-    n.senses.wait_for_readers(1, Clock::now() + 5s);
-    n.cycles.wait_for_readers(1, Clock::now() + 5s);
+    const auto matched_by = Clock::now() + 5s;
+    const auto missing = kernel.uncontrolled();
+    for (const AgentBody& agent : kernel.agents()) {
+      if (std::find(missing.begin(), missing.end(), agent.id) != missing.end()) continue;
+      if (!n.senses.at(agent.id)->wait_for_readers(1, matched_by)) n.log->warn("agent {}: no sense reader matched in 5 s", agent.id);
+    }
+    n.cycles.wait_for_readers(1, matched_by);
   } else if (n.cycles.matched_readers() == 0) {
     // No agent, but a launcher may follow the run (fais run's progress lines and --kill read
     // kernel/cycle and kernel/score): a short bounded wait, as a lone kernel has no reader.
@@ -331,7 +344,7 @@ int KernelNode::run() {
     PhaseTimes times;
     const auto cycle_senses = kernel.begin_cycle();
     n.cycles.write(wire::cycle_message(kernel.cycle(), msg::CYCLE_PHASE_BEGIN, n.config, kSender));
-    for (const Sense& sense : cycle_senses) n.senses.write(wire::to_wire(sense, kernel.world(), kSender));
+    for (const Sense& sense : cycle_senses) n.senses.at(sense.self.id)->write(wire::to_wire(sense, kernel.world(), kSender));
     times.sense_ms = ms_since(t0);
 
     const auto t1 = Clock::now();

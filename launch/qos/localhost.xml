@@ -19,9 +19,17 @@
         <interfaceWhiteList>
           <address>127.0.0.1</address>
         </interfaceWhiteList>
-        <!-- A run has ~15 participants (kernel, gis, simulators, brigades, station, tools);
-             a participant only discovers peers whose id is in this range of its announcements. -->
-        <maxInitialPeersRange>64</maxInitialPeersRange>
+        <!-- A full team is ~100 participants (kernel, gis, simulators, up to ~100 agents, tools);
+             a participant announces itself to the ports of ids 0..range-1. 120 is the most that
+             stays inside the domain's 250 ports (7400 + 250 d + 10 + 2 id + 1), so a run never
+             announces itself into the next domain's ports. Agents narrow it to the hubs' ids
+             (fais::transport::Seat). -->
+        <maxInitialPeersRange>120</maxInitialPeersRange>
+        <!-- 60 processes announcing at once overflow the 208 kB default (kobe, 60 agents: 1.1
+             million receive-buffer drops in one run, each a repair later); 4 MB is
+             net.core.rmem_max on Debian 12, larger asks are cut to it. -->
+        <sendBufferSize>4194304</sendBufferSize>
+        <receiveBufferSize>4194304</receiveBufferSize>
       </transport_descriptor>
       <transport_descriptor>
         <transport_id>fais_shm</transport_id>

@@ -106,7 +106,7 @@ TEST_CASE("tshark on a --udp-only run sees our topics and types in discovery and
       {"kernel/cycle", "fais::msg::KernelCycle"}, {"kernel/sense", "fais::msg::AgentSense"}, {"kernel/score", "fais::msg::Score"},
       {"kernel/sim_commands", "fais::msg::SimCommands"}, {"agent/connect", "fais::msg::AgentConnect"},
       {"agent/command", "fais::msg::AgentCommand"}, {"sim/update", "fais::msg::SimUpdate"}, {"gis/building", "fais::msg::Building"},
-      {"gis/road", "fais::msg::Road"}, {"gis/status", "fais::msg::GisStatus"}};
+      {"gis/road", "fais::msg::Road"}, {"gis/world_part", "fais::msg::WorldPart"}, {"gis/status", "fais::msg::GisStatus"}};
   for (const auto& [topic, type] : expected) {
     INFO(topic);
     CHECK(announced[topic] == std::set<std::string>{type});
@@ -126,6 +126,8 @@ TEST_CASE("tshark on a --udp-only run sees our topics and types in discovery and
     // The launcher's kernel/score reader is the only one, not waited for, and the topic is
     // volatile: in a run this short it may match the kernel's writer only after the last score.
     if (topic == "kernel/score") continue;
+    // Served for tools only: processes read the map as gis/world_part, so no reader matches these.
+    if (topic == "gis/building" || topic == "gis/road") continue;
     INFO(topic);
     CHECK(frames[topic] > 0);
   }

@@ -4,6 +4,7 @@
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/Subscriber.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/dds/subscriber/qos/SubscriberQos.hpp>
 #include <fastdds/dds/topic/Topic.hpp>
 #include <fastdds/dds/topic/TypeSupport.hpp>
 #include <fastrtps/types/DynamicDataFactory.h>
@@ -84,7 +85,13 @@ public:
     if (support_.register_type(participant_) != ReturnCode_t::RETCODE_OK) throw TransportError("cannot register type " + type_name);
     topic_ = participant_->create_topic(topic_name, type_name, dds::TOPIC_QOS_DEFAULT);
     if (topic_ == nullptr) throw TransportError("cannot create topic " + topic_name + " of type " + type_name);
-    subscriber_ = participant_->create_subscriber(dds::SUBSCRIBER_QOS_DEFAULT);
+    // Every partition: kernel/sense has one per agent (fais::transport::agent_partition), and a
+    // tool must see every agent's. "*" does not match the default partition in Fast DDS 2.9
+    // (a writer without partitions matches a reader's name "" only), so both.
+    dds::SubscriberQos subscriber_qos = dds::SUBSCRIBER_QOS_DEFAULT;
+    subscriber_qos.partition().push_back("");
+    subscriber_qos.partition().push_back("*");
+    subscriber_ = participant_->create_subscriber(subscriber_qos);
     if (subscriber_ == nullptr) throw TransportError("cannot create a subscriber");
     reader_ = subscriber_->create_datareader(topic_, qos, this, dds::StatusMask::data_available());
     if (reader_ == nullptr) throw TransportError("cannot create a reader on " + topic_name + " (see Fast DDS's log line above)");

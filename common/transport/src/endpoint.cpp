@@ -33,6 +33,8 @@ const Duration_t kMaxBlocking{5, 0};
 /// DATA dropped, sakae with 10 brigades ran 16.2 cycles/s at 100 ms and 40.1 at 20 ms
 /// (`fais bench faults`).
 const Duration_t kHeartbeatPeriod{0, 20'000'000};
+/// Heartbeats of the written-once topics (kLatest, kEntityState), which late joiners replay.
+const Duration_t kReplayHeartbeatPeriod{0, 100'000'000};
 /// How soon a writer answers a NACK and a reader a heartbeat.
 const Duration_t kResponseDelay{0, 5'000'000};
 
@@ -83,11 +85,21 @@ dds::DataWriterQos writer_qos(QosKind kind) {
   qos.durability().kind = durability(kind);
   qos.history() = history(kind);
   qos.resource_limits() = resource_limits(kind);
-  qos.reliable_writer_qos().times.heartbeatPeriod = kHeartbeatPeriod;
+  if (kind == QosKind::kEvents) {
+    qos.reliable_writer_qos().times.heartbeatPeriod = kHeartbeatPeriod;
+  } else {
+    // The world and the replies are written once and read by every late joiner: a heartbeat per
+    // sample (piggyback) makes each of 60 readers acknowledge each of its samples, and a 20 ms
+    // period repeats that for every reader still catching up. Nothing here is per cycle, so
+    // repair can wait 100 ms (toolchain.md 15a: 60 late joiners of 2 400 samples, 83 s with the
+    // defaults, 20-37 s with these two).
+    qos.reliable_writer_qos().times.heartbeatPeriod = kReplayHeartbeatPeriod;
+    qos.reliable_writer_qos().disable_heartbeat_piggyback = true;
+  }
   // Answer a NACK at once (Fast DDS's default, set here because repair time is part of the
   // contract: a sample lost on the wire is resent within about one heartbeat, 20 ms).
   qos.reliable_writer_qos().times.nackResponseDelay = kResponseDelay;
-  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
   return qos;
 }
 
@@ -98,7 +110,7 @@ dds::DataReaderQos reader_qos(QosKind kind) {
   qos.history() = history(kind);
   qos.resource_limits() = resource_limits(kind);
   qos.reliable_reader_qos().times.heartbeatResponseDelay = kResponseDelay;
-  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::PREALLOCATED_WITH_REALLOC_MEMORY_MODE;
+  qos.endpoint().history_memory_policy = eprosima::fastrtps::rtps::DYNAMIC_REUSABLE_MEMORY_MODE;
   return qos;
 }
 
@@ -148,10 +160,12 @@ Origin origin_of(const eprosima::fastrtps::rtps::GUID_t& writer) {
 struct WriterBase::Impl : dds::DataWriterListener {
   ParticipantImpl& participant;
   TopicSpec spec;
+  dds::Publisher* publisher = nullptr;
   dds::DataWriter* writer = nullptr;
   MatchCount matched;
 
-  Impl(ParticipantImpl& p, const TopicSpec& s) : participant(p), spec(s) {
+  Impl(ParticipantImpl& p, const TopicSpec& s, const std::string& partition)
+      : participant(p), spec(s), publisher(p.publisher(partition)) {
     dds::Topic* topic = participant.acquire_topic(spec);
     dds::DataWriterQos qos = writer_qos(spec.qos);
     if (spec.budgeted && participant.has_flow_limit()) {
@@ -160,7 +174,7 @@ struct WriterBase::Impl : dds::DataWriterListener {
       qos.publish_mode().kind = dds::ASYNCHRONOUS_PUBLISH_MODE;
       qos.publish_mode().flow_controller_name = kBudgetFlowController;
     }
-    writer = participant.publisher()->create_datawriter(topic, qos, this,
+    writer = publisher->create_datawriter(topic, qos, this,
                                                         dds::StatusMask::publication_matched());
     if (writer == nullptr) {
       participant.release_topic(spec);
@@ -169,7 +183,7 @@ struct WriterBase::Impl : dds::DataWriterListener {
   }
   ~Impl() override {
     writer->set_listener(nullptr);
-    participant.publisher()->delete_datawriter(writer);
+    publisher->delete_datawriter(writer);
     participant.release_topic(spec);
   }
   void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& status) override {
@@ -177,8 +191,8 @@ struct WriterBase::Impl : dds::DataWriterListener {
   }
 };
 
-WriterBase::WriterBase(Participant& participant, const TopicSpec& spec)
-    : impl_(std::make_unique<Impl>(participant.impl(), spec)) {}
+WriterBase::WriterBase(Participant& participant, const TopicSpec& spec, const std::string& partition)
+    : impl_(std::make_unique<Impl>(participant.impl(), spec, partition)) {}
 WriterBase::~WriterBase() = default;
 
 bool WriterBase::write(const void* sample) { return impl_->writer->write(const_cast<void*>(sample)); }
@@ -195,6 +209,7 @@ struct ReaderBase::Impl : dds::DataReaderListener {
   TopicSpec spec;
   MakeSample make_sample;
   std::function<void()> on_arrival;
+  dds::Subscriber* subscriber = nullptr;
   dds::DataReader* reader = nullptr;
   MatchCount matched;
 
@@ -203,10 +218,10 @@ struct ReaderBase::Impl : dds::DataReaderListener {
   std::deque<std::pair<SamplePtr, Origin>> mailbox;
   bool interrupted = false;
 
-  Impl(ParticipantImpl& p, const TopicSpec& s, MakeSample make, std::function<void()> arrival)
-      : participant(p), spec(s), make_sample(make), on_arrival(std::move(arrival)) {
+  Impl(ParticipantImpl& p, const TopicSpec& s, MakeSample make, std::function<void()> arrival, const std::string& partition)
+      : participant(p), spec(s), make_sample(make), on_arrival(std::move(arrival)), subscriber(p.subscriber(partition)) {
     dds::Topic* topic = participant.acquire_topic(spec);
-    reader = participant.subscriber()->create_datareader(
+    reader = subscriber->create_datareader(
         topic, reader_qos(spec.qos), this, dds::StatusMask::data_available() << dds::StatusMask::subscription_matched());
     if (reader == nullptr) {
       participant.release_topic(spec);
@@ -215,7 +230,7 @@ struct ReaderBase::Impl : dds::DataReaderListener {
   }
   ~Impl() override {
     reader->set_listener(nullptr);
-    participant.subscriber()->delete_datareader(reader);
+    subscriber->delete_datareader(reader);
     participant.release_topic(spec);
   }
 
@@ -243,8 +258,8 @@ struct ReaderBase::Impl : dds::DataReaderListener {
 };
 
 ReaderBase::ReaderBase(Participant& participant, const TopicSpec& spec, MakeSample make_sample,
-                       std::function<void()> on_arrival)
-    : impl_(std::make_unique<Impl>(participant.impl(), spec, make_sample, std::move(on_arrival))) {}
+                       std::function<void()> on_arrival, const std::string& partition)
+    : impl_(std::make_unique<Impl>(participant.impl(), spec, make_sample, std::move(on_arrival), partition)) {}
 ReaderBase::~ReaderBase() = default;
 
 std::vector<std::pair<SamplePtr, Origin>> ReaderBase::take_all() {

@@ -50,6 +50,32 @@ ParticipantImpl::~ParticipantImpl() {
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
+dds::Publisher* ParticipantImpl::publisher(const std::string& partition) {
+  if (partition.empty()) return publisher_;
+  std::lock_guard lock(mutex_);
+  auto& publisher = partition_publishers_[partition];
+  if (publisher == nullptr) {
+    dds::PublisherQos qos = dds::PUBLISHER_QOS_DEFAULT;
+    qos.partition().push_back(partition.c_str());
+    publisher = participant_->create_publisher(qos);
+    if (publisher == nullptr) throw TransportError("cannot create a DDS publisher in partition " + partition);
+  }
+  return publisher;
+}
+
+dds::Subscriber* ParticipantImpl::subscriber(const std::string& partition) {
+  if (partition.empty()) return subscriber_;
+  std::lock_guard lock(mutex_);
+  auto& subscriber = partition_subscribers_[partition];
+  if (subscriber == nullptr) {
+    dds::SubscriberQos qos = dds::SUBSCRIBER_QOS_DEFAULT;
+    qos.partition().push_back(partition.c_str());
+    subscriber = participant_->create_subscriber(qos);
+    if (subscriber == nullptr) throw TransportError("cannot create a DDS subscriber in partition " + partition);
+  }
+  return subscriber;
+}
+
 dds::Topic* ParticipantImpl::acquire_topic(const TopicSpec& spec) {
   std::lock_guard lock(mutex_);
   auto it = topics_.find(spec.name);

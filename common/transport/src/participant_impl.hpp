@@ -32,6 +32,10 @@ public:
 
   eprosima::fastdds::dds::Publisher* publisher() { return publisher_; }
   eprosima::fastdds::dds::Subscriber* subscriber() { return subscriber_; }
+  /// The publisher or subscriber of one DDS partition, made on first use ("" is the default
+  /// one above). Kept until the participant goes: a partition is one entity, not one per endpoint.
+  eprosima::fastdds::dds::Publisher* publisher(const std::string& partition);
+  eprosima::fastdds::dds::Subscriber* subscriber(const std::string& partition);
   int domain() const { return domain_; }
   const std::string& name() const { return name_; }
   std::vector<DiscoveredWriter> discovered_writers() const;
@@ -59,6 +63,8 @@ private:
   eprosima::fastdds::dds::Publisher* publisher_ = nullptr;
   eprosima::fastdds::dds::Subscriber* subscriber_ = nullptr;
   mutable std::mutex mutex_;
+  std::map<std::string, eprosima::fastdds::dds::Publisher*> partition_publishers_;
+  std::map<std::string, eprosima::fastdds::dds::Subscriber*> partition_subscribers_;
   std::map<std::string, TopicEntry, std::less<>> topics_;
   std::map<std::string, DiscoveredWriter> discovered_;  // by writer GUID
   std::function<void(const std::string&)> participant_lost_;

@@ -140,7 +140,38 @@ eprosima::fastrtps::rtps::Locator_t server_locator(const std::string& text) {
   return locator;
 }
 
+/// Where a process sits in discovery (see Seat in participant.hpp): hubs on fixed low ids, leaves
+/// from kFirstLeafId up, tools anywhere.
+struct SeatRule {
+  std::string_view name;
+  int participant_id;  ///< -1: Fast DDS picks the first free one
+  bool leaf;
+};
+constexpr SeatRule kSeats[] = {
+    {"gis", 0, false},           {"kernel", 1, false},  {"firesim", 2, false}, {"fais_run", 3, false},
+    {"scripted_agent", kFirstLeafId, true}, {"brigade", kFirstLeafId, true}, {"station", kFirstLeafId, true},
+};
+
+/// Ids taken by participants of this process: Fast DDS refuses a second participant with an id
+/// it already gave out here (tests make several), while between processes it moves a taken
+/// port on to the next free id by itself (port mutation).
+int claim_participant_id(int wanted) {
+  static std::mutex mutex;
+  static std::set<int> taken;
+  std::lock_guard lock(mutex);
+  while (taken.contains(wanted)) ++wanted;
+  taken.insert(wanted);
+  return wanted;
+}
+
 }  // namespace
+
+Seat seat_of(const std::string& name) {
+  for (const SeatRule& rule : kSeats) {
+    if (rule.name == name) return Seat{rule.participant_id, rule.leaf};
+  }
+  return Seat{};
+}
 
 dds::DomainParticipantQos participant_qos(const ParticipantOptions& options, std::shared_ptr<TransportFaults>* faults) {
   neutralise_hidden_configuration();
@@ -161,7 +192,12 @@ dds::DomainParticipantQos participant_qos(const ParticipantOptions& options, std
   }
 
   auto& transports = qos.transport().user_transports;
-  if (options.udp_only || options.drop_data_percent > 0) {
+  // Agents talk over UDP: a participant's shared-memory transport costs ~50 ms of CPU at start
+  // (kobe, 10 scripted agents: 86-114 ms from exec to joining the kernel with it, 56-67 ms
+  // without), which a full team pays 60 to 100 times on 2 cores, while an agent's per-cycle
+  // traffic (its own sense, its command) is a few kB that loopback UDP carries as fast.
+  const Seat seat = seat_of(options.name);
+  if (options.udp_only || options.drop_data_percent > 0 || seat.leaf) {
     std::erase_if(transports, [](const auto& t) { return dynamic_cast<rtps::SharedMemTransportDescriptor*>(t.get()) != nullptr; });
   }
   if (options.drop_data_percent > 0) {
@@ -188,6 +224,30 @@ dds::DomainParticipantQos participant_qos(const ParticipantOptions& options, std
   }
   if (transports.empty()) {
     throw InputError(options.qos_file.string() + ": profile '" + options.profile + "' has no transport left without shared memory");
+  }
+
+  // Discovery at the scale of a team (issue 11): with unicast discovery every participant
+  // announces itself to the ports of the first maxInitialPeersRange ids, and in SIMPLE discovery
+  // every participant that learns of a new one re-sends its own announcement to all it knows, so
+  // 60 agents that all find one another cost O(N^3) datagrams (kobe, 60 agents: 2.4 million in
+  // 36 s, 29 s to the first cycle). Agents never talk to one another over DDS (what they say goes
+  // through the kernel), so a leaf announces itself only to the hubs' ids; hubs and tools still
+  // announce to every id and so find every leaf, and the leaf answers them.
+  auto& builtin = qos.wire_protocol().builtin;
+  if (seat.participant_id >= 0) qos.wire_protocol().participant_id = claim_participant_id(seat.participant_id);
+  // Room for a full team's ids when they move on from taken ports (default 100 tries).
+  builtin.mutation_tries = 250;
+  if (seat.leaf && options.discovery_server.empty()) {
+    // A copy: the descriptor is shared with the loaded profile.
+    auto narrowed = [](const auto& descriptor) {
+      auto copy = std::make_shared<std::decay_t<decltype(descriptor)>>(descriptor);
+      copy->maxInitialPeersRange = std::min<std::uint32_t>(kFirstLeafId, descriptor.maxInitialPeersRange);
+      return copy;
+    };
+    for (auto& t : transports) {
+      if (const auto* udp = dynamic_cast<const rtps::UDPv4TransportDescriptor*>(t.get())) t = narrowed(*udp);
+      else if (const auto* lossy = dynamic_cast<const rtps::test_UDPv4TransportDescriptor*>(t.get())) t = narrowed(*lossy);
+    }
   }
 
   if (!options.discovery_server.empty()) {

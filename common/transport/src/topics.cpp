@@ -13,6 +13,7 @@ using eprosima::fastdds::dds::TopicDataType;
 TopicDataType* TopicTraits<msg::MapInfo>::make_type() { return new msg::MapInfoPubSubType(); }
 TopicDataType* TopicTraits<msg::Building>::make_type() { return new msg::BuildingPubSubType(); }
 TopicDataType* TopicTraits<msg::Road>::make_type() { return new msg::RoadPubSubType(); }
+TopicDataType* TopicTraits<msg::WorldPart>::make_type() { return new msg::WorldPartPubSubType(); }
 TopicDataType* TopicTraits<msg::Scenario>::make_type() { return new msg::ScenarioPubSubType(); }
 TopicDataType* TopicTraits<msg::GisStatus>::make_type() { return new msg::GisStatusPubSubType(); }
 TopicDataType* TopicTraits<msg::AgentConnect>::make_type() { return new msg::AgentConnectPubSubType(); }

@@ -138,13 +138,40 @@ msg::Scenario scenario_to_wire(const Scenario& scenario, const std::string& send
   return out;
 }
 
-msg::GisStatus ready_status(const World& world, const std::string& sender) {
+std::vector<msg::WorldPart> world_parts(const World& world, const std::string& sender, std::size_t max_bytes) {
+  std::vector<msg::WorldPart> parts;
+  std::size_t bytes = 0;
+  auto room_for = [&](std::size_t more) {
+    if (parts.empty() || (bytes + more > max_bytes && bytes > 0)) {
+      parts.emplace_back();
+      parts.back().header(header(sender));
+      parts.back().index(static_cast<std::uint32_t>(parts.size() - 1));
+      bytes = msg::WorldPart::getCdrSerializedSize(parts.back());
+    }
+    bytes += more;
+  };
+  for (const Building& b : world.map.buildings) {
+    msg::Building wire = to_wire(b, sender);
+    room_for(msg::Building::getCdrSerializedSize(wire) + 8);  // + alignment slack
+    parts.back().buildings().push_back(std::move(wire));
+  }
+  for (const Road& r : world.map.roads) {
+    msg::Road wire = to_wire(r, sender);
+    room_for(msg::Road::getCdrSerializedSize(wire) + 8);
+    parts.back().roads().push_back(std::move(wire));
+  }
+  for (auto& p : parts) p.count(static_cast<std::uint32_t>(parts.size()));
+  return parts;
+}
+
+msg::GisStatus ready_status(const World& world, std::size_t parts, const std::string& sender) {
   msg::GisStatus out;
   out.header(header(sender));
   out.state(msg::GIS_STATE_READY);
   out.map_name(world.map.name);
   out.building_count(static_cast<std::uint32_t>(world.map.buildings.size()));
   out.road_count(static_cast<std::uint32_t>(world.map.roads.size()));
+  out.part_count(static_cast<std::uint32_t>(parts));
   return out;
 }
 
@@ -189,16 +216,27 @@ void WorldAssembler::add(const msg::MapInfo& info) { info_ = info; }
 void WorldAssembler::add(const msg::Scenario& scenario) { scenario_ = scenario; }
 void WorldAssembler::add(const msg::Building& building) { buildings_.insert_or_assign(building.id(), from_wire(building)); }
 void WorldAssembler::add(const msg::Road& road) { roads_.insert_or_assign(road.id(), from_wire(road)); }
+void WorldAssembler::add(const msg::WorldPart& part) {
+  if (part.count() == 0 || part.index() >= part.count()) {
+    throw InputError("gis/world_part: part " + std::to_string(part.index()) + " of " + std::to_string(part.count()));
+  }
+  for (const msg::Building& b : part.buildings()) add(b);
+  for (const msg::Road& r : part.roads()) add(r);
+  parts_.insert(part.index());
+}
 
 bool WorldAssembler::complete() const {
+  // Either every part (processes) or every entity (a tool reading gis/building and gis/road).
   return status_ && status_->state() == msg::GIS_STATE_READY && info_ && scenario_ &&
-         buildings_.size() == status_->building_count() && roads_.size() == status_->road_count();
+         buildings_.size() == status_->building_count() && roads_.size() == status_->road_count() &&
+         (parts_.empty() || parts_.size() == status_->part_count());
 }
 
 std::string WorldAssembler::progress() const {
   std::ostringstream out;
   out << "buildings " << buildings_.size() << '/' << (status_ ? std::to_string(status_->building_count()) : "?")
       << ", roads " << roads_.size() << '/' << (status_ ? std::to_string(status_->road_count()) : "?")
+      << ", parts " << parts_.size() << '/' << (status_ ? std::to_string(status_->part_count()) : "?")
       << ", map info " << (info_ ? "yes" : "no") << ", scenario " << (scenario_ ? "yes" : "no")
       << ", gis " << (!status_ ? "not seen" : status_->state() == msg::GIS_STATE_READY ? "ready" : "loading");
   return out.str();

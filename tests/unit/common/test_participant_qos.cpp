@@ -83,7 +83,7 @@ TEST_CASE("option --drop-data puts the lossy test transport in place of UDP and 
     if (auto* d = dynamic_cast<const rtps::test_UDPv4TransportDescriptor*>(t.get())) lossy = d;
   }
   CHECK(lossy->interfaceWhiteList == std::vector<std::string>{"127.0.0.1"});
-  CHECK(lossy->maxInitialPeersRange == 64);
+  CHECK(lossy->maxInitialPeersRange == 120);
 
   // At 100%, every user sample is dropped once and only once: its repair goes through, so a
   // reliable writer cannot stall on it (toolchain.md section 6).

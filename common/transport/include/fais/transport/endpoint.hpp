@@ -72,7 +72,7 @@ using SamplePtr = std::unique_ptr<void, void (*)(void*)>;
 
 class WriterBase {
 public:
-  WriterBase(Participant& participant, const TopicSpec& spec);
+  WriterBase(Participant& participant, const TopicSpec& spec, const std::string& partition);
   ~WriterBase();
   WriterBase(const WriterBase&) = delete;
   WriterBase& operator=(const WriterBase&) = delete;
@@ -89,7 +89,8 @@ private:
 class ReaderBase {
 public:
   using MakeSample = SamplePtr (*)();
-  ReaderBase(Participant& participant, const TopicSpec& spec, MakeSample make_sample, std::function<void()> on_arrival);
+  ReaderBase(Participant& participant, const TopicSpec& spec, MakeSample make_sample, std::function<void()> on_arrival,
+             const std::string& partition);
   ~ReaderBase();
   ReaderBase(const ReaderBase&) = delete;
   ReaderBase& operator=(const ReaderBase&) = delete;
@@ -106,11 +107,19 @@ private:
 
 }  // namespace detail
 
+/// A DDS partition: endpoints in different partitions of one topic do not match. Empty: the
+/// default partition. FAIS uses one per agent on kernel/sense (agent_partition), so each agent
+/// process receives its own sense only, on the wire.
+struct Partition {
+  std::string name;
+};
+
 /// Writes samples of T on TopicTraits<T>::kName with TopicTraits<T>::kQos. Thread-safe.
 template <HasTopic T>
 class Writer {
 public:
-  explicit Writer(Participant& participant) : base_(participant, topic_spec<T>()) {}
+  explicit Writer(Participant& participant, const Partition& partition = {})
+      : base_(participant, topic_spec<T>(), partition.name) {}
 
   /// Publishes one sample; false if DDS refused it or a KEEP_ALL history stayed full for the
   /// reliability's max_blocking_time.
@@ -133,8 +142,8 @@ class Reader {
 public:
   /// `on_arrival`, if given, runs on a DDS thread after samples entered the mailbox: it lets one
   /// thread wait for several readers on one condition variable. It must not block or throw.
-  explicit Reader(Participant& participant, std::function<void()> on_arrival = {})
-      : base_(participant, topic_spec<T>(), &make_sample, std::move(on_arrival)) {}
+  explicit Reader(Participant& participant, std::function<void()> on_arrival = {}, const Partition& partition = {})
+      : base_(participant, topic_spec<T>(), &make_sample, std::move(on_arrival), partition.name) {}
 
   /// Every sample received since the last take, oldest first (disposals are dropped).
   std::vector<T> take() {

@@ -25,6 +25,21 @@ std::filesystem::path default_qos_file();
 /// the value is outside 0..232 (Fast DDS port arithmetic caps domain ids).
 int domain_for_run(std::optional<int> requested = std::nullopt);
 
+/// The first participant id of a leaf (see Seat); ids below it are the hubs'.
+inline constexpr int kFirstLeafId = 8;
+
+/// Where a process sits in discovery, by its participant name (one table, participant_qos.cpp):
+/// hubs (gis 0, kernel 1, firesim 2, fais_run 3) take fixed low ids; leaves (scripted_agent,
+/// brigade, station: the agents) start at kFirstLeafId and announce themselves only to the hubs'
+/// ids, so agents never discover one another (they share nothing over DDS); everything else
+/// (tools, tests) takes the first free id and announces to every id, as the profile says. Only
+/// the profile's unicast initial peers are narrowed; a discovery server or multicast is unchanged.
+struct Seat {
+  int participant_id = -1;  ///< -1: the first free id
+  bool leaf = false;
+};
+Seat seat_of(const std::string& name);
+
 /// How to make a participant.
 struct ParticipantOptions {
   std::filesystem::path qos_file = default_qos_file(); ///< XML profiles, loaded explicitly

@@ -8,6 +8,7 @@
 #include <concepts>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <string_view>
 
 #include "fais/msg/agent.h"
@@ -76,6 +77,9 @@ TopicSpec topic_spec() {
           requires { requires TopicTraits<T>::kBudgeted; }};
 }
 
+/// The DDS partition of one agent's per-agent topics (kernel/sense): "agent_<id>".
+inline std::string agent_partition(std::int32_t agent) { return "agent_" + std::to_string(agent); }
+
 // ---- the table -------------------------------------------------------------------------------
 // make_type() bodies are in topics.cpp, so only that file includes the heavy PubSubTypes headers.
 
@@ -91,6 +95,12 @@ template <> struct TopicTraits<msg::Building> {
 };
 template <> struct TopicTraits<msg::Road> {
   static constexpr std::string_view kName = "gis/road";
+  static constexpr QosKind kQos = QosKind::kEntityState;
+  static eprosima::fastdds::dds::TopicDataType* make_type();
+};
+/// The map in parts (idl/gis.idl): what processes read; gis/building and gis/road are for tools.
+template <> struct TopicTraits<msg::WorldPart> {
+  static constexpr std::string_view kName = "gis/world_part";
   static constexpr QosKind kQos = QosKind::kEntityState;
   static eprosima::fastdds::dds::TopicDataType* make_type();
 };
@@ -130,6 +140,10 @@ template <> struct TopicTraits<msg::KernelCycle> {
   static constexpr QosKind kQos = QosKind::kEvents;
   static eprosima::fastdds::dds::TopicDataType* make_type();
 };
+/// Partitioned by agent (agent_partition): the kernel writes each agent's sense with a writer
+/// of its own in that agent's partition, so an agent process's reader, in its own partition,
+/// matches only its writer and receives no other agent's sense. One topic, one type: a tool
+/// that subscribes in every partition ("*", `fais spy echo kernel/sense`) sees them all.
 template <> struct TopicTraits<msg::AgentSense> {
   static constexpr std::string_view kName = "kernel/sense";
   static constexpr QosKind kQos = QosKind::kEvents;

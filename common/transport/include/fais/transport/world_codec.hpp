@@ -7,7 +7,9 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
+#include <vector>
 
 #include "fais/core/world.hpp"
 #include "fais/msg/gis.h"
@@ -23,13 +25,19 @@ msg::Building to_wire(const Building& building, const std::string& sender);
 msg::Road to_wire(const Road& road, const std::string& sender);
 msg::MapInfo map_info_to_wire(const World& world, const std::string& sender);
 msg::Scenario scenario_to_wire(const Scenario& scenario, const std::string& sender);
-msg::GisStatus ready_status(const World& world, const std::string& sender);
+/// The map's buildings and roads in parts of at most `max_bytes` serialized (CDR) each, by id:
+/// under a UDP datagram, so no part is fragmented. An area bigger than `max_bytes` gets a part
+/// of its own.
+inline constexpr std::size_t kWorldPartBytes = 56 * 1024;
+std::vector<msg::WorldPart> world_parts(const World& world, const std::string& sender, std::size_t max_bytes = kWorldPartBytes);
+/// READY with the counts a reader must collect; `parts` is world_parts(...).size().
+msg::GisStatus ready_status(const World& world, std::size_t parts, const std::string& sender);
 
 Building from_wire(const msg::Building& sample);
 Road from_wire(const msg::Road& sample);
 Scenario from_wire(const msg::Scenario& sample);
 
-/// Collects the GIS's samples in any order, with duplicates (a restarted GIS, a late join).
+/// Collects the GIS's samples (status, map info, scenario, and the parts or every entity) in any order, with duplicates (a restarted GIS, a late join).
 class WorldAssembler {
 public:
   void add(const msg::GisStatus& status);
@@ -37,6 +45,8 @@ public:
   void add(const msg::Building& building);
   void add(const msg::Road& road);
   void add(const msg::Scenario& scenario);
+  /// A part's buildings and roads; a part seen again (a restarted gis) replaces nothing new.
+  void add(const msg::WorldPart& part);
 
   /// The GIS said READY, and every building and road it announced has arrived.
   bool complete() const;
@@ -52,6 +62,7 @@ private:
   std::optional<msg::Scenario> scenario_;
   std::map<EntityId, Building> buildings_;
   std::map<EntityId, Road> roads_;
+  std::set<std::uint32_t> parts_;
 };
 
 }  // namespace fais::transport
