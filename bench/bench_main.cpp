@@ -7,6 +7,8 @@
 //          of the real processes over DDS (bench_kernel.hpp)
 //   faults `fais run` on sakae with talking scripted brigades at noise 0/0.1/0.2/0.3 and
 //          transport loss 0/10/20/30% (not part of all: about a minute)
+//   scale  a full team: `fais run` on kobe with 10, 30, 60 scripted brigades and paris with 90
+//          (bench_scale.hpp; not part of all: a few minutes)
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -19,6 +21,7 @@
 
 #include "bench_kernel.hpp"
 #include "bench_faults.hpp"
+#include "bench_scale.hpp"
 #include "bench_firesim.hpp"
 #include "fais/core/road_graph.hpp"
 #include "fais/gis/map_loader.hpp"
@@ -76,7 +79,7 @@ int main(int argc, char** argv) {
   std::string what = argc > 1 ? argv[1] : "all";
   std::filesystem::path maps = std::filesystem::path(FAIS_SOURCE_DIR) / "maps";
   fais::bench::KernelBenchOptions kernel_options;
-  bool ok = what == "all" || what == "map" || what == "graph" || what == "kernel" || what == "firesim" || what == "faults";
+  bool ok = what == "all" || what == "map" || what == "graph" || what == "kernel" || what == "firesim" || what == "faults" || what == "scale";
   for (int i = 2; i < argc && ok; ++i) {
     const std::string arg = argv[i];
     if (arg == "--keep") {
@@ -98,8 +101,17 @@ int main(int argc, char** argv) {
     }
   }
   if (!ok) {
-    std::fprintf(stderr, "usage: fais bench [map|graph|kernel|firesim|faults|all] [--maps DIR] [--agents N,N...] [--keep]\n");
+    std::fprintf(stderr, "usage: fais bench [map|graph|kernel|firesim|faults|scale|all] [--maps DIR] [--agents N,N...] [--keep]\n");
     return 2;
+  }
+  if (what == "scale") {
+    fais::bench::ScaleBenchOptions scale_options;
+    scale_options.keep = kernel_options.keep;
+    if (kernel_options.agents.size() > 0 && kernel_options.agents != fais::bench::KernelBenchOptions{}.agents) {
+      scale_options.cases.clear();
+      for (int n : kernel_options.agents) scale_options.cases.push_back({n > 60 ? "paris" : "kobe", n, n > 60 ? 100 : 250});
+    }
+    return fais::bench::bench_scale(maps, scale_options);
   }
   if (what == "faults") {
     fais::bench::FaultBenchOptions fault_options;

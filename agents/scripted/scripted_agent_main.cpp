@@ -10,7 +10,9 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <atomic>
 #include <map>
+#include <mutex>
 #include <random>
 
 #include "fais/core/geometry.hpp"
@@ -77,6 +79,10 @@ int main(int argc, char** argv) {
            std::to_string(cpu_ms) + " ms)";
   };
   return fais::transport::guarded_main(app, argc, argv, [&] {
+    // Before the participant, whose DDS thread reads them until it is gone.
+    std::mutex kernel_mutex;
+    std::string kernel_participant;  // GUID prefix of the senses' writer
+    std::atomic<bool> kernel_gone{false};
     fais::transport::Participant participant(flags.participant("scripted_agent"));
     std::cout << "scripted_agent: participant up at " << since_start() << std::endl;
     // Its own sense only (kernel/sense is partitioned by agent): made before asking when the
@@ -87,14 +93,23 @@ int main(int argc, char** argv) {
           participant, std::function<void()>{}, fais::transport::Partition{fais::transport::agent_partition(agent)});
     };
     if (wanted >= 0) read_senses_of(wanted);
-    fais::transport::Reader<msg::KernelCycle> cycles(participant);
+    // No kernel/cycle reader: its two samples per cycle to every agent were half of a full
+    // team's datagrams (paris, 90 agents: ~360 of ~740 per cycle). An agent ends when the
+    // kernel that sent its senses leaves the domain (a clean exit says so at once; a crash
+    // within the 4 s lease).
+    participant.on_participant_lost([&](const std::string& who) {
+      std::lock_guard lock(kernel_mutex);
+      if (!kernel_participant.empty() && who == kernel_participant) kernel_gone = true;
+    });
     fais::transport::Reader<msg::AgentConnectReply> replies(participant);
     fais::transport::Writer<msg::AgentConnect> connect(participant);
     fais::transport::Writer<msg::AgentCommand> commands(participant);
 
     fais::gis::ReceiveHooks hooks;
     hooks.keep_going = [&] { return !stop.stopped(); };
-    const fais::World world = fais::gis::receive_world(participant, Clock::now() + 60s, hooks);
+    // One deadline for the whole start (--start-by from the launcher): the map, the kernel, the join.
+    const auto start_deadline = flags.start_deadline(60s);
+    const fais::World world = fais::gis::receive_world(participant, start_deadline, hooks);
     std::cout << "scripted_agent: map received at " << since_start() << std::endl;
     const fais::RoadGraph graph(world.map);
     std::mt19937_64 rng(seed);
@@ -112,10 +127,11 @@ int main(int argc, char** argv) {
       ask.request_id((static_cast<std::uint64_t>(::getpid()) << 32) | ++attempt);
       connect.write(ask);
     };
-    connect.wait_for_readers(1, Clock::now() + 30s);
+    connect.wait_for_readers(1, start_deadline);
+    std::cout << "scripted_agent: kernel matched at " << since_start() << std::endl;
     send_ask();
     fais::EntityId me = fais::kNoEntity;
-    const auto connect_deadline = Clock::now() + 60s;
+    const auto connect_deadline = std::max(start_deadline, Clock::now() + 5s);
     auto ask_again = Clock::time_point::max();
     while (me == fais::kNoEntity) {
       if (stop.stopped() || Clock::now() >= connect_deadline) throw fais::Error("no reply from the kernel to AgentConnect");
@@ -148,15 +164,17 @@ int main(int argc, char** argv) {
     report["sprayed"] = nlohmann::json::array();
     std::map<fais::EntityId, int> fieryness;  // what this agent has seen of each building
     int foreign_senses = 0;                    // senses of other agents that reached this reader
-    bool shutdown = false;
+    bool shutdown = false;  // the kernel is gone
     int forged = 0;
     auto last_sense = Clock::now();
     while (!shutdown && !stop.stopped()) {
       senses->wait(Clock::now() + 200ms);
-      for (const auto& c : cycles.take()) {
-        if (c.phase() == msg::CYCLE_PHASE_SHUTDOWN) shutdown = true;
-      }
-      for (const msg::AgentSense& sense : senses->take()) {
+      if (kernel_gone) shutdown = true;
+      for (auto& [sense, origin] : senses->take_with_origin()) {
+        {
+          std::lock_guard lock(kernel_mutex);
+          kernel_participant = origin.participant;
+        }
         if (sense.agent() != me) {
           // The partition keeps other agents' senses off this reader; one here is a fault.
           ++foreign_senses;
@@ -164,6 +182,7 @@ int main(int argc, char** argv) {
         }
         last_sense = Clock::now();
         const int cycle = static_cast<int>(sense.header().cycle());
+        if (report["senses"].empty()) std::cout << "scripted_agent: first sense (cycle " << cycle << ") at " << since_start() << std::endl;
         report["senses"].push_back({{"cycle", cycle}, {"area", sense.self().position()},
                                     {"x", sense.self().location().x()}, {"y", sense.self().location().y()},
                                     {"hp", sense.self().hp()}, {"buildings", sense.buildings().size()},
@@ -200,7 +219,7 @@ int main(int argc, char** argv) {
         // walk towards it.
         fais::EntityId fire = fais::kNoEntity;
         double fire_distance = 0;
-        if (spray_l > 0) {
+        if (spray_l > 0 && kind == "brigade") {
           for (const auto& [id, f] : fieryness) {
             const fais::Building* b = world.map.building(id);
             if (b == nullptr || f < 1 || f > 3) continue;
@@ -276,7 +295,7 @@ int main(int argc, char** argv) {
     }
     report["foreign_senses"] = foreign_senses;
     if (!report_file.empty()) std::ofstream(report_file) << report.dump(1) << "\n";
-    std::cout << "scripted_agent: " << report["senses"].size() << " senses, " << report["heard"].size() << " messages heard\n";
+    std::cout << "scripted_agent: " << report["senses"].size() << " senses, " << report["heard"].size() << " messages heard, done at " << since_start() << "\n";
     if (const std::string drops = flags.report_drops(participant); !drops.empty()) std::cout << "scripted_agent: " << drops << "\n";
     return 0;
   });

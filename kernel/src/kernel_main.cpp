@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   return fais::transport::guarded_main(app, argc, argv, [&] {
     options.mode = fais::kernel::parse_mode(mode);
     auto log = fais::make_process_logger("kernel", flags.log_level);
+    if (flags.start_by_ms > 0) options.start_by = flags.start_deadline({});
     fais::transport::Participant participant(flags.participant("kernel"));
     fais::kernel::KernelNode node(participant, std::move(options), stop, log);
     const int code = node.run();

@@ -164,7 +164,7 @@ void KernelNode::Impl::take_commands(Kernel& kernel) {
 }
 
 bool KernelNode::Impl::wait_for_start(Kernel& kernel) {
-  const auto deadline = Clock::now() + std::chrono::milliseconds(config.start_deadline_ms);
+  const auto deadline = options.start_by.value_or(Clock::now() + std::chrono::milliseconds(config.start_deadline_ms));
   auto next_note = Clock::now();
   for (;;) {
     handle_connections(kernel);
@@ -179,7 +179,8 @@ bool KernelNode::Impl::wait_for_start(Kernel& kernel) {
       std::string names;
       for (EntityId id : missing) names += (names.empty() ? "" : " ") + std::to_string(id);
       if (!sims_ready) names += (names.empty() ? "" : "; ") + std::to_string(options.simulators - static_cast<int>(simulators.size())) + " simulator(s)";
-      log->warn("start deadline ({} ms) passed; starting without: {}", config.start_deadline_ms, names.empty() ? "-" : names);
+      log->warn("start deadline ({}) passed; starting without: {}",
+                options.start_by ? std::string("--start-by") : std::to_string(config.start_deadline_ms) + " ms", names.empty() ? "-" : names);
       kernel.record_event("start_missing", kNoEntity, names);
       return true;
     }
@@ -292,7 +293,7 @@ int KernelNode::run() {
   n.log->info("waiting for the map from the gis");
   gis::ReceiveHooks hooks;
   hooks.keep_going = [&] { return !n.stop.stopped(); };
-  World world = gis::receive_world(n.participant, Clock::now() + 120s, hooks);
+  World world = gis::receive_world(n.participant, n.options.start_by.value_or(Clock::now() + 120s), hooks);
   const std::uint64_t seed = n.options.seed.value_or(world.seed);
 
   std::optional<RunRecord> record;
@@ -343,9 +344,11 @@ int KernelNode::run() {
     const auto t0 = Clock::now();
     PhaseTimes times;
     const auto cycle_senses = kernel.begin_cycle();
+    const double perceive_ms = ms_since(t0);
     n.cycles.write(wire::cycle_message(kernel.cycle(), msg::CYCLE_PHASE_BEGIN, n.config, kSender));
     for (const Sense& sense : cycle_senses) n.senses.at(sense.self.id)->write(wire::to_wire(sense, kernel.world(), kSender));
     times.sense_ms = ms_since(t0);
+    n.log->debug("cycle {}: perceive {:.1f} ms, send {:.1f} ms", kernel.cycle(), perceive_ms, times.sense_ms - perceive_ms);
 
     const auto t1 = Clock::now();
     const auto deadline = t1 + std::chrono::milliseconds(n.config.think_time_ms);

@@ -1,6 +1,7 @@
 #include "fais/launch/roles.hpp"
 
 #include <algorithm>
+#include <chrono>
 
 #include "fais/core/config.hpp"
 #include "fais/core/error.hpp"
@@ -30,9 +31,16 @@ RunContext make_run_context(const World& world, const RunSettings& settings) {
   run.cycles = settings.cycles;
   run.mode = settings.mode;
   run.cache_dir = settings.cache_dir.empty() ? std::filesystem::path() : std::filesystem::absolute(settings.cache_dir);
-  run.agents = settings.agents;
+  const std::vector<EntityId> agents = scripted_agents(world, settings);  // refuses more agents than the scenario has
+  run.agents = static_cast<int>(agents.size());
+  for (const AgentStart& a : world.scenario.agents) {
+    if (a.kind == AgentKind::kFireStation && std::find(agents.begin(), agents.end(), a.id) != agents.end()) run.stations.insert(a.id);
+  }
   run.drop_data = parse_drops(settings.drops);
-  (void)scripted_brigades(world, settings.agents);  // refuses more agents than the scenario has
+  // Read once: process_argv needs it for every agent (100 of them at a full team).
+  run.map_config = std::make_shared<const Config>(gis::load_map_config(run.map_dir, run.seed));
+  run.start_by_ms = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count() +
+                    std::int64_t{settings.start_timeout_s} * 1000;
   return run;
 }
 
@@ -55,6 +63,16 @@ std::vector<EntityId> scripted_brigades(const World& world, int n) {
   if (static_cast<int>(out.size()) < n) {
     throw InputError("--agents " + std::to_string(n) + ": the scenario of " + world.map.name + " has only " +
                      std::to_string(out.size()) + " fire brigades");
+  }
+  return out;
+}
+
+std::vector<EntityId> scripted_agents(const World& world, const RunSettings& settings) {
+  std::vector<EntityId> out = scripted_brigades(world, settings.agents);
+  if (settings.station) {
+    for (const auto& a : world.scenario.agents) {
+      if (a.kind == AgentKind::kFireStation) out.push_back(a.id);
+    }
   }
   return out;
 }
@@ -92,7 +110,7 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
   } else if (process == "kernel") {
     add({"--map", run.map_dir.string(), "--mode", run.mode, "--record", (run.dir / "run.sqlite").string(), "--summary",
          (run.dir / "summary.json").string(), "--seed", std::to_string(run.seed), "--simulators", "1", "--expect-agents",
-         std::to_string(run.agents), "--start-timeout", "60000", "--simulator-rejoin", std::to_string(run.simulator_rejoin_ms)});
+         std::to_string(run.agents), "--simulator-rejoin", std::to_string(run.simulator_rejoin_ms)});
     if (run.cycles) add({"--cycles", std::to_string(*run.cycles)});
     for (const auto& file : run.kernel_configs) add({"--config", file.string()});
   } else if (process == "firesim") {
@@ -103,7 +121,8 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
   } else if (process.starts_with("agent_")) {
     const std::string id = process.substr(6);
     // Spray as much as one brigade may per cycle, from as far as allowed (resq-fire.cfg).
-    const Config config = gis::load_map_config(run.map_dir, run.seed);
+    const Config& config = *run.map_config;
+    if (run.stations.contains(static_cast<EntityId>(std::stoll(id)))) add({"--kind", "station"});
     add({"--want", id, "--seed", std::to_string(run.seed + static_cast<std::uint64_t>(std::stoll(id))), "--report",
          (run.dir / (process + ".json")).string(), "--spray", std::to_string(config.get_int("fire.extinguish.max-sum", 1000)),
          "--spray-range", std::to_string(config.get_int("fire.extinguish.max-distance", 50000)), "--timeout", "120"});
@@ -114,6 +133,8 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
   }
 
   add({"--domain", std::to_string(run.domain), "--qos", run.qos.string(), "--log-level", run.log_level});
+  // A restart (--kill) comes after the start deadline may have passed: it keeps its own.
+  if (process != "gis" && !restart) add({"--start-by", std::to_string(run.start_by_ms)});
   if (!run.discovery_server.empty()) add({"--discovery-server", run.discovery_server});
   if (restart || run.udp_only) add({"--udp-only"});
   if (auto it = run.drop_data.find(group_of(process)); it != run.drop_data.end() && it->second > 0) {

@@ -34,6 +34,12 @@ using nlohmann::json;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+/// The run's start-up deadline (RunContext::start_by_ms) on the steady clock.
+Clock::time_point start_deadline(const RunContext& run) {
+  const auto now_ms = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+  return Clock::now() + std::chrono::milliseconds(run.start_by_ms - now_ms);
+}
+
 /// What a received world must equal: the one this launcher loaded from the files.
 std::string first_difference(const World& expected, const World& got) {
   if (got.map.name != expected.map.name) return "map name " + got.map.name;
@@ -89,7 +95,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
   const std::string noise_cfg = options.noise.empty() ? std::string() : noise_config(options.noise, map_config);
   std::list<KillState> kills;
   for (const std::string& spec : options.kills) kills.push_back({parse_kill(spec), {}, false});
-  const std::vector<EntityId> brigades = scripted_brigades(world, options.agents);
+  const std::vector<EntityId> brigades = scripted_agents(world, options);
   std::set<std::string> remote;
   for (const std::string& group : options.remote) {
     if (group != "firesim" && group != "agents") throw InputError("--remote '" + group + "': only firesim and agents can run elsewhere");
@@ -178,7 +184,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
       }
       return true;
     };
-    const World served = gis::receive_world(participant, Clock::now() + std::chrono::seconds(options.map_timeout_s), hooks);
+    const World served = gis::receive_world(participant, start_deadline(run), hooks);
     if (const std::string diff = first_difference(world, served); !diff.empty()) {
       throw Error("the map received over DDS differs from the files at " + diff);
     }
@@ -215,7 +221,14 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
       for (auto& score : scores.take()) latest = score;
       for (auto& c : cycles.take()) {
         last_cycle = static_cast<int>(c.last_cycle());
-        if (c.phase() == msg::CYCLE_PHASE_BEGIN) begun = std::max(begun, static_cast<int>(c.header().cycle()));
+        if (c.phase() == msg::CYCLE_PHASE_BEGIN) {
+          // Launch to the first cycle: what a full team's start costs (fais bench scale).
+          if (begun == 0) {
+            r["first_cycle_s"] = seconds_since(t0);
+            record.save();
+          }
+          begun = std::max(begun, static_cast<int>(c.header().cycle()));
+        }
         if (c.phase() == msg::CYCLE_PHASE_SHUTDOWN) shutdown_seen = true;
       }
       for (KillState& k : kills) {

@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
     }
     if (options.resume && options.checkpoint_file.empty()) throw fais::InputError("--resume needs --checkpoint FILE");
     auto log = fais::make_process_logger("firesim", flags.log_level);
+    if (flags.start_by_ms > 0) options.start_by = flags.start_deadline({});
     fais::transport::Participant participant(flags.participant("firesim"));
     fais::sim_fire::SimFireNode node(participant, std::move(options), stop, log);
     const int code = node.run();

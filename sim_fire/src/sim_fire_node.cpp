@@ -118,7 +118,7 @@ int SimFireNode::run() {
 
   gis::ReceiveHooks hooks;
   hooks.keep_going = [&] { return !n.stop.stopped(); };
-  const World world = gis::receive_world(n.participant, Clock::now() + 120s, hooks);
+  const World world = gis::receive_world(n.participant, n.options.start_by.value_or(Clock::now() + 120s), hooks);
   const std::uint64_t seed = n.options.seed.value_or(world.seed);
   CacheOutcome cache;
   ViewFactors factors = load_or_compute(world.map, radiation, seed, n.options.cache_dir, &cache);

@@ -140,16 +140,23 @@ eprosima::fastrtps::rtps::Locator_t server_locator(const std::string& text) {
   return locator;
 }
 
-/// Where a process sits in discovery (see Seat in participant.hpp): hubs on fixed low ids, leaves
-/// from kFirstLeafId up, tools anywhere.
+/// Where a process sits in discovery (see Seat in participant.hpp).
 struct SeatRule {
   std::string_view name;
-  int participant_id;  ///< -1: Fast DDS picks the first free one
-  bool leaf;
+  Seat seat;
 };
 constexpr SeatRule kSeats[] = {
-    {"gis", 0, false},           {"kernel", 1, false},  {"firesim", 2, false}, {"fais_run", 3, false},
-    {"scripted_agent", kFirstLeafId, true}, {"brigade", kFirstLeafId, true}, {"station", kFirstLeafId, true},
+    // The two processes agents need: every id hears them.
+    {"gis", {0, 0, false}},
+    {"kernel", {1, 0, false}},
+    // Processes that talk to the kernel only: they announce to the low ids and so never learn of
+    // an agent (each agent they knew would re-send them every newcomer's announcement).
+    {"firesim", {2, kFirstLeafId, false}},
+    {"fais_run", {3, kFirstLeafId, false}},
+    // Agents: to the gis's and the kernel's ids only.
+    {"scripted_agent", {kFirstLeafId, 2, true}},
+    {"brigade", {kFirstLeafId, 2, true}},
+    {"station", {kFirstLeafId, 2, true}},
 };
 
 /// Ids taken by participants of this process: Fast DDS refuses a second participant with an id
@@ -168,7 +175,7 @@ int claim_participant_id(int wanted) {
 
 Seat seat_of(const std::string& name) {
   for (const SeatRule& rule : kSeats) {
-    if (rule.name == name) return Seat{rule.participant_id, rule.leaf};
+    if (rule.name == name) return rule.seat;
   }
   return Seat{};
 }
@@ -231,17 +238,18 @@ dds::DomainParticipantQos participant_qos(const ParticipantOptions& options, std
   // every participant that learns of a new one re-sends its own announcement to all it knows, so
   // 60 agents that all find one another cost O(N^3) datagrams (kobe, 60 agents: 2.4 million in
   // 36 s, 29 s to the first cycle). Agents never talk to one another over DDS (what they say goes
-  // through the kernel), so a leaf announces itself only to the hubs' ids; hubs and tools still
-  // announce to every id and so find every leaf, and the leaf answers them.
+  // through the kernel), so an agent announces itself only to the gis's and the kernel's ids;
+  // those announce to every id and so find every agent, and the agent answers them. Tools
+  // announce to every id too, and every agent answers a tool.
   auto& builtin = qos.wire_protocol().builtin;
   if (seat.participant_id >= 0) qos.wire_protocol().participant_id = claim_participant_id(seat.participant_id);
   // Room for a full team's ids when they move on from taken ports (default 100 tries).
   builtin.mutation_tries = 250;
-  if (seat.leaf && options.discovery_server.empty()) {
+  if (seat.announce_to > 0 && options.discovery_server.empty()) {
     // A copy: the descriptor is shared with the loaded profile.
-    auto narrowed = [](const auto& descriptor) {
+    auto narrowed = [&](const auto& descriptor) {
       auto copy = std::make_shared<std::decay_t<decltype(descriptor)>>(descriptor);
-      copy->maxInitialPeersRange = std::min<std::uint32_t>(kFirstLeafId, descriptor.maxInitialPeersRange);
+      copy->maxInitialPeersRange = std::min<std::uint32_t>(static_cast<std::uint32_t>(seat.announce_to), descriptor.maxInitialPeersRange);
       return copy;
     };
     for (auto& t : transports) {

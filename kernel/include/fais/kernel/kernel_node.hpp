@@ -7,6 +7,7 @@
 // not answered by then is idle for the cycle, and commands that come later are dropped and
 // counted. An agent whose process is gone (DDS participant lease) is not waited for.
 
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -30,6 +31,9 @@ struct KernelNodeOptions {
   TimingMode mode = TimingMode::kLockstep;
   std::optional<int> think_time_ms;      ///< overrides kernel.agents.think-time
   std::optional<int> start_timeout_ms;   ///< overrides kernel.startup.connect-time
+  /// The run's start-up deadline (--start-by): for the map and for every agent to join; it
+  /// overrides start_timeout_ms and kernel.startup.connect-time.
+  std::optional<std::chrono::steady_clock::time_point> start_by;
   int simulators = 0;                    ///< simulators to wait for before the first cycle
   std::optional<int> expected_agents;    ///< agents to wait for (default: every scenario agent)
   std::filesystem::path record_file;     ///< run.sqlite; empty: no record

@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <set>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,7 +38,14 @@ struct RunSettings {
   /// Scripted brigades (agents/scripted): the first N fire brigades of the scenario. The FAIS
   /// brigades and station come in later issues.
   int agents = 0;
+  /// Also the scenario's fire stations as scripted agents (--station): a whole team, brigades
+  /// and station, until the FAIS station exists.
+  bool station = false;
   std::vector<std::string> drops;                 ///< --drop specs (faults.hpp)
+  /// The run's one start-up deadline, from the launcher's start: every process it starts must
+  /// have the map and have joined by then (--start-by), and the kernel starts at it with whoever
+  /// joined. A full team of late joiners on 2 cores takes seconds, never minutes.
+  int start_timeout_s = 120;
 };
 
 /// What every process of a run shares.
@@ -54,12 +63,17 @@ struct RunContext {
   std::uint64_t seed = 0;
   std::optional<int> cycles;
   std::string mode = "lockstep";
-  /// Scripted brigades: the first `agents` fire brigades of the scenario (ids ascending).
+  /// Scripted agents the kernel waits for: the first N fire brigades, and the stations with --station.
   int agents = 0;
+  std::set<EntityId> stations;                    ///< scripted agents that are fire stations
   /// Transport loss per process group ("gis", "kernel", "firesim", "agents"), percent of DATA.
   std::map<std::string, int> drop_data;
   std::vector<std::filesystem::path> kernel_configs;  ///< cfg overlays for the kernel (--noise)
   int simulator_rejoin_ms = 60000;
+  /// The start-up deadline as Unix time in ms (settings.start_timeout_s from make_run_context),
+  /// given to every process as --start-by.
+  std::int64_t start_by_ms = 0;
+  std::shared_ptr<const Config> map_config;        ///< the map's config with the run's seed
   std::optional<int> firesim_crash_after_update;  ///< --kill firesim@N:after-update: its first run crashes there
 };
 
@@ -79,6 +93,9 @@ std::string group_of(const std::string& process);
 
 /// The scripted brigades' ids: the first `n` fire brigades of the scenario. InputError if fewer.
 std::vector<EntityId> scripted_brigades(const World& world, int n);
+/// The scripted agents of a run: scripted_brigades(settings.agents), then with --station every
+/// fire station of the scenario.
+std::vector<EntityId> scripted_agents(const World& world, const RunSettings& settings);
 
 /// The command line of one process: "gis", "kernel", "firesim" or "agent_<id>". `restart`:
 /// started again after a kill (the fire simulator resumes from its checkpoint; every restarted

@@ -20,7 +20,6 @@
 namespace fais::launch {
 
 struct RunOptions : RunSettings {
-  int map_timeout_s = 60;                  ///< how long to wait for the GIS to serve the map
   /// Process groups started elsewhere with `fais node` ("firesim", "agents"): not started here,
   /// but waited for by the kernel.
   std::vector<std::string> remote;

@@ -29,6 +29,8 @@ inline void add_run_settings_flags(CLI::App& app, RunSettings& s, std::filesyste
                  node ? "the run's --agents N: its scripted brigades are the scenario's first N"
                       : "scripted brigades to run: the scenario's first N fire brigades (default 0)")
       ->check(CLI::NonNegativeNumber);
+  app.add_flag("--station", s.station,
+               node ? "the run's --station" : "also run the scenario's fire stations as scripted agents (a whole team with --agents)");
   app.add_option("--drop", s.drops,
                  "transport loss: [GROUP=]PERCENT of DATA dropped on send by gis, kernel, firesim or agents (default agents); repeatable");
   app.add_option("--qos", s.qos_file, "Fast DDS XML profile file (default: loopback only; across hosts: launch/qos/lan.xml)")
@@ -40,6 +42,9 @@ inline void add_run_settings_flags(CLI::App& app, RunSettings& s, std::filesyste
   app.add_option("--log-level", s.log_level, "trace, debug, info, warn, error or off");
   app.add_flag("--udp-only", s.udp_only, "every process leaves shared memory out (for tshark, which sees only UDP)");
   app.add_option("--discovery-server", s.discovery_server, "ADDRESS:PORT of a Fast DDS discovery server every process discovers through");
+  app.add_option("--start-timeout", s.start_timeout_s,
+                 "seconds from now by which every process must have the map and have joined (one deadline for all; default 120)")
+      ->check(CLI::PositiveNumber);
 }
 
 /// After parsing: the defaults that depend on --root.

@@ -4,6 +4,7 @@
 // FireModel, keeps a checkpoint, and answers with the changed buildings, the brigades' water and its verdict on every
 // extinguish action (sim/update). Deterministic from the seed.
 
+#include <chrono>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -21,6 +22,8 @@ struct SimFireNodeOptions {
   std::filesystem::path map_dir;            ///< for resq-fire.cfg and the rest of the config
   std::optional<std::uint64_t> seed;        ///< overrides random.seed
   std::filesystem::path cache_dir;          ///< view-factor cache; empty: none
+  /// The run's start-up deadline (--start-by) for the map and joining; empty: 120 s from now.
+  std::optional<std::chrono::steady_clock::time_point> start_by;
   /// Written after every cycle (atomically): the model's whole state and the update it sent, so
   /// a killed simulator restarted with `resume` continues exactly (issue 5). Empty: none.
   std::filesystem::path checkpoint_file;

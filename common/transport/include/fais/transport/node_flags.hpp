@@ -4,6 +4,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -27,6 +29,18 @@ struct NodeFlags {
   std::uint64_t drop_seed = 1;
   std::filesystem::path drop_report;
   std::string flow_limit;  ///< "BYTES/MS"
+  /// The run's one start-up deadline, Unix time in ms (--start-by): set by the launcher for every
+  /// process it starts, so no process gives up on its own clock while the run still waits for
+  /// it (a full team's late joiners). 0: none given.
+  std::int64_t start_by_ms = 0;
+
+  /// The start-up deadline on this process's steady clock: --start-by, else now + `fallback`.
+  std::chrono::steady_clock::time_point start_deadline(std::chrono::steady_clock::duration fallback) const {
+    if (start_by_ms <= 0) return std::chrono::steady_clock::now() + fallback;
+    const auto left = std::chrono::milliseconds(start_by_ms) -
+                      std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch());
+    return std::chrono::steady_clock::now() + left;
+  }
 
   /// Participant options for a process called `name` ("gis", "kernel", ...).
   ParticipantOptions participant(const std::string& name) const {
@@ -85,6 +99,8 @@ inline void add_node_flags(CLI::App& app, NodeFlags& flags) {
   app.add_option("--drop-seed", flags.drop_seed, "seed of the --drop-data draws");
   app.add_option("--drop-report", flags.drop_report, "JSON file for the --drop-data counts at the end");
   app.add_option("--flow-limit", flags.flow_limit, "BYTES/MS: a flow controller on this process's agent/command writer");
+  app.add_option("--start-by", flags.start_by_ms,
+                 "the run's start-up deadline, Unix time in ms (set by fais run and fais node; default: this process's own)");
 }
 
 /// Parses argv and runs `body`, mapping what escapes to an exit code, once for every process:

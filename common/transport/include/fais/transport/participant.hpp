@@ -29,14 +29,17 @@ int domain_for_run(std::optional<int> requested = std::nullopt);
 inline constexpr int kFirstLeafId = 8;
 
 /// Where a process sits in discovery, by its participant name (one table, participant_qos.cpp):
-/// hubs (gis 0, kernel 1, firesim 2, fais_run 3) take fixed low ids; leaves (scripted_agent,
-/// brigade, station: the agents) start at kFirstLeafId and announce themselves only to the hubs'
-/// ids, so agents never discover one another (they share nothing over DDS); everything else
-/// (tools, tests) takes the first free id and announces to every id, as the profile says. Only
-/// the profile's unicast initial peers are narrowed; a discovery server or multicast is unchanged.
+/// gis (id 0) and kernel (id 1) announce to every id; firesim (2) and fais_run (3) only to ids
+/// below kFirstLeafId; agents (scripted_agent, brigade, station) start at kFirstLeafId and
+/// announce only to ids 0 and 1. So agents never discover one another, nor the processes that
+/// never talk to them (they share nothing over DDS), and a newcomer costs O(1) announcements, not
+/// O(N). Everything else (tools, tests) takes the first free id and announces to every id, as
+/// the profile says. Only the profile's unicast initial peers are narrowed; a discovery server or
+/// multicast is unchanged. Agents also leave shared memory out (participant_qos.cpp says why).
 struct Seat {
   int participant_id = -1;  ///< -1: the first free id
-  bool leaf = false;
+  int announce_to = 0;      ///< announce to ids 0..announce_to-1; 0: the profile's range
+  bool leaf = false;        ///< an agent
 };
 Seat seat_of(const std::string& name);
 
