@@ -1,5 +1,8 @@
 #include "fais/launch/run.hpp"
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -33,6 +36,21 @@ using Clock = std::chrono::steady_clock;
 using nlohmann::json;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+/// A UDP port on 127.0.0.1 that nothing listens on now (the kernel's pick of a free one).
+int free_udp_port() {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) throw Error("cannot open a UDP socket to find a free port");
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t length = sizeof address;
+  const bool ok = ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0 &&
+                  ::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length) == 0;
+  ::close(fd);
+  if (!ok) throw Error("cannot find a free UDP port on 127.0.0.1");
+  return ntohs(address.sin_port);
+}
 
 /// The run's start-up deadline (RunContext::start_by_ms) on the steady clock.
 Clock::time_point start_deadline(const RunContext& run) {
@@ -166,14 +184,23 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
   int code = kExitOk;
   std::string outcome;
   try {
-    start("gis");
     transport::ParticipantOptions participant_options;
     participant_options.qos_file = run.qos;
     participant_options.domain = run.domain;
     participant_options.name = "fais_run";
-    participant_options.discovery_server = run.discovery_server;
     participant_options.udp_only = run.udp_only;
+    if (options.discovery == "hosted" && run.discovery_server.empty()) {
+      // The run's own discovery server: every process a client of this participant.
+      run.discovery_server = "127.0.0.1:" + std::to_string(free_udp_port());
+      participant_options.serve_discovery = run.discovery_server;
+      r["options"]["discovery_server"] = run.discovery_server;
+      record.save();
+      say("discovery server of the run on " + run.discovery_server + " (fais spy --discovery-server " + run.discovery_server + ")");
+    } else {
+      participant_options.discovery_server = run.discovery_server;
+    }
     transport::Participant participant(participant_options);
+    start("gis");
 
     gis::ReceiveHooks hooks;
     hooks.progress = [&](const std::string& line) { say("map over DDS: " + line); };

@@ -71,3 +71,13 @@ fais_add_unit_test(NAME fais_tshark_e2e_tests
 target_include_directories(fais_tshark_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(fais_tshark_e2e_tests PRIVATE FAIS_RUN_EXE="$<TARGET_FILE:fais_run>")
 add_dependencies(fais_tshark_e2e_tests fais_run)
+
+# A team of processes (issue 11): per-agent senses on the wire and in a DDS tool; 60 brigades
+# on kobe in lockstep, deterministic, loopback only (strace).
+fais_add_unit_test(NAME fais_team_e2e_tests
+  SOURCES test_team.cpp
+  LIBS fais::launch fais::kernel_record nlohmann_json::nlohmann_json
+  LABELS e2e SERIAL)
+target_include_directories(fais_team_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(fais_team_e2e_tests PRIVATE FAIS_RUN_EXE="$<TARGET_FILE:fais_run>" FAIS_SPY_EXE="$<TARGET_FILE:fais_spy>")
+add_dependencies(fais_team_e2e_tests fais_run fais_spy)

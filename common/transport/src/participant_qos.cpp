@@ -18,6 +18,7 @@
 #include <mutex>
 #include <random>
 #include <set>
+#include <sstream>
 
 #include "fais/core/error.hpp"
 
@@ -258,7 +259,18 @@ dds::DomainParticipantQos participant_qos(const ParticipantOptions& options, std
     }
   }
 
-  if (!options.discovery_server.empty()) {
+  if (!options.serve_discovery.empty()) {
+    // This participant is the run's discovery server (fais run --discovery hosted), with the
+    // prefix clients expect of `fast-discovery-server -i 0`, listening where they are told.
+    auto& discovery = qos.wire_protocol().builtin.discovery_config;
+    discovery.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::SERVER;
+    std::istringstream prefix("44.53.00.5f.45.50.52.4f.53.49.4d.41");
+    prefix >> qos.wire_protocol().prefix;
+    qos.wire_protocol().builtin.metatrafficUnicastLocatorList.clear();
+    qos.wire_protocol().builtin.metatrafficUnicastLocatorList.push_back(server_locator(options.serve_discovery));
+    qos.wire_protocol().builtin.initialPeersList.clear();
+    qos.wire_protocol().participant_id = -1;
+  } else if (!options.discovery_server.empty()) {
     // fast-discovery-server -i 0 has this well-known GUID prefix (toolchain.md section 7).
     auto& discovery = qos.wire_protocol().builtin.discovery_config;
     discovery.discoveryProtocol = eprosima::fastrtps::rtps::DiscoveryProtocol_t::CLIENT;

@@ -34,6 +34,9 @@ struct RunSettings {
   std::string mode = "lockstep";                  ///< lockstep | realtime
   std::string log_level = "info";
   std::string discovery_server;                   ///< ADDRESS:PORT for every process; empty: the profile's discovery
+  /// "simple": the profile's discovery (every participant finds the others itself); "hosted":
+  /// fais run is the discovery server of its run on 127.0.0.1 and every process its client.
+  std::string discovery = "simple";
   bool udp_only = false;                          ///< every process leaves shared memory out (tshark sees only UDP)
   /// Scripted brigades (agents/scripted): the first N fire brigades of the scenario. The FAIS
   /// brigades and station come in later issues.

@@ -42,6 +42,12 @@ inline void add_run_settings_flags(CLI::App& app, RunSettings& s, std::filesyste
   app.add_option("--log-level", s.log_level, "trace, debug, info, warn, error or off");
   app.add_flag("--udp-only", s.udp_only, "every process leaves shared memory out (for tshark, which sees only UDP)");
   app.add_option("--discovery-server", s.discovery_server, "ADDRESS:PORT of a Fast DDS discovery server every process discovers through");
+  if (!node) {
+    app.add_option("--discovery", s.discovery,
+                   "simple (default: each participant finds the others, so DDS tools and other vendors see the run) or hosted "
+                   "(fais run serves discovery on 127.0.0.1: a full team starts faster; tools need --discovery-server)")
+        ->check(CLI::IsMember({"simple", "hosted"}));
+  }
   app.add_option("--start-timeout", s.start_timeout_s,
                  "seconds from now by which every process must have the map and have joined (one deadline for all; default 120)")
       ->check(CLI::PositiveNumber);

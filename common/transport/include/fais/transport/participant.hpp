@@ -55,6 +55,10 @@ struct ParticipantOptions {
   /// "ADDRESS:PORT" of a Fast DDS discovery server (fast-discovery-server -i 0): discover peers
   /// through it instead of the profile's own discovery. Empty: the profile's discovery.
   std::string discovery_server;
+  /// "ADDRESS:PORT": be the discovery server there yourself (the well-known prefix of
+  /// fast-discovery-server -i 0), for the clients given discovery_server = the same. fais run
+  /// --discovery hosted. Empty: not a server.
+  std::string serve_discovery;
   /// Share of this participant's user DATA submessages its transport drops on send, 0..100:
   /// Fast DDS's test UDPv4 transport with a seeded filter that drops each sample at most once,
   /// so reliable topics recover and best-effort ones lose (toolchain.md section 6). Implies UDP only.
