@@ -22,3 +22,9 @@ fais_add_unit_test(NAME fais_launch_unit_tests
 fais_add_unit_test(NAME fais_transport_qos_unit_tests
   SOURCES common/test_participant_qos.cpp
   LIBS fais::transport_qos)
+
+# fais::transport's world codec: the map in parts (gis/world_part) and their reassembly.
+fais_add_unit_test(NAME fais_transport_unit_tests
+  SOURCES common/test_world_codec.cpp
+  LIBS fais::transport fais::gis_core)
+target_compile_definitions(fais_transport_unit_tests PRIVATE FAIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -179,3 +179,41 @@ TEST_CASE("bad transport options and profiles are refused with the option or fil
   options.qos_file = dir.path() / "missing.xml";
   CHECK_THROWS_WITH(fais::transport::participant_qos(options), Contains("not found"));
 }
+
+TEST_CASE("discovery seats: agents announce to the gis's and kernel's ids only and leave shared memory out", "[transport][qos][seat]") {
+  auto udp_range = [](const eprosima::fastdds::dds::DomainParticipantQos& qos) {
+    for (const auto& t : qos.transport().user_transports) {
+      if (const auto* udp = dynamic_cast<const rtps::UDPv4TransportDescriptor*>(t.get())) return static_cast<int>(udp->maxInitialPeersRange);
+    }
+    return -1;
+  };
+  fais::transport::ParticipantOptions options;
+  options.name = "scripted_agent";
+  const auto agent = fais::transport::participant_qos(options);
+  CHECK(agent.wire_protocol().participant_id >= fais::transport::kFirstLeafId);
+  CHECK(udp_range(agent) == 2);
+  CHECK(count_of<rtps::SharedMemTransportDescriptor>(agent) == 0);
+  // A second agent in the same process gets the next id (Fast DDS refuses a repeated one here).
+  const auto second = fais::transport::participant_qos(options);
+  CHECK(second.wire_protocol().participant_id > agent.wire_protocol().participant_id);
+
+  options.name = "firesim";
+  const auto firesim = fais::transport::participant_qos(options);
+  CHECK(udp_range(firesim) == fais::transport::kFirstLeafId);
+  CHECK(count_of<rtps::SharedMemTransportDescriptor>(firesim) == 1);
+
+  options.name = "some_tool";
+  const auto tool = fais::transport::participant_qos(options);
+  CHECK(tool.wire_protocol().participant_id == -1);
+  CHECK(udp_range(tool) == 120);  // the profile's: every id of the domain
+
+  CHECK(fais::transport::seat_of("gis").participant_id == 0);
+  CHECK(fais::transport::seat_of("kernel").participant_id == 1);
+  CHECK(fais::transport::seat_of("kernel").announce_to == 0);
+  CHECK(fais::transport::seat_of("brigade").leaf);
+  CHECK_FALSE(fais::transport::seat_of("fais_spy").leaf);
+
+  // The loaded profile itself is untouched: the narrowed descriptor is a copy.
+  options.name = "kernel";
+  CHECK(udp_range(fais::transport::participant_qos(options)) == 120);
+}
