@@ -179,6 +179,19 @@ int bench_scale(const std::filesystem::path& maps, const ScaleBenchOptions& opti
       rss.push_back(static_cast<double>(pt.first) / 1024.0);
       threads.push_back(static_cast<double>(pt.second));
     }
+    // The kernel's log: when the first, the median and the last agent answered, per cycle.
+    std::vector<double> first_answer, median_answer, last_answer;
+    {
+      std::ifstream log(folder / "kernel.log");
+      static const std::regex answers(R"(answers after ([0-9.]+)/([0-9.]+)/([0-9.]+) ms)");
+      for (std::string line; std::getline(log, line);) {
+        std::smatch m;
+        if (!std::regex_search(line, m, answers)) continue;
+        first_answer.push_back(std::stod(m[1]));
+        median_answer.push_back(std::stod(m[2]));
+        last_answer.push_back(std::stod(m[3]));
+      }
+    }
     for (const auto& e : std::filesystem::directory_iterator(folder)) {
       const std::string name = e.path().filename();
       if (name.rfind("agent_", 0) == 0 && e.path().extension() == ".log") {
@@ -191,6 +204,9 @@ int bench_scale(const std::filesystem::path& maps, const ScaleBenchOptions& opti
                 static_cast<double>(at_end.packets - first.packets) / n, static_cast<double>(at_end.bytes - first.bytes) / n / 1024.0,
                 (written + taken) / n, median(rss), median(threads), median(cpu), median(sense), median(commands), median(sims),
                 median(merge), median(total), percentile(total, 0.95));
+    std::printf("         answers after (medians over cycles, from the cycle's start): first %.1f ms, median agent %.1f ms, "
+                "last %.1f ms (p95 of last %.1f ms)\n",
+                median(first_answer), median(median_answer), median(last_answer), percentile(last_answer, 0.95));
     std::printf("         start: %lld datagrams, %.1f MB before the first cycle; agents: rss max %.1f MB, threads max %.0f, "
                 "cpu/cycle max %.2f ms; record %s\n",
                 first.packets - at_launch.packets, static_cast<double>(first.bytes - at_launch.bytes) / 1e6,

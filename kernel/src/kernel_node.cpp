@@ -352,10 +352,16 @@ int KernelNode::run() {
 
     const auto t1 = Clock::now();
     const auto deadline = t1 + std::chrono::milliseconds(n.config.think_time_ms);
+    // When each answer arrived, from the cycle's start (before perception): how long lockstep
+    // waits for whom. An answer that came while senses were still being written counts when
+    // the kernel first looks.
+    std::vector<double> answer_ms;
     for (;;) {
       n.handle_connections(kernel);
       n.handle_lost(kernel);
+      const std::size_t before = kernel.answers();
       n.take_commands(kernel);
+      answer_ms.insert(answer_ms.end(), kernel.answers() - before, ms_since(t0));
       if (n.config.mode == TimingMode::kLockstep && kernel.all_answered()) break;
       if (Clock::now() >= deadline || n.stop.stopped()) break;
       n.wait_until(deadline);
@@ -373,9 +379,12 @@ int KernelNode::run() {
     n.scores.write(wire::score(report, kSender));
     n.cycles.write(wire::cycle_message(kernel.cycle(), msg::CYCLE_PHASE_END, n.config, kSender));
     times.merge_ms = ms_since(t3);
-    n.log->info("cycle {}/{}: score {:.4f}, burnt {:.1f}%, {} on fire, answered {}/{}, {:.1f} ms", report.cycle,
-                n.config.timesteps, report.score.building_damage_score, 100 * report.score.burnt_ratio,
-                report.score.buildings_on_fire, report.answered, report.answered + report.idle, ms_since(t0));
+    n.log->info("cycle {}/{}: score {:.4f}, burnt {:.1f}%, {} on fire, answered {}/{}, {:.1f} ms; answers after {:.1f}/{:.1f}/{:.1f} ms "
+                "(first/median/last)",
+                report.cycle, n.config.timesteps, report.score.building_damage_score, 100 * report.score.burnt_ratio,
+                report.score.buildings_on_fire, report.answered, report.answered + report.idle, ms_since(t0),
+                answer_ms.empty() ? 0.0 : answer_ms.front(), answer_ms.empty() ? 0.0 : answer_ms[answer_ms.size() / 2],
+                answer_ms.empty() ? 0.0 : answer_ms.back());
     last = std::move(report);
   }
   n.cycles.write(wire::cycle_message(kernel.cycle(), msg::CYCLE_PHASE_SHUTDOWN, n.config, kSender));

@@ -177,6 +177,8 @@ public:
   Verdict submit(const Command& command, const std::string& controller, bool late = false);
   /// Every controlled, living agent has a command in for this cycle.
   bool all_answered() const;
+  /// Agents that have answered this cycle so far (frozen ones included).
+  std::size_t answers() const { return answered_.size() + frozen_answered_.size(); }
   SimulatorCommands simulator_commands() const;
   /// Ends the cycle: merges `updates`, moves, damage, speech, score, record.
   CycleReport end_cycle(const SimulatorUpdates& updates, const PhaseTimes& times);
