@@ -50,30 +50,34 @@ ParticipantImpl::~ParticipantImpl() {
   dds::DomainParticipantFactory::get_instance()->delete_participant(participant_);
 }
 
+namespace {
+
+/// The entity of `cache` for `partition`, made with `make(qos)` from `default_qos` on first use.
+template <class Entity, class Qos, class Make>
+Entity* in_partition(std::map<std::string, Entity*>& cache, const std::string& partition, Qos qos, Make make, const char* what) {
+  Entity*& entity = cache[partition];
+  if (entity == nullptr) {
+    qos.partition().push_back(partition.c_str());
+    entity = make(qos);
+    if (entity == nullptr) throw TransportError(std::string("cannot create a DDS ") + what + " in partition " + partition);
+  }
+  return entity;
+}
+
+}  // namespace
+
 dds::Publisher* ParticipantImpl::publisher(const std::string& partition) {
   if (partition.empty()) return publisher_;
   std::lock_guard lock(mutex_);
-  auto& publisher = partition_publishers_[partition];
-  if (publisher == nullptr) {
-    dds::PublisherQos qos = dds::PUBLISHER_QOS_DEFAULT;
-    qos.partition().push_back(partition.c_str());
-    publisher = participant_->create_publisher(qos);
-    if (publisher == nullptr) throw TransportError("cannot create a DDS publisher in partition " + partition);
-  }
-  return publisher;
+  return in_partition(partition_publishers_, partition, dds::PUBLISHER_QOS_DEFAULT,
+                      [&](const dds::PublisherQos& qos) { return participant_->create_publisher(qos); }, "publisher");
 }
 
 dds::Subscriber* ParticipantImpl::subscriber(const std::string& partition) {
   if (partition.empty()) return subscriber_;
   std::lock_guard lock(mutex_);
-  auto& subscriber = partition_subscribers_[partition];
-  if (subscriber == nullptr) {
-    dds::SubscriberQos qos = dds::SUBSCRIBER_QOS_DEFAULT;
-    qos.partition().push_back(partition.c_str());
-    subscriber = participant_->create_subscriber(qos);
-    if (subscriber == nullptr) throw TransportError("cannot create a DDS subscriber in partition " + partition);
-  }
-  return subscriber;
+  return in_partition(partition_subscribers_, partition, dds::SUBSCRIBER_QOS_DEFAULT,
+                      [&](const dds::SubscriberQos& qos) { return participant_->create_subscriber(qos); }, "subscriber");
 }
 
 dds::Topic* ParticipantImpl::acquire_topic(const TopicSpec& spec) {
