@@ -127,7 +127,8 @@ int run_node(const NodeOptions& options, StopLatch& stop, std::ostream& out) {
       const auto log = record.dir() / (name + ".log");
       const auto argv = process_argv(run, name);
       Process& p = processes.emplace_back(name, argv, log);
-      r["processes"].push_back({{"name", name}, {"argv", argv}, {"log", log.filename().string()}, {"pid", p.pid()}});
+      apply_niceness(name, p.pid());
+      r["processes"].push_back({{"name", name}, {"argv", argv}, {"log", log.filename().string()}, {"pid", p.pid()}, {"nice", niceness_of(name)}});
       record.save();
       say("started " + name + " (pid " + std::to_string(p.pid()) + ", log " + log.filename().string() + ")");
     }

@@ -1,5 +1,7 @@
 #include "fais/launch/roles.hpp"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 
@@ -65,6 +67,12 @@ std::vector<EntityId> scripted_brigades(const World& world, int n) {
                      std::to_string(out.size()) + " fire brigades");
   }
   return out;
+}
+
+int niceness_of(const std::string& process) { return process.starts_with("agent_") ? kAgentNiceness : 0; }
+
+void apply_niceness(const std::string& process, int pid) {
+  if (const int nice = niceness_of(process); nice != 0) ::setpriority(PRIO_PROCESS, static_cast<id_t>(pid), nice);
 }
 
 std::vector<EntityId> scripted_agents(const World& world, const RunSettings& settings) {

@@ -96,6 +96,15 @@ std::string group_of(const std::string& process);
 
 /// The scripted brigades' ids: the first `n` fire brigades of the scenario. InputError if fewer.
 std::vector<EntityId> scripted_brigades(const World& world, int n);
+
+/// The niceness a run gives `process`: agents 10, everything else 0 (as started). The gis, kernel
+/// and fire simulator are the run's serial path: a full team of agents starting at once on 2 cores
+/// kept the kernel from draining its discovery traffic (an 8 MB backlog, heartbeat storms). kobe,
+/// 60 brigades + station: launch to cycle 1 7.6-10.4 s at 0, 5.9-6.4 s at 10 or 19.
+inline constexpr int kAgentNiceness = 10;
+int niceness_of(const std::string& process);
+/// Sets `pid`'s niceness to niceness_of(process) (raising one's own child's is never refused).
+void apply_niceness(const std::string& process, int pid);
 /// The scripted agents of a run: scripted_brigades(settings.agents), then with --station every
 /// fire station of the scenario.
 std::vector<EntityId> scripted_agents(const World& world, const RunSettings& settings);
