@@ -39,8 +39,11 @@ int GisNode::run() {
   write(writers_->map_info.write(transport::map_info_to_wire(world_, kSender)), "gis/map_info", kNoEntity);
   const std::vector<msg::WorldPart> parts = transport::world_parts(world_, kSender);
   for (const msg::WorldPart& p : parts) write(writers_->parts.write(p), "gis/world_part", static_cast<EntityId>(p.index()));
-  for (const Building& b : world_.map.buildings) write(writers_->buildings.write(transport::to_wire(b, kSender)), "gis/building", b.id);
-  for (const Road& r : world_.map.roads) write(writers_->roads.write(transport::to_wire(r, kSender)), "gis/road", r.id);
+  // The same samples one by one, for tools: encoded once, in the parts.
+  for (const msg::WorldPart& p : parts) {
+    for (const msg::Building& b : p.buildings()) write(writers_->buildings.write(b), "gis/building", b.id());
+    for (const msg::Road& r : p.roads()) write(writers_->roads.write(r), "gis/road", r.id());
+  }
   write(writers_->scenario.write(transport::scenario_to_wire(world_.scenario, kSender)), "gis/scenario", kNoEntity);
   write(writers_->status.write(transport::ready_status(world_, parts.size(), kSender)), "gis/status", kNoEntity);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

@@ -3,7 +3,6 @@
 #include <sys/resource.h>
 
 #include <algorithm>
-#include <chrono>
 
 #include "fais/core/config.hpp"
 #include "fais/core/error.hpp"
@@ -12,6 +11,7 @@
 #include "fais/kernel/kernel_config.hpp"
 #include "fais/launch/faults.hpp"
 #include "fais/launch/process.hpp"
+#include "fais/transport/endpoint.hpp"
 #include "fais/transport/participant.hpp"
 
 namespace fais::launch {
@@ -41,8 +41,7 @@ RunContext make_run_context(const World& world, const RunSettings& settings) {
   run.drop_data = parse_drops(settings.drops);
   // Read once: process_argv needs it for every agent (100 of them at a full team).
   run.map_config = std::make_shared<const Config>(gis::load_map_config(run.map_dir, run.seed));
-  run.start_by_ms = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count() +
-                    std::int64_t{settings.start_timeout_s} * 1000;
+  run.start_by_ms = transport::unix_ms_now() + std::int64_t{settings.start_timeout_s} * 1000;
   return run;
 }
 

@@ -53,10 +53,7 @@ int free_udp_port() {
 }
 
 /// The run's start-up deadline (RunContext::start_by_ms) on the steady clock.
-Clock::time_point start_deadline(const RunContext& run) {
-  const auto now_ms = std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
-  return Clock::now() + std::chrono::milliseconds(run.start_by_ms - now_ms);
-}
+Clock::time_point start_deadline(const RunContext& run) { return transport::deadline_at_unix_ms(run.start_by_ms); }
 
 /// What a received world must equal: the one this launcher loaded from the files.
 std::string first_difference(const World& expected, const World& got) {

@@ -142,7 +142,7 @@ std::vector<msg::WorldPart> world_parts(const World& world, const std::string& s
   std::vector<msg::WorldPart> parts;
   std::size_t bytes = 0;
   auto room_for = [&](std::size_t more) {
-    if (parts.empty() || (bytes + more > max_bytes && bytes > 0)) {
+    if (parts.empty() || bytes + more > max_bytes) {
       parts.emplace_back();
       parts.back().header(header(sender));
       parts.back().index(static_cast<std::uint32_t>(parts.size() - 1));

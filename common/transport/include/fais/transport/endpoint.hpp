@@ -7,6 +7,7 @@
 #include <condition_variable>
 #include <mutex>
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -23,6 +24,14 @@ using Deadline = Clock::time_point;
 
 /// A deadline `d` from now.
 inline Deadline deadline_in(Clock::duration d) { return Clock::now() + d; }
+
+/// Now as Unix time in ms: how a deadline travels between processes (--start-by), since each
+/// process's steady clock has its own origin.
+inline std::int64_t unix_ms_now() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch()).count();
+}
+/// A Unix time in ms as a deadline on this process's steady clock.
+inline Deadline deadline_at_unix_ms(std::int64_t unix_ms) { return Clock::now() + std::chrono::milliseconds(unix_ms - unix_ms_now()); }
 
 /// Who wrote a sample: the writer's GUID and its participant's GUID prefix, as text. One FAIS
 /// process has one participant, so `participant` names the process on the wire (what the kernel

@@ -15,6 +15,7 @@
 #include <string>
 
 #include "fais/core/error.hpp"
+#include "fais/transport/endpoint.hpp"
 #include "fais/transport/participant.hpp"
 
 namespace fais::transport {
@@ -35,11 +36,8 @@ struct NodeFlags {
   std::int64_t start_by_ms = 0;
 
   /// The start-up deadline on this process's steady clock: --start-by, else now + `fallback`.
-  std::chrono::steady_clock::time_point start_deadline(std::chrono::steady_clock::duration fallback) const {
-    if (start_by_ms <= 0) return std::chrono::steady_clock::now() + fallback;
-    const auto left = std::chrono::milliseconds(start_by_ms) -
-                      std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch());
-    return std::chrono::steady_clock::now() + left;
+  Deadline start_deadline(Clock::duration fallback) const {
+    return start_by_ms > 0 ? deadline_at_unix_ms(start_by_ms) : deadline_in(fallback);
   }
 
   /// Participant options for a process called `name` ("gis", "kernel", ...).
