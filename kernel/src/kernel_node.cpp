@@ -25,6 +25,10 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 const std::string kSender = "kernel";
+/// How long the reader of a process that joins during the run (a restarted simulator or agent)
+/// may take to match: discovery of one participant on loopback takes milliseconds; this bounds
+/// a lost one.
+constexpr std::chrono::milliseconds kJoinMatchWait = 5s;
 
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
 }  // namespace
@@ -110,6 +114,14 @@ void KernelNode::Impl::handle_connections(Kernel& kernel) {
       reply.agent(start);
       log->info("{} {} controls agent {} ({})", request.header().sender(), origin.participant, result.agent,
                 kind == AgentKind::kFireStation ? "fire station" : "fire brigade");
+      // A process that takes its agent during the run must hear the next sense (VOLATILE); at the
+      // start the kernel waits for every agent's sense reader at once (run()).
+      auto sense = senses.find(result.agent);
+      if (kernel.cycle() >= 1 && sense != senses.end() &&
+          !sense->second->wait_for_reader_of(origin.participant, Clock::now() + kJoinMatchWait)) {
+        log->warn("agent {}: the sense reader of {} did not match within {} ms", result.agent, origin.participant,
+                  kJoinMatchWait.count());
+      }
     } else {
       log->warn("refused {}: {}", request.header().sender(), result.reason);
     }
@@ -125,6 +137,14 @@ int KernelNode::Impl::handle_sim_connects(Kernel& kernel) {
     simulator_rejoined = simulator_rejoined || back;
     simulators[origin.participant] = request.name();
     simulator_names.insert(request.name());
+    // kernel/sim_commands is VOLATILE: commands written before this writer matched the newcomer's
+    // reader never reach it. A restarted simulator that got this cycle's commands but not the
+    // replay of the previous one would step that cycle without its actions: another fire (CI saw
+    // it once). Its SimConnect only says that it hears the kernel, not that the kernel hears it.
+    if (!sim_commands.wait_for_reader_of(origin.participant, Clock::now() + kJoinMatchWait)) {
+      log->warn("simulator {}: its kernel/sim_commands reader did not match within {} ms; it may miss commands",
+                request.name(), kJoinMatchWait.count());
+    }
     // No DDS identity in the detail: runs compare.
     kernel.record_event(back ? "simulator_rejoin" : "simulator_join", kNoEntity, request.name());
     msg::SimConnectReply reply;

@@ -172,6 +172,10 @@ int SimFireNode::run() {
       for (const auto& x : command.extinguish()) model.add_extinguish(ExtinguishRequest{x.agent(), x.target(), x.water_l()});
       // A simulator that joined late catches up on the cycles it missed, without their actions.
       StepReport report = model.step();
+      if (model.cycle() < cycle) {
+        n.log->warn("cycle {}: {} cycle(s) behind after cycle {}; catching up without their actions", cycle, cycle - model.cycle(),
+                    model.cycle());
+      }
       while (model.cycle() < cycle) report = model.step();
       msg::SimUpdate update;
       update.header(header(cycle));

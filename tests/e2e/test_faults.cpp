@@ -152,6 +152,8 @@ TEST_CASE("channel noise 0.2/0.2: the run completes and the record's drops are t
 void check_same_fire(const Run& whole, const Run& killed) {
   const std::string firesim_log = read_file(killed.folder / "firesim.log");
   CHECK_THAT(firesim_log, Catch::Contains("resumed from"));
+  // It redid every cycle with its actions (a replay lost to an unmatched reader skipped one).
+  CHECK_THAT(firesim_log, !Catch::Contains("catching up"));
   const Record r = Record::read(killed.folder / "run.sqlite");
   int rejoins = 0, timeouts = 0;
   for (const auto& e : r.events) {

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -93,6 +94,8 @@ public:
     std::filesystem::create_directories(path_);
   }
   ~ScratchDir() {
+    // FAIS_KEEP_SCRATCH=1 keeps the folders (runs, logs, records) to look into a failure.
+    if (std::getenv("FAIS_KEEP_SCRATCH") != nullptr) return;
     std::error_code ignored;
     std::filesystem::remove_all(path_, ignored);
   }

@@ -8,10 +8,12 @@
 #include <fastdds/dds/subscriber/DataReaderListener.hpp>
 #include <fastdds/dds/subscriber/SampleInfo.hpp>
 #include <fastdds/dds/subscriber/qos/DataReaderQos.hpp>
+#include <fastdds/rtps/common/InstanceHandle.h>
 
 #include <condition_variable>
 #include <deque>
 #include <mutex>
+#include <set>
 #include <sstream>
 
 #include "fais/core/error.hpp"
@@ -114,13 +116,18 @@ dds::DataReaderQos reader_qos(QosKind kind) {
   return qos;
 }
 
-/// A count that waiters can block on.
+/// The readers (or writers) matched right now, by participant, that waiters can block on.
 class MatchCount {
 public:
-  void set(std::size_t n) {
+  void update(int change, std::string participant, std::size_t total) {
     {
       std::lock_guard lock(mutex_);
-      count_ = n;
+      count_ = total;
+      if (change > 0) {
+        participants_.insert(std::move(participant));
+      } else if (change < 0) {
+        if (auto it = participants_.find(participant); it != participants_.end()) participants_.erase(it);
+      }
     }
     cv_.notify_all();
   }
@@ -132,11 +139,16 @@ public:
     std::unique_lock lock(mutex_);
     return cv_.wait_until(lock, deadline, [&] { return count_ >= n; });
   }
+  bool wait_for_participant(const std::string& participant, Deadline deadline) {
+    std::unique_lock lock(mutex_);
+    return cv_.wait_until(lock, deadline, [&] { return participants_.contains(participant); });
+  }
 
 private:
   mutable std::mutex mutex_;
   std::condition_variable cv_;
   std::size_t count_ = 0;
+  std::multiset<std::string> participants_;
 };
 
 Duration_t to_duration(Deadline deadline) {
@@ -187,7 +199,8 @@ struct WriterBase::Impl : dds::DataWriterListener {
     participant.release_topic(spec);
   }
   void on_publication_matched(dds::DataWriter*, const dds::PublicationMatchedStatus& status) override {
-    matched.set(static_cast<std::size_t>(status.current_count));
+    const auto reader = eprosima::fastrtps::rtps::iHandle2GUID(status.last_subscription_handle);
+    matched.update(status.current_count_change, origin_of(reader).participant, static_cast<std::size_t>(status.current_count));
   }
 };
 
@@ -198,6 +211,9 @@ WriterBase::~WriterBase() = default;
 bool WriterBase::write(const void* sample) { return impl_->writer->write(const_cast<void*>(sample)); }
 std::size_t WriterBase::matched_readers() const { return impl_->matched.get(); }
 bool WriterBase::wait_for_readers(std::size_t count, Deadline deadline) { return impl_->matched.wait_for(count, deadline); }
+bool WriterBase::wait_for_reader_of(const std::string& participant, Deadline deadline) {
+  return impl_->matched.wait_for_participant(participant, deadline);
+}
 bool WriterBase::wait_for_acknowledgments(Deadline deadline) {
   return impl_->writer->wait_for_acknowledgments(to_duration(deadline)) == ReturnCode_t::RETCODE_OK;
 }
@@ -253,7 +269,8 @@ struct ReaderBase::Impl : dds::DataReaderListener {
     if (on_arrival) on_arrival();
   }
   void on_subscription_matched(dds::DataReader*, const dds::SubscriptionMatchedStatus& status) override {
-    matched.set(static_cast<std::size_t>(status.current_count));
+    const auto writer = eprosima::fastrtps::rtps::iHandle2GUID(status.last_publication_handle);
+    matched.update(status.current_count_change, origin_of(writer).participant, static_cast<std::size_t>(status.current_count));
   }
 };
 

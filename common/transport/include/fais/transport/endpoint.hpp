@@ -88,6 +88,7 @@ public:
   bool write(const void* sample);
   std::size_t matched_readers() const;
   bool wait_for_readers(std::size_t count, Deadline deadline);
+  bool wait_for_reader_of(const std::string& participant, Deadline deadline);
   bool wait_for_acknowledgments(Deadline deadline);
 
 private:
@@ -137,6 +138,10 @@ public:
   std::size_t matched_readers() const { return base_.matched_readers(); }
   /// Blocks until at least `count` readers matched, or the deadline; true if they did.
   bool wait_for_readers(std::size_t count, Deadline deadline) { return base_.wait_for_readers(count, deadline); }
+  /// Blocks until a reader of the participant `participant` (an Origin::participant, the GUID
+  /// prefix) matched, or the deadline; true if one did. A VOLATILE sample written before the
+  /// match never reaches that reader: answer a newcomer only once it can hear the answer.
+  bool wait_for_reader_of(const std::string& participant, Deadline deadline) { return base_.wait_for_reader_of(participant, deadline); }
   /// Blocks until every matched reliable reader acknowledged every sample, or the deadline.
   bool wait_for_acknowledgments(Deadline deadline) { return base_.wait_for_acknowledgments(deadline); }
 
