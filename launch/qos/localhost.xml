@@ -22,8 +22,8 @@
         <!-- A full team is ~100 participants (kernel, gis, simulators, up to ~100 agents, tools);
              a participant announces itself to the ports of ids 0..range-1. 120 is the most that
              stays inside the domain's 250 ports (7400 + 250 d + 10 + 2 id + 1), so a run never
-             announces itself into the next domain's ports. Agents narrow it to the hubs' ids
-             (fais::transport::Seat). -->
+             announces itself into the next domain's ports. FAIS's own processes narrow it
+             (fais::transport::Seat): agents to the gis's and the kernel's ids, those to ids 0-7. -->
         <maxInitialPeersRange>120</maxInitialPeersRange>
         <!-- 60 processes announcing at once overflow the 208 kB default (kobe, 60 agents: 1.1
              million receive-buffer drops in one run, each a repair later); 4 MB is

@@ -147,9 +147,10 @@ struct SeatRule {
   Seat seat;
 };
 constexpr SeatRule kSeats[] = {
-    // The two processes agents need: every id hears them.
-    {"gis", {0, 0, false}},
-    {"kernel", {1, 0, false}},
+    // The two processes agents need. Agents announce to them, so they need not announce to the
+    // agents' ids (participant.hpp says what that cost).
+    {"gis", {0, kFirstLeafId, false}},
+    {"kernel", {1, kFirstLeafId, false}},
     // Processes that talk to the kernel only: they announce to the low ids and so never learn of
     // an agent (each agent they knew would re-send them every newcomer's announcement).
     {"firesim", {2, kFirstLeafId, false}},
@@ -178,7 +179,7 @@ Seat seat_of(const std::string& name) {
   for (const SeatRule& rule : kSeats) {
     if (rule.name == name) return rule.seat;
   }
-  return Seat{};
+  return Seat{kFirstToolId, 0, false};
 }
 
 dds::DomainParticipantQos participant_qos(const ParticipantOptions& options, std::shared_ptr<TransportFaults>* faults) {

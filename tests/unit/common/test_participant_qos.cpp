@@ -204,16 +204,18 @@ TEST_CASE("discovery seats: agents announce to the gis's and kernel's ids only a
 
   options.name = "some_tool";
   const auto tool = fais::transport::participant_qos(options);
-  CHECK(tool.wire_protocol().participant_id == -1);
+  CHECK(tool.wire_protocol().participant_id >= fais::transport::kFirstToolId);
+  CHECK(tool.wire_protocol().participant_id < fais::transport::kFirstLeafId);
   CHECK(udp_range(tool) == 120);  // the profile's: every id of the domain
 
   CHECK(fais::transport::seat_of("gis").participant_id == 0);
   CHECK(fais::transport::seat_of("kernel").participant_id == 1);
-  CHECK(fais::transport::seat_of("kernel").announce_to == 0);
+  CHECK(fais::transport::seat_of("kernel").announce_to == fais::transport::kFirstLeafId);
+  CHECK(fais::transport::seat_of("gis").announce_to == fais::transport::kFirstLeafId);
   CHECK(fais::transport::seat_of("brigade").leaf);
   CHECK_FALSE(fais::transport::seat_of("fais_spy").leaf);
 
   // The loaded profile itself is untouched: the narrowed descriptor is a copy.
-  options.name = "kernel";
+  options.name = "some_tool";
   CHECK(udp_range(fais::transport::participant_qos(options)) == 120);
 }

@@ -25,16 +25,23 @@ std::filesystem::path default_qos_file();
 /// the value is outside 0..232 (Fast DDS port arithmetic caps domain ids).
 int domain_for_run(std::optional<int> requested = std::nullopt);
 
-/// The first participant id of a leaf (see Seat); ids below it are the hubs'.
+/// The first participant id of a leaf (see Seat); ids below it are the hubs' and the tools'.
 inline constexpr int kFirstLeafId = 8;
+/// The first participant id of a process without a seat (tools, tests): above the hubs' ids, so
+/// that a tool started before the gis or the kernel never takes an id the agents announce to.
+inline constexpr int kFirstToolId = 4;
 
 /// Where a process sits in discovery, by its participant name (one table, participant_qos.cpp):
-/// gis (id 0) and kernel (id 1) announce to every id; firesim (2) and fais_run (3) only to ids
-/// below kFirstLeafId; agents (scripted_agent, brigade, station) start at kFirstLeafId and
-/// announce only to ids 0 and 1. So agents never discover one another, nor the processes that
-/// never talk to them (they share nothing over DDS), and a newcomer costs O(1) announcements, not
-/// O(N). Everything else (tools, tests) takes the first free id and announces to every id, as
-/// the profile says. Only the profile's unicast initial peers are narrowed; a discovery server or
+/// gis (id 0), kernel (1), firesim (2) and fais_run (3) announce only to ids below
+/// kFirstLeafId; agents (scripted_agent, brigade, station) start at kFirstLeafId and announce
+/// only to ids 0 and 1. So agents never discover one another, nor the processes that never talk
+/// to them (they share nothing over DDS), and a newcomer costs O(1) announcements, not O(N). The
+/// gis and the kernel learn of each agent from its own announcements (every second, so also
+/// after a hub restarts): announcing to the agents' ids as well doubled every announcement an
+/// agent received, since Fast DDS 2.9 re-sends a participant's DATA(p) to all it knows and to
+/// all its initial peers on each discovery (kobe, 60 agents: 97k heartbeats to agents before
+/// cycle 1 and 6-7.8 s to cycle 1; announcing below id 8: 32k and 3.8-5.3 s). Everything else (tools, tests) takes the first free id from kFirstToolId and announces
+/// to every id, as the profile says. Only the profile's unicast initial peers are narrowed; a discovery server or
 /// multicast is unchanged. Agents also leave shared memory out (participant_qos.cpp says why).
 struct Seat {
   int participant_id = -1;  ///< -1: the first free id
