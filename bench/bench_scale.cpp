@@ -170,6 +170,13 @@ int bench_scale(const std::filesystem::path& maps, const ScaleBenchOptions& opti
       taken += row.agents_answered + row.commands_late + 1;
     }
     const double n = rows.empty() ? 1.0 : static_cast<double>(rows.size());
+    // What the comms model delivers (rcrs-model.md 4): each message once per receiver that got
+    // it, inside its sense. It grows with the square of the team until the channels' bandwidth
+    // caps what one agent hears; the rest of the traffic is what DDS costs per agent.
+    double heard_bytes = 0;
+    for (const auto& m : kernel::RunRecord::read_messages(folder / "run.sqlite")) {
+      heard_bytes += static_cast<double>(m.row.bytes) * m.row.delivered;
+    }
     double kernel_ms = 0;
     for (double t : total) kernel_ms += t;
     const Loopback first = at_first_cycle.value_or(at_launch);
@@ -207,6 +214,10 @@ int bench_scale(const std::filesystem::path& maps, const ScaleBenchOptions& opti
     std::printf("         answers after (medians over cycles, from the cycle's start): first %.1f ms, median agent %.1f ms, "
                 "last %.1f ms (p95 of last %.1f ms)\n",
                 median(first_answer), median(median_answer), median(last_answer), percentile(last_answer, 0.95));
+    const double kb_per_cycle = static_cast<double>(at_end.bytes - first.bytes) / n / 1024.0;
+    const double heard_kb = heard_bytes / n / 1024.0;
+    std::printf("         traffic per cycle: %.1f kB heard messages (payload x receivers), the rest %.1f kB = %.2f kB per agent\n",
+                heard_kb, kb_per_cycle - heard_kb, (kb_per_cycle - heard_kb) / (c.agents + 1));
     std::printf("         start: %lld datagrams, %.1f MB before the first cycle; agents: rss max %.1f MB, threads max %.0f, "
                 "cpu/cycle max %.2f ms; record %s\n",
                 first.packets - at_launch.packets, static_cast<double>(first.bytes - at_launch.bytes) / 1e6,
