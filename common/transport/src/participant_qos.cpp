@@ -240,9 +240,9 @@ dds::DomainParticipantQos participant_qos(const ParticipantOptions& options, std
   // every participant that learns of a new one re-sends its own announcement to all it knows, so
   // 60 agents that all find one another cost O(N^3) datagrams (kobe, 60 agents: 2.4 million in
   // 36 s, 29 s to the first cycle). Agents never talk to one another over DDS (what they say goes
-  // through the kernel), so an agent announces itself only to the gis's and the kernel's ids;
-  // those announce to every id and so find every agent, and the agent answers them. Tools
-  // announce to every id too, and every agent answers a tool.
+  // through the kernel), so an agent announces itself only to the gis's and the kernel's ids,
+  // and those learn of it from that (they announce only to ids 0-7: see Seat). Tools announce
+  // to every id, and every agent answers a tool.
   auto& builtin = qos.wire_protocol().builtin;
   if (seat.participant_id >= 0) qos.wire_protocol().participant_id = claim_participant_id(seat.participant_id);
   // Room for a full team's ids when they move on from taken ports (default 100 tries).
