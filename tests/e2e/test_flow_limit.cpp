@@ -91,3 +91,27 @@ TEST_CASE("a flow limit that is not a limit is refused with the flag's name", "[
   bad.flow_bytes = 1000;  // no period
   REQUIRE_THROWS_WITH(fais::transport::Participant(bad), Catch::Contains("--flow-limit"));
 }
+
+// The kernel answers a (re)joining simulator only once its VOLATILE kernel/sim_commands writer
+// has matched that process's reader (kernel_node.cpp): the wait is per participant, not a count,
+// since the kernel's writer already has other readers when a restarted simulator comes back.
+TEST_CASE("a writer waits for a reader of one named participant, not for any reader", "[e2e][flow]") {
+  const fais_test::DomainLease lease;
+  auto options = [&](const std::string& name) {
+    fais::transport::ParticipantOptions o;
+    o.domain = lease.domain();
+    o.name = name;
+    return o;
+  };
+  fais::transport::Participant kernel(options("match_writer"));
+  fais::transport::Participant old_sim(options("match_old_reader"));
+  fais::transport::Participant new_sim(options("match_new_reader"));
+  fais::transport::Writer<msg::SimCommands> writer(kernel);
+  fais::transport::Reader<msg::SimCommands> old_reader(old_sim);
+  REQUIRE(writer.wait_for_reader_of(old_sim.guid_prefix(), Clock::now() + 10s));
+  // A reader matched, but none of the newcomer's yet: the wait runs out.
+  CHECK_FALSE(writer.wait_for_reader_of(new_sim.guid_prefix(), Clock::now() + 300ms));
+  fais::transport::Reader<msg::SimCommands> new_reader(new_sim);
+  CHECK(writer.wait_for_reader_of(new_sim.guid_prefix(), Clock::now() + 10s));
+  CHECK(writer.matched_readers() == 2);
+}
