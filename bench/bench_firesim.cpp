@@ -13,16 +13,13 @@
 
 #include "fais/gis/map_loader.hpp"
 #include "fais/sim_fire/fire_model.hpp"
+#include "stats.hpp"
 
 namespace fais::bench {
 
 namespace {
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
-double percentile(std::vector<double> v, double p) {
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
-}
 }  // namespace
 
 int bench_firesim(const std::filesystem::path& maps, int cycles) {

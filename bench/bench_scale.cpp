@@ -14,6 +14,7 @@
 
 #include "fais/kernel/run_record.hpp"
 #include "fais/launch/process.hpp"
+#include "stats.hpp"
 
 namespace fais::bench {
 
@@ -71,16 +72,6 @@ std::vector<int> agent_children(int parent) {
   return out;
 }
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-double percentile(std::vector<double> v, double p) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
-}
 
 /// CPU ms per cycle of one agent, from its log: "first sense ... (cpu A ms)" and "done at ... (cpu B ms)".
 std::optional<double> agent_cpu_per_cycle(const std::filesystem::path& log, int cycles) {

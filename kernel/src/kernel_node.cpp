@@ -25,9 +25,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 const std::string kSender = "kernel";
-/// How long the reader of a process that joins during the run (a restarted simulator or agent)
-/// may take to match: discovery of one participant on loopback takes milliseconds; this bounds
-/// a lost one.
+/// How long the readers of a process that joined (an agent, a simulator, also one restarted
+/// during the run) may take to match the kernel's writers: discovery of one participant on
+/// loopback takes milliseconds; this bounds a lost one.
 constexpr std::chrono::milliseconds kJoinMatchWait = 5s;
 
 double ms_since(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
@@ -54,6 +54,10 @@ struct KernelNode::Impl {
   void wait_until(Clock::time_point deadline) { wakeup.wait_until(std::min(deadline, Clock::now() + 50ms)); }
 
   void handle_connections(Kernel& kernel);
+  /// Waits until `agent`'s sense writer has matched a reader of `participant`, the process that
+  /// controls it: kernel/sense is VOLATILE, so a sense written before that never reaches it (a
+  /// tool reading every partition is matched too, so a count would not do). Warns if not by `by`.
+  void wait_for_sense_reader(EntityId agent, const std::string& participant, Clock::time_point by);
   /// Simulators that asked to join; returns how many did.
   int handle_sim_connects(Kernel& kernel);
   void handle_lost(Kernel& kernel);
@@ -114,20 +118,22 @@ void KernelNode::Impl::handle_connections(Kernel& kernel) {
       reply.agent(start);
       log->info("{} {} controls agent {} ({})", request.header().sender(), origin.participant, result.agent,
                 kind == AgentKind::kFireStation ? "fire station" : "fire brigade");
-      // A process that takes its agent during the run must hear the next sense (VOLATILE); at the
-      // start the kernel waits for every agent's sense reader at once (run()).
-      auto sense = senses.find(result.agent);
-      if (kernel.cycle() >= 1 && sense != senses.end() &&
-          !sense->second->wait_for_reader_of(origin.participant, Clock::now() + kJoinMatchWait)) {
-        log->warn("agent {}: the sense reader of {} did not match within {} ms", result.agent, origin.participant,
-                  kJoinMatchWait.count());
-      }
+      // A process that takes its agent during the run must hear the next sense; at the start
+      // the kernel waits for every agent's sense reader at once (run()).
+      if (kernel.cycle() >= 1) wait_for_sense_reader(result.agent, origin.participant, Clock::now() + kJoinMatchWait);
     } else {
       log->warn("refused {}: {}", request.header().sender(), result.reason);
     }
     replies.write(reply);
   }
   handle_sim_connects(kernel);
+}
+
+void KernelNode::Impl::wait_for_sense_reader(EntityId agent, const std::string& participant, Clock::time_point by) {
+  auto sense = senses.find(agent);
+  if (sense != senses.end() && !sense->second->wait_for_reader_of(participant, by)) {
+    log->warn("agent {}: the sense reader of {} did not match in time", agent, participant);
+  }
 }
 
 int KernelNode::Impl::handle_sim_connects(Kernel& kernel) {
@@ -341,11 +347,9 @@ int KernelNode::run() {
   // kernel/sense and kernel/cycle are VOLATILE: give the agents' readers a bounded moment to
   // match, or the first senses would be lost. (Agents create their readers before connecting.)
   if (kernel.uncontrolled().size() < kernel.agents().size()) {
-    const auto matched_by = Clock::now() + 5s;
-    const auto missing = kernel.uncontrolled();
+    const auto matched_by = Clock::now() + kJoinMatchWait;
     for (const AgentBody& agent : kernel.agents()) {
-      if (std::find(missing.begin(), missing.end(), agent.id) != missing.end()) continue;
-      if (!n.senses.at(agent.id)->wait_for_readers(1, matched_by)) n.log->warn("agent {}: no sense reader matched in 5 s", agent.id);
+      if (const std::string* controller = kernel.controller_of(agent.id)) n.wait_for_sense_reader(agent.id, *controller, matched_by);
     }
     n.cycles.wait_for_readers(1, matched_by);
   } else if (n.cycles.matched_readers() == 0) {

@@ -87,7 +87,7 @@ int run_node(const NodeOptions& options, StopLatch& stop, std::ostream& out) {
   say("loading map " + options.map_dir.string());
   const World world = gis::load_map_folder(options.map_dir, map_load_options(options, say));
   RunContext run = make_run_context(world, options);
-  const std::vector<EntityId> brigades = scripted_agents(world, options);
+  const std::vector<EntityId>& brigades = run.agents;
   const std::vector<std::string> names = expand_processes(options.processes, brigades);
 
   RecordFolder record(options.runs_dir, world.map.name + "-node", "node.json");

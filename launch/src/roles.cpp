@@ -33,10 +33,9 @@ RunContext make_run_context(const World& world, const RunSettings& settings) {
   run.cycles = settings.cycles;
   run.mode = settings.mode;
   run.cache_dir = settings.cache_dir.empty() ? std::filesystem::path() : std::filesystem::absolute(settings.cache_dir);
-  const std::vector<EntityId> agents = scripted_agents(world, settings);  // refuses more agents than the scenario has
-  run.agents = static_cast<int>(agents.size());
+  run.agents = scripted_agents(world, settings);  // refuses more agents than the scenario has
   for (const AgentStart& a : world.scenario.agents) {
-    if (a.kind == AgentKind::kFireStation && std::find(agents.begin(), agents.end(), a.id) != agents.end()) run.stations.insert(a.id);
+    if (settings.station && a.kind == AgentKind::kFireStation) run.stations.insert(a.id);
   }
   run.drop_data = parse_drops(settings.drops);
   // Read once: process_argv needs it for every agent (100 of them at a full team).
@@ -117,7 +116,7 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
   } else if (process == "kernel") {
     add({"--map", run.map_dir.string(), "--mode", run.mode, "--record", (run.dir / "run.sqlite").string(), "--summary",
          (run.dir / "summary.json").string(), "--seed", std::to_string(run.seed), "--simulators", "1", "--expect-agents",
-         std::to_string(run.agents), "--simulator-rejoin", std::to_string(run.simulator_rejoin_ms)});
+         std::to_string(run.agents.size()), "--simulator-rejoin", std::to_string(run.simulator_rejoin_ms)});
     if (run.cycles) add({"--cycles", std::to_string(*run.cycles)});
     for (const auto& file : run.kernel_configs) add({"--config", file.string()});
   } else if (process == "firesim") {

@@ -110,7 +110,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
   const std::string noise_cfg = options.noise.empty() ? std::string() : noise_config(options.noise, map_config);
   std::list<KillState> kills;
   for (const std::string& spec : options.kills) kills.push_back({parse_kill(spec), {}, false});
-  const std::vector<EntityId> brigades = scripted_agents(world, options);
+  const std::vector<EntityId>& brigades = run.agents;
   std::set<std::string> remote;
   for (const std::string& group : options.remote) {
     if (group != "firesim" && group != "agents") throw InputError("--remote '" + group + "': only firesim and agents can run elsewhere");

@@ -10,6 +10,7 @@
 
 #include "e2e.hpp"
 #include "fais/kernel/run_record.hpp"
+#include "run_to_end.hpp"
 
 namespace {
 
@@ -86,17 +87,10 @@ std::vector<fais::kernel::CycleRow> cycles_of_run(const fais_test::ScratchDir& d
                                                   std::uint64_t seed) {
   auto argv = run_argv(map, dir / tag, 30);
   argv.insert(argv.end(), extra.begin(), extra.end());
-  Process run("fais_run", argv, dir / (tag + ".log"));
-  const auto exit = run.wait_until(std::chrono::steady_clock::now() + 90s);
-  INFO("fais_run output:\n" << read_file(dir / (tag + ".log")));
-  REQUIRE(exit.has_value());
-  REQUIRE(exit->ok());
-  std::vector<std::filesystem::path> folders;
-  for (const auto& e : std::filesystem::directory_iterator(dir / tag)) folders.push_back(e.path());
-  REQUIRE(folders.size() == 1);
-  const auto record = nlohmann::json::parse(read_file(folders[0] / "run.json"));
+  const auto folder = fais_test::run_to_end(argv, dir / (tag + ".log"), dir / tag, 90s);
+  const auto record = nlohmann::json::parse(read_file(folder / "run.json"));
   CHECK(record["options"]["seed"].get<std::uint64_t>() == seed);
-  return fais::kernel::RunRecord::read_cycles(folders[0] / "run.sqlite");
+  return fais::kernel::RunRecord::read_cycles(folder / "run.sqlite");
 }
 
 }  // namespace

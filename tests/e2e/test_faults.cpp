@@ -19,6 +19,7 @@
 #include "fais/kernel/comms_model.hpp"
 #include "kernel_run.hpp"
 #include "run_compare.hpp"
+#include "run_to_end.hpp"
 
 namespace {
 
@@ -46,17 +47,10 @@ Run fais_run(const fais_test::ScratchDir& dir, const std::string& tag, int domai
                                    (dir / "scenario.xml").string(), "--runs", (dir / tag).string(), "--domain", std::to_string(domain),
                                    "--cycles", std::to_string(cycles), "--agents", std::to_string(kAgents), "--seed", "7"};
   argv.insert(argv.end(), extra.begin(), extra.end());
-  Process run("fais_run", argv, dir / (tag + ".log"));
-  const auto exit = run.wait_until(fais_test::Clock::now() + 180s);
   Run out;
+  out.folder = fais_test::run_to_end(argv, dir / (tag + ".log"), dir / tag, 180s);
   out.output = read_file(dir / (tag + ".log"));
   INFO(tag << " output:\n" << out.output);
-  REQUIRE(exit.has_value());
-  REQUIRE(exit->ok());
-  std::vector<std::filesystem::path> folders;
-  for (const auto& e : std::filesystem::directory_iterator(dir / tag)) folders.push_back(e.path());
-  REQUIRE(folders.size() == 1);
-  out.folder = folders[0];
   out.record = json::parse(read_file(out.folder / "run.json"));
   REQUIRE(out.record["status"] == "complete");
   REQUIRE(out.record["score"]["cycles"] == cycles);

@@ -13,6 +13,7 @@
 
 #include "e2e.hpp"
 #include "fais/kernel/run_record.hpp"
+#include "run_to_end.hpp"
 
 namespace {
 
@@ -20,16 +21,6 @@ using namespace std::chrono_literals;
 using fais::launch::Process;
 using fais_test::read_file;
 using nlohmann::json;
-
-/// The one run folder under `runs`.
-std::filesystem::path run_folder(const std::filesystem::path& runs) {
-  std::vector<std::filesystem::path> folders;
-  for (const auto& e : std::filesystem::directory_iterator(runs)) {
-    if (e.is_directory()) folders.push_back(e.path());
-  }
-  REQUIRE(folders.size() == 1);
-  return folders.front();
-}
 
 /// Runs fais run with `args` (and a private domain) to the end; its run folder.
 std::filesystem::path run_to_end(const fais_test::ScratchDir& dir, const std::string& tag, std::vector<std::string> args,
@@ -39,12 +30,7 @@ std::filesystem::path run_to_end(const fais_test::ScratchDir& dir, const std::st
     argv.push_back(a);
   }
   argv.insert(argv.end(), args.begin(), args.end());
-  Process run("fais_run", argv, dir / (tag + ".log"));
-  const auto exit = run.wait_until(std::chrono::steady_clock::now() + 300s);
-  INFO("fais_run output:\n" << read_file(dir / (tag + ".log")));
-  REQUIRE(exit.has_value());
-  REQUIRE(exit->ok());
-  return run_folder(dir / tag);
+  return fais_test::run_to_end(argv, dir / (tag + ".log"), dir / tag, 300s);
 }
 
 }  // namespace

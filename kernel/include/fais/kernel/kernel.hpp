@@ -164,6 +164,11 @@ public:
   void controller_lost(const std::string& controller);
   /// Scenario agents no process controls.
   std::vector<EntityId> uncontrolled() const;
+  /// The process controlling `agent`, or nullptr if none does.
+  const std::string* controller_of(EntityId agent) const {
+    auto it = controller_.find(agent);
+    return it == controller_.end() ? nullptr : &it->second;
+  }
   bool is_controlled(EntityId agent) const;
 
   // ---- the cycle ----

@@ -66,8 +66,8 @@ struct RunContext {
   std::uint64_t seed = 0;
   std::optional<int> cycles;
   std::string mode = "lockstep";
-  /// Scripted agents the kernel waits for: the first N fire brigades, and the stations with --station.
-  int agents = 0;
+  /// The scripted agents, which the kernel waits for: scripted_agents(world, settings).
+  std::vector<EntityId> agents;
   std::set<EntityId> stations;                    ///< scripted agents that are fire stations
   /// Transport loss per process group ("gis", "kernel", "firesim", "agents"), percent of DATA.
   std::map<std::string, int> drop_data;

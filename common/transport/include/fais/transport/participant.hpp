@@ -40,11 +40,12 @@ inline constexpr int kFirstToolId = 4;
 /// after a hub restarts): announcing to the agents' ids as well doubled every announcement an
 /// agent received, since Fast DDS 2.9 re-sends a participant's DATA(p) to all it knows and to
 /// all its initial peers on each discovery (kobe, 60 agents: 97k heartbeats to agents before
-/// cycle 1 and 6-7.8 s to cycle 1; announcing below id 8: 32k and 3.8-5.3 s). Everything else (tools, tests) takes the first free id from kFirstToolId and announces
-/// to every id, as the profile says. Only the profile's unicast initial peers are narrowed; a discovery server or
+/// cycle 1 and 6-7.8 s to cycle 1; announcing below id 8: 32k and 3.8-5.3 s). Everything else
+/// (tools, tests) takes the first free id from kFirstToolId and announces to every id, as the
+/// profile says. Only the profile's unicast initial peers are narrowed; a discovery server or
 /// multicast is unchanged. Agents also leave shared memory out (participant_qos.cpp says why).
 struct Seat {
-  int participant_id = -1;  ///< -1: the first free id
+  int participant_id = -1;  ///< the id asked for (the next free one above it if taken); -1: Fast DDS's pick
   int announce_to = 0;      ///< announce to ids 0..announce_to-1; 0: the profile's range
   bool leaf = false;        ///< an agent
 };
