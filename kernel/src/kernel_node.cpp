@@ -54,10 +54,10 @@ struct KernelNode::Impl {
   void wait_until(Clock::time_point deadline) { wakeup.wait_until(std::min(deadline, Clock::now() + 50ms)); }
 
   void handle_connections(Kernel& kernel);
-  /// Waits until `agent`'s sense writer has matched a reader of `participant`, the process that
+  /// Waits until `agent`'s sense writer has matched a reader of `controller`, the process that
   /// controls it: kernel/sense is VOLATILE, so a sense written before that never reaches it (a
   /// tool reading every partition is matched too, so a count would not do). Warns if not by `by`.
-  void wait_for_sense_reader(EntityId agent, const std::string& participant, Clock::time_point by);
+  void wait_for_sense_reader(EntityId agent, const std::string& controller, Clock::time_point by);
   /// Simulators that asked to join; returns how many did.
   int handle_sim_connects(Kernel& kernel);
   void handle_lost(Kernel& kernel);
@@ -129,10 +129,10 @@ void KernelNode::Impl::handle_connections(Kernel& kernel) {
   handle_sim_connects(kernel);
 }
 
-void KernelNode::Impl::wait_for_sense_reader(EntityId agent, const std::string& participant, Clock::time_point by) {
+void KernelNode::Impl::wait_for_sense_reader(EntityId agent, const std::string& controller, Clock::time_point by) {
   auto sense = senses.find(agent);
-  if (sense != senses.end() && !sense->second->wait_for_reader_of(participant, by)) {
-    log->warn("agent {}: the sense reader of {} did not match in time", agent, participant);
+  if (sense != senses.end() && !sense->second->wait_for_reader_of(controller, by)) {
+    log->warn("agent {}: the sense reader of {} did not match in time", agent, controller);
   }
 }
 
