@@ -2,4 +2,4 @@
 # kernel tests' agent): random legal walks or a BFS goal, voice and radio every cycle, spraying
 # the nearest burning building it has seen. The FAIS brigades and station come in later issues.
 fais_add_process(NAME scripted_agent SOURCES scripted/scripted_agent_main.cpp
-  LIBS fais::gis_node CLI11::CLI11 nlohmann_json::nlohmann_json)
+  LIBS fais::gis_node fais::process CLI11::CLI11 nlohmann_json::nlohmann_json)

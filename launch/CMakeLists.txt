@@ -1,8 +1,13 @@
+# Child processes and the agents' fork server, on their own: agent executables serve forks and
+# link nothing else of the launcher.
+fais_add_library(NAME fais_process ALIAS fais::process
+  SOURCES src/process.cpp src/fork_server.cpp
+  PUBLIC_LIBS fais::core)
 # The launcher: fais::launch starts and stops a run's processes and keeps the run folder (used
 # by `./fais run` and the multi-process tests); fais_run is `./fais run`.
 fais_add_library(NAME fais_launch ALIAS fais::launch
-  SOURCES src/process.cpp src/run.cpp src/roles.cpp src/faults.cpp src/record_folder.cpp
-  PUBLIC_LIBS fais::core fais::gis_core nlohmann_json::nlohmann_json
+  SOURCES src/run.cpp src/roles.cpp src/faults.cpp src/record_folder.cpp
+  PUBLIC_LIBS fais::core fais::gis_core fais::process nlohmann_json::nlohmann_json
   PRIVATE_LIBS fais::gis_node fais::transport fais::kernel_record fais::kernel_comms fais::kernel_core nlohmann_json::nlohmann_json)
 
 fais_add_process(NAME fais_run SOURCES src/run_main.cpp LIBS fais::launch fais::transport CLI11::CLI11)

@@ -13,12 +13,17 @@
 #include <atomic>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <random>
+#include <string_view>
 
 #include "fais/core/geometry.hpp"
 #include "fais/core/road_graph.hpp"
 #include "fais/core/stop_signal.hpp"
+#include "fais/gis/map_loader.hpp"
 #include "fais/gis/world_subscriber.hpp"
+#include "fais/launch/fork_server.hpp"
+#include "fais/transport/world_codec.hpp"
 #include "fais/transport/node_flags.hpp"
 
 namespace {
@@ -41,9 +46,63 @@ msg::Utterance utterance(int channel, std::size_t bytes, std::uint8_t fill) {
   return u;
 }
 
+/// What a fork server loaded for every agent it forks (fork_server.hpp).
+struct Preloaded {
+  fais::World world;
+  std::uint64_t digest = 0;
+};
+
+int agent_main(int argc, char** argv, Preloaded* preloaded);
+
+/// `scripted_agent --fork-server --map DIR [--seed S] [--scenario FILE]`: loads the map folder as
+/// the gis does, then forks one agent per request (argv as for a scripted_agent of its own).
+/// Nothing here may start a thread: each child keeps only this one.
+int serve_forks(int argc, char** argv) {
+  CLI::App app{"scripted_agent --fork-server: forks scripted agents that share one loaded map", "scripted_agent"};
+  std::filesystem::path map_dir;
+  std::optional<std::filesystem::path> scenario;
+  std::optional<std::uint64_t> seed;
+  bool serve = false;
+  app.add_flag("--fork-server", serve, "serve forks on stdin/stdout")->required();
+  app.add_option("--map", map_dir, "map folder, as given to the gis")->required();
+  app.add_option("--scenario", scenario, "scenario file, as given to the gis");
+  app.add_option("--seed", seed, "random seed, as given to the gis");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  Preloaded preloaded;
+  try {
+    fais::gis::LoadOptions load;
+    load.scenario = scenario;
+    load.seed = seed;
+    preloaded.world = fais::gis::load_map_folder(map_dir, load);
+    preloaded.digest = fais::transport::world_digest(preloaded.world);
+  } catch (const std::exception& e) {
+    std::cerr << "scripted_agent --fork-server: " << e.what() << std::endl;
+    return 2;
+  }
+  std::cerr << "scripted_agent --fork-server: " << preloaded.world.map.name << " loaded, digest " << std::hex << preloaded.digest
+            << std::dec << "; forking agents" << std::endl;
+  return fais::launch::serve_forks(STDIN_FILENO, STDOUT_FILENO, [&](std::vector<std::string>& args) {
+    std::vector<char*> child_argv;
+    for (std::string& a : args) child_argv.push_back(a.data());
+    child_argv.push_back(nullptr);
+    return agent_main(static_cast<int>(args.size()), child_argv.data(), &preloaded);
+  });
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc > 1 && std::string_view(argv[1]) == "--fork-server") return serve_forks(argc, argv);
+  return agent_main(argc, argv, nullptr);
+}
+
+namespace {
+
+int agent_main(int argc, char** argv, Preloaded* preloaded) {
   fais::StopLatch stop;
   fais::StopSignal signals([&](int) { stop.stop(); });
   CLI::App app{"scripted_agent: a test agent that walks random legal paths and talks", "scripted_agent"};
@@ -109,8 +168,12 @@ int main(int argc, char** argv) {
     hooks.keep_going = [&] { return !stop.stopped(); };
     // One deadline for the whole start (--start-by from the launcher): the map, the kernel, the join.
     const auto start_deadline = flags.start_deadline(60s);
-    const fais::World world = fais::gis::receive_world(participant, start_deadline, hooks);
-    std::cout << "scripted_agent: map received at " << since_start() << std::endl;
+    // Forked with the map loaded: the gis's digest says whether it is the world served (one
+    // small sample); otherwise, or when the gis serves another, the whole map over DDS.
+    const bool have_map = preloaded != nullptr && fais::gis::gis_serves(participant, preloaded->digest, start_deadline, hooks);
+    if (preloaded != nullptr && !have_map) std::cout << "scripted_agent: the gis serves another world than the fork server loaded; receiving it" << std::endl;
+    const fais::World world = have_map ? std::move(preloaded->world) : fais::gis::receive_world(participant, start_deadline, hooks);
+    std::cout << "scripted_agent: map " << (have_map ? "confirmed" : "received") << " at " << since_start() << std::endl;
     const fais::RoadGraph graph(world.map);
     std::mt19937_64 rng(seed);
 
@@ -300,3 +363,5 @@ int main(int argc, char** argv) {
     return 0;
   });
 }
+
+}  // namespace

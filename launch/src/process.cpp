@@ -32,7 +32,7 @@ std::string ExitStatus::describe() const {
 }
 
 Process::Process(std::string name, std::vector<std::string> argv, const std::optional<std::filesystem::path>& log,
-                 const std::vector<std::string>& env)
+                 const std::vector<std::string>& env, ChildStdio stdio)
     : name_(std::move(name)) {
   if (argv.empty()) throw Error("cannot start " + name_ + ": no command");
   std::vector<char*> args;
@@ -47,7 +47,11 @@ Process::Process(std::string name, std::vector<std::string> argv, const std::opt
 
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  if (log) {
+  if (stdio.in >= 0) posix_spawn_file_actions_adddup2(&actions, stdio.in, STDIN_FILENO);
+  if (stdio.out >= 0) {
+    posix_spawn_file_actions_adddup2(&actions, stdio.out, STDOUT_FILENO);
+    if (log) posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, log->string().c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  } else if (log) {
     const std::string path = log->string();
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, path.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
     posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
@@ -73,6 +77,14 @@ Process::Process(std::string name, std::vector<std::string> argv, const std::opt
   if (rc != 0) throw Error("cannot start " + name_ + " (" + argv[0] + "): " + std::strerror(rc));
   // A pidfd becomes readable when the child ends, so waits block on the event itself.
   pidfd_ = static_cast<int>(::syscall(SYS_pidfd_open, pid_, 0));
+}
+
+Process Process::adopt(std::string name, pid_t pid) {
+  Process p;
+  p.name_ = std::move(name);
+  p.pid_ = pid;
+  p.pidfd_ = static_cast<int>(::syscall(SYS_pidfd_open, pid, 0));
+  return p;
 }
 
 Process::Process(Process&& other) noexcept

@@ -105,6 +105,13 @@ std::filesystem::path drop_report_file(const RunContext& run, const std::string&
   return run.dir / "drops" / (process + ".json");
 }
 
+std::vector<std::string> fork_server_argv(const RunContext& run) {
+  std::vector<std::string> argv = {(run.bin_dir / "scripted_agent").string(), "--fork-server", "--map", run.map_dir.string(), "--seed",
+                                   std::to_string(run.seed)};
+  if (run.scenario) argv.insert(argv.end(), {"--scenario", run.scenario->string()});
+  return argv;
+}
+
 std::vector<std::string> process_argv(const RunContext& run, const std::string& process, bool restart) {
   const std::string exe = process.starts_with("agent_") ? "scripted_agent" : process;
   std::vector<std::string> argv = {(run.bin_dir / exe).string()};

@@ -22,6 +22,7 @@
 #include "fais/gis/world_subscriber.hpp"
 #include "fais/kernel/run_record.hpp"
 #include "fais/launch/faults.hpp"
+#include "fais/launch/fork_server.hpp"
 #include "fais/launch/process.hpp"
 #include "fais/launch/record_folder.hpp"
 #include "fais/launch/roles.hpp"
@@ -168,6 +169,19 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
     say(std::string(restart ? "restarted " : "started ") + name + " (pid " + std::to_string(p.pid()) + ", log " + log.filename().string() + ")");
     return p;
   };
+  // The agents' fork server (fork_server.hpp), started with the gis so it loads the map while
+  // the gis does; its children become this process's when it exits.
+  std::unique_ptr<ForkClient> forks;
+  auto start_forked = [&](const std::string& name) {
+    const auto log = record.dir() / (name + ".log");
+    const auto argv = process_argv(run, name);
+    const pid_t pid = forks->fork(argv, log, start_deadline(run));
+    Process& p = processes.emplace_back(Process::adopt(name, pid));
+    apply_niceness(name, p.pid());
+    r["processes"].push_back({{"name", name}, {"argv", argv}, {"log", log.filename().string()}, {"pid", p.pid()},
+                              {"nice", niceness_of(name)}, {"forked_by", forks->pid()}});
+    say("started " + name + " (pid " + std::to_string(p.pid()) + ", forked, log " + log.filename().string() + ")");
+  };
   auto note_exit = [&](const Process& p, const ExitStatus& status) {
     for (auto& entry : r["processes"]) {
       if (entry["name"] == p.name() && entry["pid"] == p.pid() && !entry.contains("exit")) entry["exit"] = status.describe();
@@ -199,6 +213,13 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
     }
     transport::Participant participant(participant_options);
     start("gis");
+    if (options.fork_agents && !brigades.empty() && !remote.contains("agents")) {
+      become_subreaper();
+      const auto argv = fork_server_argv(run);
+      forks = std::make_unique<ForkClient>(argv, record.dir() / "fork_server.log");
+      r["fork_server"] = {{"argv", argv}, {"pid", forks->pid()}, {"log", "fork_server.log"}};
+      record.save();
+    }
 
     gis::ReceiveHooks hooks;
     hooks.progress = [&](const std::string& line) { say("map over DDS: " + line); };
@@ -224,7 +245,20 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
     if (brigades.empty()) {
       say("no agents (--agents N starts N scripted brigades): the fire spreads unopposed");
     } else if (!remote.contains("agents")) {
-      for (EntityId id : brigades) start("agent_" + std::to_string(id));
+      if (forks) {
+        try {
+          for (EntityId id : brigades) start_forked("agent_" + std::to_string(id));
+          if (const ExitStatus ended = forks->finish(start_deadline(run)); !ended.ok()) {
+            throw Error("the fork server ended with " + ended.describe());
+          }
+        } catch (const Error& e) {
+          say(std::string("warning: ") + e.what() + " (see fork_server.log); starting the other agents one by one");
+          forks.reset();
+        }
+      }
+      for (EntityId id : brigades) {
+        if (!find("agent_" + std::to_string(id))) start("agent_" + std::to_string(id));
+      }
     }
     for (const std::string& group : remote) say("waiting for " + group + " from elsewhere (fais node)");
 

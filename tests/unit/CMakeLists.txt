@@ -14,8 +14,13 @@ add_dependencies(fais_gis_unit_tests fais_map)
 
 # fais::launch's option parsing: fault specs and the run context's command lines (issue 5).
 fais_add_unit_test(NAME fais_launch_unit_tests
-  SOURCES launch/test_faults_options.cpp
+  SOURCES launch/test_faults_options.cpp launch/test_fork_server.cpp
   LIBS fais::launch fais::gis_core)
+# A fork server whose children print their argv and exit with a chosen code (test_fork_server.cpp).
+add_executable(fork_probe launch/fork_probe_main.cpp)
+target_link_libraries(fork_probe PRIVATE fais_warnings fais::process)
+target_compile_definitions(fais_launch_unit_tests PRIVATE FORK_PROBE_EXE="$<TARGET_FILE:fork_probe>")
+add_dependencies(fais_launch_unit_tests fork_probe)
 
 # fais::transport_qos: the participant recipe (loopback profile, --udp-only, --drop-data,
 # --discovery-server, --flow-limit); looks at the QoS only, creates no participant.

@@ -1,6 +1,9 @@
 // World <-> wire. Field for field; the only logic is validation of what arrives.
 #include "fais/transport/world_codec.hpp"
 
+#include <fastcdr/Cdr.h>
+#include <fastcdr/FastBuffer.h>
+
 #include <algorithm>
 #include <sstream>
 
@@ -172,7 +175,39 @@ msg::GisStatus ready_status(const World& world, std::size_t parts, const std::st
   out.building_count(static_cast<std::uint32_t>(world.map.buildings.size()));
   out.road_count(static_cast<std::uint32_t>(world.map.roads.size()));
   out.part_count(static_cast<std::uint32_t>(parts));
+  out.world_digest(world_digest(world));
   return out;
+}
+
+namespace {
+
+/// FNV-1a, 64 bit: stable across builds and hosts, and enough to tell two maps apart (a check
+/// of sameness, not a defence against forgery).
+class Fnv1a {
+public:
+  template <class Sample>
+  void add(const Sample& sample) {
+    std::vector<char> buffer(Sample::getCdrSerializedSize(sample) + 16);
+    eprosima::fastcdr::FastBuffer fast(buffer.data(), buffer.size());
+    eprosima::fastcdr::Cdr cdr(fast, eprosima::fastcdr::Cdr::LITTLE_ENDIANNESS, eprosima::fastcdr::Cdr::DDS_CDR);
+    sample.serialize(cdr);
+    for (std::size_t i = 0; i < cdr.getSerializedDataLength(); ++i) hash_ = (hash_ ^ static_cast<unsigned char>(buffer[i])) * 1099511628211ull;
+  }
+  std::uint64_t value() const { return hash_; }
+
+private:
+  std::uint64_t hash_ = 1469598103934665603ull;
+};
+
+}  // namespace
+
+std::uint64_t world_digest(const World& world) {
+  const std::string sender = "digest";  // headers carry no time, only cycle and sender
+  Fnv1a h;
+  h.add(map_info_to_wire(world, sender));
+  for (const msg::WorldPart& part : world_parts(world, sender)) h.add(part);
+  h.add(scenario_to_wire(world.scenario, sender));
+  return h.value();
 }
 
 Building from_wire(const msg::Building& sample) {

@@ -79,3 +79,22 @@ TEST_CASE("a world part whose index is not below its count is refused naming the
     CHECK_THAT(e.what(), Catch::Matchers::Contains("gis/world_part"));
   }
 }
+
+TEST_CASE("world_digest is the same for the same map folder and differs when one building differs", "[transport][digest]") {
+  const fais::World& world = kobe();
+  const fais::World again = fais::gis::load_map_folder(std::filesystem::path(FAIS_SOURCE_DIR) / "maps" / "kobe");
+  const std::uint64_t digest = fais::transport::world_digest(world);
+  CHECK(fais::transport::world_digest(again) == digest);
+  // What the gis announces is that digest: a forked agent compares its own copy with it.
+  CHECK(fais::transport::ready_status(world, 1, "gis").world_digest() == digest);
+
+  fais::World taller = world;
+  taller.map.buildings[10].floors += 1;
+  CHECK(fais::transport::world_digest(taller) != digest);
+  fais::World moved = world;
+  moved.scenario.agents.front().location = moved.scenario.agents.back().location == moved.scenario.agents.front().location
+                                                ? moved.map.roads.front().id
+                                                : moved.scenario.agents.back().location;
+  CHECK(fais::transport::world_digest(moved) != digest);
+  CHECK(fais::transport::world_digest(fais::gis::load_map_folder(std::filesystem::path(FAIS_SOURCE_DIR) / "maps" / "sakae")) != digest);
+}

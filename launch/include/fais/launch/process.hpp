@@ -21,13 +21,23 @@ struct ExitStatus {
   std::string describe() const;
 };
 
+/// Pipe ends a child gets as its stdin and stdout (-1: as without them).
+struct ChildStdio {
+  int in = -1;
+  int out = -1;
+};
+
 /// One started process. Not copyable; the destructor kills a child still running.
 class Process {
 public:
   /// Starts `argv[0]` with `argv`; stdout and stderr go to `log` (appended) when given, else
-  /// are inherited. `env` entries ("K=V") are added to the parent's environment.
+  /// are inherited. `env` entries ("K=V") are added to the parent's environment. With
+  /// `stdio.out`, only stderr goes to `log`.
   Process(std::string name, std::vector<std::string> argv, const std::optional<std::filesystem::path>& log = {},
-          const std::vector<std::string>& env = {});
+          const std::vector<std::string>& env = {}, ChildStdio stdio = {});
+  /// A process this one did not start but is the parent of now (a fork server's child, after
+  /// the server exited: fork_server.hpp), handled like one it started.
+  static Process adopt(std::string name, pid_t pid);
   ~Process();
   Process(const Process&) = delete;
   Process& operator=(const Process&) = delete;
@@ -46,6 +56,7 @@ public:
   ExitStatus stop(std::chrono::milliseconds grace = std::chrono::milliseconds(3000));
 
 private:
+  Process() = default;
   std::string name_;
   pid_t pid_ = -1;
   int pidfd_ = -1;

@@ -49,6 +49,10 @@ struct RunSettings {
   /// have the map and have joined by then (--start-by), and the kernel starts at it with whoever
   /// joined. A full team of late joiners on 2 cores takes seconds, never minutes.
   int start_timeout_s = 120;
+  /// Fork the scripted agents from one process that loaded the map (fork_server.hpp) instead of
+  /// exec'ing each, which then pulls the whole map over DDS (--exec-agents). Restarted agents and
+  /// a node's agents are always exec'd.
+  bool fork_agents = true;
 };
 
 /// What every process of a run shares.
@@ -113,6 +117,9 @@ std::vector<EntityId> scripted_agents(const World& world, const RunSettings& set
 /// started again after a kill (the fire simulator resumes from its checkpoint; every restarted
 /// process leaves shared memory out, which Fast DDS 2.9 can leave deaf after a SIGKILL).
 std::vector<std::string> process_argv(const RunContext& run, const std::string& process, bool restart = false);
+/// The command line of the agents' fork server: the agent executable with --fork-server and the
+/// gis's map, scenario and seed, so it loads the world the gis serves.
+std::vector<std::string> fork_server_argv(const RunContext& run);
 
 /// The flow controller of an agent's command writer (--flow-limit): bytes per period in ms.
 struct FlowLimit {

@@ -48,6 +48,11 @@ inline void add_run_settings_flags(CLI::App& app, RunSettings& s, std::filesyste
                    "(fais run serves discovery on 127.0.0.1: a full team starts faster; tools need --discovery-server)")
         ->check(CLI::IsMember({"simple", "hosted"}));
   }
+  if (!node) {
+    app.add_flag("--exec-agents", [&s](std::int64_t) { s.fork_agents = false; },
+                 "exec each scripted agent, each receiving the whole map over DDS, instead of forking them all from one "
+                 "process that loaded it (the default: a full team starts in half the CPU)");
+  }
   app.add_option("--start-timeout", s.start_timeout_s,
                  "seconds from now by which every process must have the map and have joined (one deadline for all; default 120)")
       ->check(CLI::PositiveNumber);

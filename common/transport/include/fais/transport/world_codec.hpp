@@ -30,8 +30,12 @@ msg::Scenario scenario_to_wire(const Scenario& scenario, const std::string& send
 /// of its own.
 inline constexpr std::size_t kWorldPartBytes = 56 * 1024;
 std::vector<msg::WorldPart> world_parts(const World& world, const std::string& sender, std::size_t max_bytes = kWorldPartBytes);
-/// READY with the counts a reader must collect; `parts` is world_parts(...).size().
+/// READY with the counts a reader must collect and the world's digest; `parts` is
+/// world_parts(...).size().
 msg::GisStatus ready_status(const World& world, std::size_t parts, const std::string& sender);
+/// FNV-1a over the CDR of everything the gis serves of `world` (map info, parts, scenario):
+/// equal digests, equal worlds on the wire. ~20-30 ms for kobe: computed once per process.
+std::uint64_t world_digest(const World& world);
 
 Building from_wire(const msg::Building& sample);
 Road from_wire(const msg::Road& sample);
