@@ -3,6 +3,7 @@
 // adjacent areas (or towards --goal), says a voice message and tells a radio message. --forge
 // makes it also send, once each, the bad commands the kernel must reject. At the end it writes a
 // JSON report: senses received per cycle, positions, and every message heard.
+#include <malloc.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -79,6 +80,10 @@ int serve_forks(int argc, char** argv) {
     load.seed = seed;
     preloaded.world = fais::gis::load_map_folder(map_dir, load);
     preloaded.digest = fais::transport::world_digest(preloaded.world);
+    // Every child maps what this process has resident: hand the loader's freed memory (the GML
+    // documents, the digest's parts) back first, or each agent's RSS carries it (paris: 38 MB
+    // per agent without this, against 20 MB exec'd).
+    ::malloc_trim(0);
   } catch (const std::exception& e) {
     std::cerr << "scripted_agent --fork-server: " << e.what() << std::endl;
     return 2;
@@ -90,7 +95,7 @@ int serve_forks(int argc, char** argv) {
     for (std::string& a : args) child_argv.push_back(a.data());
     child_argv.push_back(nullptr);
     return agent_main(static_cast<int>(args.size()), child_argv.data(), &preloaded);
-  });
+  }, fais::launch::ServerArgs{argc, argv});
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 
 #include "fais/core/error.hpp"
@@ -56,9 +57,23 @@ void become_child(int in_fd, int out_fd, const std::string& log) {
   ::close(fd);
 }
 
+/// The kernel shows a process's arguments from the area its argv strings occupy (contiguous,
+/// from argv[0] to the end of the last): the child writes its own there, cut to fit.
+void retitle(ServerArgs server, const std::vector<std::string>& argv, const std::string& name) {
+  ::prctl(PR_SET_NAME, name.substr(0, 15).c_str());
+  if (server.argc <= 0 || server.argv == nullptr) return;
+  char* begin = server.argv[0];
+  char* end = server.argv[server.argc - 1] + std::strlen(server.argv[server.argc - 1]);
+  const std::size_t room = static_cast<std::size_t>(end - begin);
+  std::string title;
+  for (const std::string& a : argv) title += (title.empty() ? "" : " ") + a;
+  std::memset(begin, 0, room + 1);
+  std::memcpy(begin, title.data(), std::min(room, title.size()));
+}
+
 }  // namespace
 
-int serve_forks(int in_fd, int out_fd, const std::function<int(std::vector<std::string>&)>& child_main) {
+int serve_forks(int in_fd, int out_fd, const std::function<int(std::vector<std::string>&)>& child_main, ServerArgs server) {
   std::string buffer;
   char chunk[4096];
   for (;;) {
@@ -84,6 +99,7 @@ int serve_forks(int in_fd, int out_fd, const std::function<int(std::vector<std::
       }
       if (pid == 0) {
         become_child(in_fd, out_fd, log);
+        retitle(server, argv, std::filesystem::path(log).stem().string());
         int rc = 1;
         try {
           rc = child_main(argv);

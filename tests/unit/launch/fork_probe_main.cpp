@@ -3,18 +3,25 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <fstream>
 #include <iostream>
 #include <string>
 
 #include "fais/launch/fork_server.hpp"
 
-int main() {
+int main(int argc, char** argv) {
   std::cerr << "fork_probe: serving" << std::endl;
-  return fais::launch::serve_forks(STDIN_FILENO, STDOUT_FILENO, [](std::vector<std::string>& argv) {
+  return fais::launch::serve_forks(STDIN_FILENO, STDOUT_FILENO, [&](std::vector<std::string>& args) {
     std::cout << "child of pid " << ::getppid() << ", group " << ::getpgrp() << ", self " << ::getpid() << ":";
-    for (const auto& a : argv) std::cout << " " << a;
-    std::cout << std::endl;
-    if (argv.size() > 1 && argv[1] == "crash") ::raise(SIGKILL);
-    return argv.size() > 1 ? std::stoi(argv[1]) : 0;
-  });
+    for (const auto& a : args) std::cout << " " << a;
+    std::ifstream comm("/proc/self/comm");
+    std::string name;
+    std::getline(comm, name);
+    std::ifstream cmdline("/proc/self/cmdline");
+    std::string title;
+    std::getline(cmdline, title, '\0');
+    std::cout << std::endl << "comm " << name << ", cmdline " << title << std::endl;
+    if (args.size() > 1 && args[1] == "crash") ::raise(SIGKILL);
+    return args.size() > 1 ? std::stoi(args[1]) : 0;
+  }, fais::launch::ServerArgs{argc, argv});
 }

@@ -51,6 +51,8 @@ TEST_CASE("forked children run their own argv and log, lead their own group, and
   CHECK(b_end->signal == SIGKILL);
   const std::string log = read_file(dir.path() / "seven.log");
   CHECK(log.find("group " + std::to_string(seven) + ", self " + std::to_string(seven) + ": probe 7 one two") != std::string::npos);
+  // ps shows the child, not the server: its name from its log file, its own command line.
+  CHECK(log.find("comm seven, cmdline probe 7 one two") != std::string::npos);
   CHECK(read_file(dir.path() / "server.log").find("fork_probe: serving") != std::string::npos);
 }
 

@@ -23,11 +23,19 @@
 
 namespace fais::launch {
 
+/// The server's own command line, which each child overwrites with its argv so that ps, top and
+/// /proc/PID/cmdline show the agent, not the server (as setproctitle does).
+struct ServerArgs {
+  int argc = 0;
+  char** argv = nullptr;
+};
+
 /// Runs one child per request read from `in_fd`, answering on `out_fd`, until `in_fd` ends.
 /// Each child leads its own process group (as Process children do), has stdout and stderr
-/// appended to its log, runs `child_main(argv)` and exits with its result. Call it before any
-/// thread or DDS participant exists in the process: a child keeps only the forking thread.
-int serve_forks(int in_fd, int out_fd, const std::function<int(std::vector<std::string>&)>& child_main);
+/// appended to its log, is named after its log file (agent_36540.log: comm "agent_36540"),
+/// runs `child_main(argv)` and exits with its result. Call it before any thread or DDS
+/// participant exists in the process: a child keeps only the forking thread.
+int serve_forks(int in_fd, int out_fd, const std::function<int(std::vector<std::string>&)>& child_main, ServerArgs server = {});
 
 /// Makes the calling process the subreaper of its descendants (PR_SET_CHILD_SUBREAPER): the
 /// children of a fork server that exits are reparented to it, so it can wait for them.
