@@ -6,7 +6,9 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <sstream>
@@ -50,9 +52,15 @@ long status_field(int pid, const std::string& key) {
   return -1;
 }
 
-/// The scripted agents among the children of `parent`, by pid.
+/// The scripted agents among the children of `parent`, by pid: exec'd ones are called
+/// scripted_agent, forked ones agent_<id> (fork_server.hpp); the fork server is not an agent.
 std::vector<int> agent_children(int parent) {
-  std::vector<int> out;
+  struct Entry {
+    int pid;
+    int ppid;
+    bool server;
+  };
+  std::vector<Entry> candidates;
   for (const auto& e : std::filesystem::directory_iterator("/proc")) {
     const std::string name = e.path().filename();
     if (name.empty() || !std::isdigit(static_cast<unsigned char>(name[0]))) continue;
@@ -62,12 +70,24 @@ std::vector<int> agent_children(int parent) {
     const auto close = line.rfind(')');
     const auto open = line.find('(');
     if (close == std::string::npos || open == std::string::npos) continue;
-    if (line.substr(open + 1, close - open - 1) != "scripted_agent") continue;
+    const std::string comm = line.substr(open + 1, close - open - 1);
+    if (comm != "scripted_agent" && !comm.starts_with("agent_")) continue;
+    std::ifstream cmdline(e.path() / "cmdline");
+    const std::string args((std::istreambuf_iterator<char>(cmdline)), std::istreambuf_iterator<char>());
     std::istringstream rest(line.substr(close + 2));
     char state = 0;
     int ppid = 0;
     rest >> state >> ppid;
-    if (ppid == parent) out.push_back(std::stoi(name));
+    candidates.push_back({std::stoi(name), ppid, args.find("--fork-server") != std::string::npos});
+  }
+  // Forked agents are the server's children until it exits, then the launcher's.
+  std::set<int> parents = {parent};
+  for (const Entry& c : candidates) {
+    if (c.server && c.ppid == parent) parents.insert(c.pid);
+  }
+  std::vector<int> out;
+  for (const Entry& c : candidates) {
+    if (!c.server && parents.contains(c.ppid)) out.push_back(c.pid);
   }
   return out;
 }

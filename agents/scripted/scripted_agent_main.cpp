@@ -2,7 +2,7 @@
 // agent (a fire brigade unless told otherwise), and each cycle walks a random legal path of 1-4
 // adjacent areas (or towards --goal), says a voice message and tells a radio message. --forge
 // makes it also send, once each, the bad commands the kernel must reject. At the end it writes a
-// JSON report: senses received per cycle, positions, and every message heard.
+// JSON report: senses received per cycle, positions, and how many messages each sense carried.
 #include <malloc.h>
 #include <sys/resource.h>
 #include <unistd.h>
@@ -228,7 +228,7 @@ int agent_main(int argc, char** argv, Preloaded* preloaded) {
     nlohmann::json report;
     report["agent"] = me;
     report["senses"] = nlohmann::json::array();
-    report["heard"] = nlohmann::json::array();
+    std::size_t heard = 0;  // messages heard in all senses
     report["sprayed"] = nlohmann::json::array();
     std::map<fais::EntityId, int> fieryness;  // what this agent has seen of each building
     int foreign_senses = 0;                    // senses of other agents that reached this reader
@@ -257,9 +257,10 @@ int agent_main(int argc, char** argv, Preloaded* preloaded) {
                                     {"agents", sense.agents().size()}, {"blockades", sense.blockades().size()}});
         report["senses"].back()["water"] = sense.self().water_l();
         for (const auto& b : sense.buildings()) fieryness[b.id()] = b.fieryness();
-        for (const auto& h : sense.heard()) {
-          report["heard"].push_back({{"cycle", cycle}, {"from", h.from()}, {"channel", h.channel()}, {"bytes", h.payload().size()}});
-        }
+        // A count per sense, not an entry per message: the kernel's record has every message and
+        // its receivers, and a list here made a kobe team's run folder 49 MB (730 kB per agent).
+        report["senses"].back()["heard"] = sense.heard().size();
+        heard += sense.heard().size();
 
         msg::AgentCommand command;
         command.header().cycle(static_cast<std::uint32_t>(cycle));
@@ -363,7 +364,8 @@ int agent_main(int argc, char** argv, Preloaded* preloaded) {
     }
     report["foreign_senses"] = foreign_senses;
     if (!report_file.empty()) std::ofstream(report_file) << report.dump() << "\n";
-    std::cout << "scripted_agent: " << report["senses"].size() << " senses, " << report["heard"].size() << " messages heard, done at " << since_start() << "\n";
+    report["heard"] = heard;
+    std::cout << "scripted_agent: " << report["senses"].size() << " senses, " << heard << " messages heard, done at " << since_start() << "\n";
     if (const std::string drops = flags.report_drops(participant); !drops.empty()) std::cout << "scripted_agent: " << drops << "\n";
     return 0;
   });

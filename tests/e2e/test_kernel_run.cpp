@@ -149,7 +149,7 @@ TEST_CASE("kernel, gis and three scripted agents run 50 lockstep cycles on sakae
     REQUIRE(report["agent"] == a.want);
     REQUIRE(report["senses"].size() == kCycles);
     for (int c = 1; c <= kCycles; ++c) REQUIRE(report["senses"][static_cast<std::size_t>(c - 1)]["cycle"] == c);
-    for (const auto& h : report["heard"]) ++heard_at[h["cycle"].get<int>()];
+    for (const auto& sense : report["senses"]) heard_at[sense["cycle"].get<int>()] += sense["heard"].get<int>();
   }
   // From the first cycle commands count, every agent answered in time.
   for (const auto& row : r.cycles) {
