@@ -33,3 +33,8 @@ fais_add_unit_test(NAME fais_transport_unit_tests
   SOURCES common/test_world_codec.cpp
   LIBS fais::transport fais::gis_core)
 target_compile_definitions(fais_transport_unit_tests PRIVATE FAIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# fais::brigade_core: the FAIS brigade's heuristic layer on hand-made graphs (issue 12).
+fais_add_unit_test(NAME fais_brigade_unit_tests
+  SOURCES brigade/test_heuristic_layer.cpp
+  LIBS fais::brigade_core)

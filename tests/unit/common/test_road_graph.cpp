@@ -24,6 +24,7 @@
 #include <optional>
 
 #include "fais/core/road_graph.hpp"
+#include "grid_map.hpp"
 
 namespace {
 
@@ -33,46 +34,7 @@ using fais::kNoEntity;
 using fais::Point;
 using fais::RoadGraph;
 
-constexpr std::int32_t kCell = 10'000;  // mm
-constexpr EntityId kBuilding = 200;
-constexpr double kRoadArcMm = 10'000.0;
-const double kDoorArcMm = 5'000.0 + 5'000.0 * std::sqrt(5.0);
-
-constexpr EntityId road_id(int column, int row) { return 100 + 3 * row + column; }
-
-/// Sets apexes and edges from an outline and the neighbour of each side.
-template <typename AreaT>
-AreaT make_area(EntityId id, std::vector<Point> outline, std::vector<EntityId> neighbours, Point centre) {
-  AreaT a;
-  a.id = id;
-  a.apexes = outline;
-  for (std::size_t i = 0; i < outline.size(); ++i) {
-    a.edges.push_back(AreaEdge{outline[i], outline[(i + 1) % outline.size()], neighbours[i]});
-  }
-  a.centroid = centre;
-  return a;
-}
-
-fais::Map grid_map() {
-  fais::Map map;
-  for (int row = 0; row < 3; ++row) {
-    for (int col = 0; col < 3; ++col) {
-      const std::int32_t x0 = col * kCell, y0 = row * kCell, x1 = x0 + kCell, y1 = y0 + kCell;
-      const EntityId below = row > 0 ? road_id(col, row - 1) : kNoEntity;
-      EntityId right = col < 2 ? road_id(col + 1, row) : kNoEntity;
-      if (col == 2 && row == 0) right = kBuilding;
-      const EntityId above = row < 2 ? road_id(col, row + 1) : kNoEntity;
-      const EntityId left = col > 0 ? road_id(col - 1, row) : kNoEntity;
-      map.roads.push_back(make_area<fais::Road>(road_id(col, row), {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}},
-                                                {below, right, above, left}, {x0 + kCell / 2, y0 + kCell / 2}));
-    }
-  }
-  map.buildings.push_back(make_area<fais::Building>(
-      kBuilding, {{30'000, 0}, {50'000, 0}, {50'000, 20'000}, {30'000, 20'000}, {30'000, 10'000}},
-      {kNoEntity, kNoEntity, kNoEntity, kNoEntity, road_id(2, 0)}, {40'000, 10'000}));
-  map.reindex();
-  return map;
-}
+using namespace fais_test::grid;
 
 /// Every consecutive pair is joined by an arc that is not blocked, and the lengths add up.
 void require_chain(const RoadGraph& g, const RoadGraph::Path& p, const RoadGraph::ArcMask& blocked = {}) {

@@ -1,0 +1,82 @@
+#include "fais/brigade/road_knowledge.hpp"
+
+#include <algorithm>
+
+namespace fais::brigade {
+
+RoadKnowledge::RoadKnowledge(const RoadGraph& graph) : graph_(graph) {}
+
+void RoadKnowledge::mark_closed(EntityId area, int cycle) {
+  if (graph_.node_of(area)) closed_[area] = cycle;
+}
+
+void RoadKnowledge::mark_open(EntityId area) { closed_.erase(area); }
+
+void RoadKnowledge::block_edge(EntityId from, EntityId to, int until) {
+  if (const auto arc = graph_.arc_between(from, to)) {
+    int& back = blocked_until_[*arc];
+    back = std::max(back, until);
+  }
+}
+
+bool RoadKnowledge::is_blocked(EntityId from, EntityId to, int cycle) const {
+  const auto arc = graph_.arc_between(from, to);
+  if (!arc) return false;
+  const auto it = blocked_until_.find(*arc);
+  return it != blocked_until_.end() && cycle < it->second;
+}
+
+RoadGraph::ArcMask RoadKnowledge::mask(int cycle, std::span<const EntityId> exempt) const {
+  RoadGraph::ArcMask blocked;
+  if (closed_.empty() && blocked_until_.empty()) return blocked;
+  blocked.assign(graph_.arc_count(), false);
+  // An arc into a closed area is closed; leaving one is allowed (the agent may stand in it).
+  for (const auto& [area, seen] : closed_) {
+    (void)seen;
+    if (std::find(exempt.begin(), exempt.end(), area) != exempt.end()) continue;
+    const auto node = graph_.node_of(area);
+    const auto [first, last] = graph_.arcs_of(*node);
+    for (auto a = first; a < last; ++a) {
+      // The reverse arcs (neighbour -> area) are the ones that enter it.
+      const EntityId neighbour = graph_.id_of(graph_.arc(a).to);
+      if (const auto in = graph_.arc_between(neighbour, area)) blocked[*in] = true;
+    }
+  }
+  for (const auto& [arc, until] : blocked_until_) {
+    if (cycle < until) blocked[arc] = true;
+  }
+  return blocked;
+}
+
+std::optional<RoadGraph::Path> RoadKnowledge::plan(EntityId from, EntityId to, int cycle) const {
+  const EntityId exempt[] = {from, to};
+  return graph_.bfs_path(from, to, mask(cycle, exempt));
+}
+
+std::optional<RoadGraph::Path> RoadKnowledge::plan_to_nearest(EntityId from, std::span<const EntityId> goals, int cycle) const {
+  // One search for all goals: a closed goal is still worth reaching (a refuge behind a blockade
+  // is still a refuge), so arcs into goals stay.
+  std::vector<EntityId> exempt(goals.begin(), goals.end());
+  exempt.push_back(from);
+  const RoadGraph::ArcMask blocked = mask(cycle, exempt);
+  const auto hops = graph_.bfs_hops(from, blocked);
+  std::optional<EntityId> best;
+  int best_hops = -1;
+  for (const EntityId goal : goals) {
+    const auto node = graph_.node_of(goal);
+    if (!node || hops[*node] < 0) continue;
+    if (!best || hops[*node] < best_hops || (hops[*node] == best_hops && goal < *best)) {
+      best = goal;
+      best_hops = hops[*node];
+    }
+  }
+  if (!best) return std::nullopt;
+  return graph_.bfs_path(from, *best, blocked);
+}
+
+std::vector<int> RoadKnowledge::hops_from(EntityId from, int cycle) const {
+  const EntityId exempt[] = {from};
+  return graph_.bfs_hops(from, mask(cycle, exempt));
+}
+
+}  // namespace fais::brigade

@@ -1,0 +1,161 @@
+// The brigade's heuristic layer (paper, section 4.1) on the hand-built grid of grid_map.hpp:
+//
+//   106 107 108
+//   103 104 105  200 (building, door to 102 only)
+//   100 101 102
+//
+// BFS ties go "right before up", so with nothing known 100 -> 102 is 100, 101, 102.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+
+#include "../common/grid_map.hpp"
+#include "fais/brigade/collision_detector.hpp"
+#include "fais/brigade/road_knowledge.hpp"
+#include "fais/brigade/urges.hpp"
+#include "fais/core/road_graph.hpp"
+
+namespace {
+
+using fais::EntityId;
+using fais::RoadGraph;
+using fais::brigade::BlockedEdge;
+using fais::brigade::CollisionConfig;
+using fais::brigade::CollisionDetector;
+using fais::brigade::RoadKnowledge;
+using fais::brigade::Urge;
+using fais_test::grid::grid_map;
+
+std::vector<EntityId> areas(const std::optional<RoadGraph::Path>& p) { return p ? p->areas : std::vector<EntityId>{}; }
+bool passes(const std::optional<RoadGraph::Path>& p, EntityId area) {
+  return p && std::find(p->areas.begin(), p->areas.end(), area) != p->areas.end();
+}
+
+}  // namespace
+
+TEST_CASE("BFS plans the fewest hops over roads believed open, and a road seen closed is avoided until seen open",
+          "[brigade][path]") {
+  const fais::Map map = grid_map();
+  const RoadGraph graph(map);
+  RoadKnowledge roads(graph);
+  CHECK(areas(roads.plan(100, 108, 1)) == std::vector<EntityId>{100, 101, 102, 105, 108});
+  CHECK(areas(roads.plan(100, 200, 1)) == std::vector<EntityId>{100, 101, 102, 200});
+
+  roads.mark_closed(101, 3);
+  CHECK(roads.is_closed(101));
+  const auto around = roads.plan(100, 102, 4);
+  CHECK(areas(around) == std::vector<EntityId>{100, 103, 104, 105, 102});
+  CHECK_FALSE(passes(around, 101));
+  // Standing in a closed road, or going to one, is still planned: the agent is there, or only
+  // needs to reach it.
+  CHECK(areas(roads.plan(101, 100, 4)) == std::vector<EntityId>{101, 100});
+  CHECK(areas(roads.plan(100, 101, 4)) == std::vector<EntityId>{100, 101});
+
+  roads.mark_open(101);
+  CHECK(areas(roads.plan(100, 102, 5)) == std::vector<EntityId>{100, 101, 102});
+}
+
+TEST_CASE("the nearest refuge or hydrant is the one fewest hops away over open roads, ties to the lower id", "[brigade][path]") {
+  const fais::Map map = grid_map();
+  const RoadGraph graph(map);
+  RoadKnowledge roads(graph);
+  const std::vector<EntityId> refill = {108, 200, 106};
+  // From 100: 106 two hops away, 200 three, 108 four.
+  CHECK(areas(roads.plan_to_nearest(100, refill, 1)) == std::vector<EntityId>{100, 103, 106});
+  // 104 and 102 are both two hops away: the lower id.
+  const std::vector<EntityId> tie = {104, 102};
+  CHECK(areas(roads.plan_to_nearest(100, tie, 1)).back() == 102);
+  roads.mark_closed(103, 1);
+  // 106 is now 100, 101, 104, 107, 106 (4 hops); the building 3.
+  CHECK(areas(roads.plan_to_nearest(100, refill, 2)) == std::vector<EntityId>{100, 101, 102, 200});
+  // A closed goal is still a goal.
+  roads.mark_closed(200, 2);
+  CHECK(areas(roads.plan_to_nearest(100, refill, 3)).back() == 200);
+}
+
+TEST_CASE("what cannot be reached is no plan, and names from elsewhere that are not on the map change nothing", "[brigade][path]") {
+  const fais::Map map = grid_map();
+  const RoadGraph graph(map);
+  RoadKnowledge roads(graph);
+  roads.mark_closed(999, 1);
+  roads.block_edge(100, 999, 50);
+  roads.block_edge(100, 108, 50);  // not neighbours
+  CHECK(roads.closed_count() == 0);
+  CHECK(areas(roads.plan(100, 108, 2)).size() == 5);
+
+  roads.mark_closed(101, 2);
+  roads.mark_closed(103, 2);
+  CHECK_FALSE(roads.plan(100, 108, 3).has_value());
+  const std::vector<EntityId> goals = {108};
+  CHECK_FALSE(roads.plan_to_nearest(100, goals, 3).has_value());
+  const auto hops = roads.hops_from(100, 3);
+  CHECK(hops[*graph.node_of(100)] == 0);
+  CHECK(hops[*graph.node_of(108)] == -1);
+  CHECK_FALSE(roads.plan(100, 999, 3).has_value());
+}
+
+TEST_CASE("collision detection removes a directed edge after two cycles without progress, and it comes back after its time",
+          "[brigade][collision]") {
+  const fais::Map map = grid_map();
+  const RoadGraph graph(map);
+  RoadKnowledge roads(graph);
+  CollisionDetector detector(CollisionConfig{2, 10});
+  const std::vector<EntityId> east = {100, 101, 102};
+
+  CHECK_FALSE(detector.observe(east, 100, 5).has_value());  // one cycle stuck: could be a slow start
+  const auto hit = detector.observe(east, 100, 6);
+  REQUIRE(hit.has_value());
+  CHECK(hit->from == 100);
+  CHECK(hit->to == 101);
+  CHECK(hit->until == 16);
+  roads.block_edge(hit->from, hit->to, hit->until);
+
+  CHECK(roads.is_blocked(100, 101, 6));
+  CHECK_FALSE(roads.is_blocked(101, 100, 6));  // only that direction
+  CHECK(areas(roads.plan(100, 102, 7)) == std::vector<EntityId>{100, 103, 104, 101, 102});
+  CHECK(areas(roads.plan(101, 100, 7)) == std::vector<EntityId>{101, 100});
+  CHECK(roads.is_blocked(100, 101, 15));
+  CHECK_FALSE(roads.is_blocked(100, 101, 16));
+  CHECK(areas(roads.plan(100, 102, 16)) == std::vector<EntityId>{100, 101, 102});
+}
+
+TEST_CASE("progress, another edge or no move starts the collision count again", "[brigade][collision]") {
+  CollisionDetector detector(CollisionConfig{2, 10});
+  const std::vector<EntityId> east = {100, 101, 102};
+  const std::vector<EntityId> north = {100, 103};
+  CHECK_FALSE(detector.observe(east, 100, 1));
+  CHECK_FALSE(detector.observe(east, 101, 2));  // it moved on
+  CHECK_FALSE(detector.observe(east, 100, 3));
+  CHECK_FALSE(detector.observe(north, 100, 4));  // a new plan, a new edge
+  CHECK(detector.strikes() == 1);
+  CHECK_FALSE(detector.observe({}, 100, 5));  // it did not try to move
+  CHECK(detector.strikes() == 0);
+  CHECK_FALSE(detector.observe(north, 100, 6));
+  CHECK(detector.observe(north, 100, 7).has_value());
+  CHECK(detector.strikes() == 0);
+}
+
+TEST_CASE("critical injury pre-empts everything, then water insufficiency; a refilling brigade stays until full", "[brigade][urge]") {
+  const fais::brigade::UrgeConfig config;  // damage 30, hp 3000, useful shot 330 L
+  fais::brigade::BrigadeState s;
+  s.water_l = 15000;
+  CHECK(urge_of(s, config) == Urge::kNone);
+  s.damage = 30;
+  CHECK(urge_of(s, config) == Urge::kRefugeForInjury);
+  s.damage = 0;
+  s.hp = 3000;
+  CHECK(urge_of(s, config) == Urge::kRefugeForInjury);
+  s.hp = 9000;
+  s.water_l = 329;
+  CHECK(urge_of(s, config) == Urge::kRefill);
+  s.damage = 50;  // injured and dry: the refuge, which also refills
+  CHECK(urge_of(s, config) == Urge::kRefugeForInjury);
+  s.damage = 0;
+  s.water_l = 330;
+  CHECK(urge_of(s, config) == Urge::kNone);
+  s.at_refill_point = true;
+  CHECK(urge_of(s, config) == Urge::kRefill);
+  s.water_l = s.tank_max_l;
+  CHECK(urge_of(s, config) == Urge::kNone);
+  CHECK(fais::brigade::to_string(Urge::kRefill) == "refill");
+}
