@@ -1,3 +1,4 @@
+add_subdirectory(core)
 # Agent processes. scripted_agent is the baseline team of the fault and multi-host runs (and the
 # kernel tests' agent): random legal walks or a BFS goal, voice and radio every cycle, spraying
 # the nearest burning building it has seen. The FAIS brigades and station come in later issues.

@@ -38,3 +38,8 @@ target_compile_definitions(fais_transport_unit_tests PRIVATE FAIS_SOURCE_DIR="${
 fais_add_unit_test(NAME fais_brigade_unit_tests
   SOURCES brigade/test_heuristic_layer.cpp
   LIBS fais::brigade_core)
+
+# fais::agent_core: the agents' message codec and packer (issue 12).
+fais_add_unit_test(NAME fais_agent_unit_tests
+  SOURCES agent/test_codec.cpp
+  LIBS fais::agent_core)
