@@ -41,5 +41,5 @@ fais_add_unit_test(NAME fais_brigade_unit_tests
 
 # fais::agent_core: the agents' message codec and packer (issue 12).
 fais_add_unit_test(NAME fais_agent_unit_tests
-  SOURCES agent/test_codec.cpp
+  SOURCES agent/test_codec.cpp agent/test_agent_world.cpp
   LIBS fais::agent_core)
