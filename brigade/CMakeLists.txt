@@ -3,5 +3,5 @@
 # injury and water pre-emptions. The decision and core layers, the node and the `brigade`
 # process come next (issue 12).
 fais_add_library(NAME fais_brigade_core ALIAS fais::brigade_core
-  SOURCES src/road_knowledge.cpp src/collision_detector.cpp src/urges.cpp
-  PUBLIC_LIBS fais::core)
+  SOURCES src/road_knowledge.cpp src/collision_detector.cpp src/urges.cpp src/brigade.cpp src/core_rules.cpp
+  PUBLIC_LIBS fais::core fais::agent_core)

@@ -31,6 +31,8 @@ public:
   /// may name anything).
   void block_edge(EntityId from, EntityId to, int until);
   bool is_blocked(EntityId from, EntityId to, int cycle) const;
+  /// Every removed edge back at once (the trapped rule: the jams may have cleared).
+  void forget_blocked_edges() { blocked_until_.clear(); }
 
   /// Fewest-hops path from `from` to `to` over what may be open at `cycle`; the agent's own area
   /// and the goal are entered even when closed (it is there, or it only needs to reach it).

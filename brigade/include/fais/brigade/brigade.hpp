@@ -1,0 +1,99 @@
+#pragma once
+// The FAIS fire brigade's three layers (paper, section 4), DDS-free: each cycle a Sense goes in
+// and a Decision comes out.
+//   - Heuristic layer: path planning over roads believed open (road_knowledge.hpp), collision
+//     detection (collision_detector.hpp), critical injury and water insufficiency (urges.hpp).
+//   - Decision layer: obey the station's mission while it lasts; without one, the nearest fire the
+//     brigade knows; with no fire known, wander: explore the city systematically.
+//   - Core layer: a rule base (core_rules.hpp) that filters every decision for the special cases.
+// Extinguishing: the water of each shot within the per-cycle limit and the tank, only on a
+// building believed burning and within range.
+
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fais/agent/agent_world.hpp"
+#include "fais/brigade/collision_detector.hpp"
+#include "fais/brigade/road_knowledge.hpp"
+#include "fais/brigade/urges.hpp"
+#include "fais/core/config.hpp"
+#include "fais/core/road_graph.hpp"
+
+namespace fais::brigade {
+
+struct BrigadeConfig {
+  int extinguish_max_l = 1000;      ///< fire.extinguish.max-sum: water per brigade per cycle
+  int extinguish_range_mm = 50000;  ///< fire.extinguish.max-distance
+  int tank_max_l = 15000;           ///< fire.tank.maximum
+  UrgeConfig urges;
+  CollisionConfig collision;
+  /// From the map's config (resq-fire keys, rcrs-model.md 1.9); the rest keep their defaults.
+  static BrigadeConfig from(const Config& config);
+};
+
+/// Which plan the decision follows, for logs and tests.
+enum class Plan { kRest, kRefuge, kRefill, kMission, kOwnFire, kWander };
+std::string_view to_string(Plan plan);
+
+struct Decision {
+  enum class Action { kRest, kMove, kExtinguish };
+  Plan plan = Plan::kRest;
+  Action action = Action::kRest;
+  std::vector<EntityId> path;  ///< kMove: from the brigade's area to the goal
+  EntityId target = kNoEntity; ///< kExtinguish, or the building it heads for
+  int water_l = 0;             ///< kExtinguish
+  bool no_path = false;        ///< it wanted to move but no path reaches its goal
+  std::vector<std::string> rules;  ///< core rules that changed this decision, by name
+};
+
+class Brigade {
+public:
+  /// `world` and `graph` (of world.map) must outlive the brigade.
+  Brigade(const World& world, const RoadGraph& graph, EntityId me, BrigadeConfig config = {});
+
+  Decision think(const agent::Sense& sense);
+
+  const agent::AgentWorld& beliefs() const { return beliefs_; }
+  const RoadKnowledge& roads() const { return roads_; }
+  /// What the brigade should say this cycle, most useful first: what it saw that is news, then its
+  /// own state (feedback to the station).
+  std::vector<agent::Record> feedback(const Decision& decision) const;
+  /// How often each core rule fired, by name.
+  const std::map<std::string, int>& rule_counts() const { return rule_counts_; }
+
+  // For the core rules (core_rules.cpp).
+  /// The heuristic and decision layers' choice for the current beliefs.
+  Decision decide();
+  bool in_range(EntityId building) const;
+  /// Puts back every edge collision detection removed (they are guesses about jams).
+  void forget_blocked_edges() { roads_.forget_blocked_edges(); }
+  /// Ignores the current mission from now on (the target-out rule); a new mission is obeyed.
+  void drop_mission();
+
+private:
+  Decision go_to(Plan plan, EntityId goal, EntityId target);
+  Decision go_to_nearest(Plan plan, const std::vector<EntityId>& goals);
+  std::optional<EntityId> nearest_fire(const std::vector<int>& hops) const;
+  std::optional<EntityId> wander_goal(const std::vector<int>& hops) const;
+  bool at_refill_point() const;
+  /// Roads whose centre is within extinguishing range of the building: where to stand.
+  std::vector<EntityId> roads_in_range(EntityId building) const;
+
+  const World& world_;
+  const RoadGraph& graph_;
+  EntityId me_;
+  BrigadeConfig config_;
+  agent::AgentWorld beliefs_;
+  RoadKnowledge roads_;
+  CollisionDetector collisions_;
+  std::vector<EntityId> refuges_;
+  std::vector<EntityId> refill_points_;  ///< refuges and hydrants
+  std::vector<EntityId> last_path_;      ///< the move sent last cycle
+  std::map<EntityId, int> visited_;      ///< area -> last cycle the brigade stood there (wander)
+  std::map<std::string, int> rule_counts_;
+  std::optional<agent::Mission> dropped_;  ///< a mission the core layer dropped
+};
+
+}  // namespace fais::brigade

@@ -1,0 +1,230 @@
+#include "fais/brigade/brigade.hpp"
+
+#include <algorithm>
+
+#include "fais/brigade/core_rules.hpp"
+#include "fais/core/geometry.hpp"
+
+namespace fais::brigade {
+
+BrigadeConfig BrigadeConfig::from(const Config& config) {
+  BrigadeConfig c;
+  c.extinguish_max_l = config.get_int("fire.extinguish.max-sum", c.extinguish_max_l);
+  c.extinguish_range_mm = config.get_int("fire.extinguish.max-distance", c.extinguish_range_mm);
+  c.tank_max_l = config.get_int("fire.tank.maximum", c.tank_max_l);
+  c.urges.useful_shot_l = std::max(1, c.extinguish_max_l / 3);
+  return c;
+}
+
+std::string_view to_string(Plan plan) {
+  switch (plan) {
+    case Plan::kRest:
+      return "rest";
+    case Plan::kRefuge:
+      return "refuge";
+    case Plan::kRefill:
+      return "refill";
+    case Plan::kMission:
+      return "mission";
+    case Plan::kOwnFire:
+      return "own fire";
+    case Plan::kWander:
+      return "wander";
+  }
+  return "?";
+}
+
+Brigade::Brigade(const World& world, const RoadGraph& graph, EntityId me, BrigadeConfig config)
+    : world_(world), graph_(graph), me_(me), config_(config), beliefs_(world, me), roads_(graph), collisions_(config.collision) {
+  for (const Refuge& r : world.scenario.refuges) refuges_.push_back(r.building);
+  refill_points_ = refuges_;
+  refill_points_.insert(refill_points_.end(), world.scenario.hydrants.begin(), world.scenario.hydrants.end());
+}
+
+Decision Brigade::think(const agent::Sense& sense) {
+  beliefs_.update(sense);
+  const int cycle = sense.cycle;
+  for (const auto& [road, belief] : beliefs_.roads()) {
+    if (belief.state == agent::RoadState::kClosed) {
+      roads_.mark_closed(road, belief.seen_cycle);
+    } else {
+      roads_.mark_open(road);
+    }
+  }
+  if (const auto hit = collisions_.observe(last_path_, beliefs_.self().position, cycle)) roads_.block_edge(hit->from, hit->to, hit->until);
+  visited_[beliefs_.self().position] = cycle;
+
+  Decision decision = decide();
+  CoreRuleContext context{*this, decision};
+  for (const CoreRule& rule : core_rules()) {
+    if (rule.applies(context)) {
+      rule.apply(context);
+      decision.rules.emplace_back(rule.name);
+      ++rule_counts_[std::string(rule.name)];
+    }
+  }
+  last_path_ = decision.action == Decision::Action::kMove ? decision.path : std::vector<EntityId>{};
+  return decision;
+}
+
+bool Brigade::in_range(EntityId building) const {
+  const Building* b = world_.map.building(building);
+  return b != nullptr && distance_mm(beliefs_.self().location, b->centroid) <= config_.extinguish_range_mm;
+}
+
+bool Brigade::at_refill_point() const {
+  return std::find(refill_points_.begin(), refill_points_.end(), beliefs_.self().position) != refill_points_.end();
+}
+
+Decision Brigade::go_to(Plan plan, EntityId goal, EntityId target) {
+  Decision d;
+  d.plan = plan;
+  d.target = target;
+  const EntityId here = beliefs_.self().position;
+  if (goal == here) return d;  // there: rest
+  if (auto path = roads_.plan(here, goal, beliefs_.cycle())) {
+    d.action = Decision::Action::kMove;
+    d.path = std::move(path->areas);
+  } else {
+    d.no_path = true;
+  }
+  return d;
+}
+
+Decision Brigade::go_to_nearest(Plan plan, const std::vector<EntityId>& goals) {
+  Decision d;
+  d.plan = plan;
+  const EntityId here = beliefs_.self().position;
+  if (std::find(goals.begin(), goals.end(), here) != goals.end()) return d;  // there: rest (and refill)
+  if (auto path = roads_.plan_to_nearest(here, goals, beliefs_.cycle())) {
+    d.action = Decision::Action::kMove;
+    d.path = std::move(path->areas);
+  } else {
+    d.no_path = !goals.empty();
+  }
+  return d;
+}
+
+std::vector<EntityId> Brigade::roads_in_range(EntityId building) const {
+  std::vector<EntityId> out;
+  const Building* b = world_.map.building(building);
+  if (b == nullptr) return out;
+  for (const Road& r : world_.map.roads) {
+    if (distance_mm(r.centroid, b->centroid) <= config_.extinguish_range_mm) out.push_back(r.id);
+  }
+  return out;
+}
+
+std::optional<EntityId> Brigade::nearest_fire(const std::vector<int>& hops) const {
+  std::optional<EntityId> best;
+  int best_hops = 0;
+  for (const EntityId fire : beliefs_.fires()) {
+    const auto node = graph_.node_of(fire);
+    if (!node || hops[*node] < 0) continue;
+    // In range counts as zero hops: a brigade at one fire does not leave it for another.
+    const int h = in_range(fire) ? 0 : hops[*node];
+    if (!best || h < best_hops) {  // fires() is by id: ties keep the lower id
+      best = fire;
+      best_hops = h;
+    }
+  }
+  return best;
+}
+
+std::optional<EntityId> Brigade::wander_goal(const std::vector<int>& hops) const {
+  // Explore systematically: the nearest building the brigade has no news of; when it knows of
+  // every reachable one, the one whose news is oldest. Visited areas are not goals again soon.
+  std::optional<EntityId> best;
+  std::pair<int, int> best_key{0, 0};  // (news age rank, hops)
+  for (const Building& b : world_.map.buildings) {
+    const auto node = graph_.node_of(b.id);
+    if (!node || hops[*node] <= 0) continue;
+    const agent::BuildingBelief* belief = beliefs_.building(b.id);
+    const int seen = belief ? belief->seen_cycle : -1;
+    const std::pair<int, int> key{seen, hops[*node]};
+    if (!best || key < best_key) {
+      best = b.id;
+      best_key = key;
+    }
+  }
+  return best;
+}
+
+Decision Brigade::decide() {
+  const agent::BodyState& self = beliefs_.self();
+  // Heuristic layer first: its pre-emptions leave no other plan.
+  BrigadeState state;
+  state.hp = self.hp;
+  state.damage = self.damage;
+  state.water_l = self.water_l;
+  state.tank_max_l = config_.tank_max_l;
+  state.at_refill_point = at_refill_point();
+  switch (urge_of(state, config_.urges)) {
+    case Urge::kRefugeForInjury:
+      return go_to_nearest(Plan::kRefuge, refuges_);
+    case Urge::kRefill:
+      return go_to_nearest(Plan::kRefill, refill_points_);
+    case Urge::kNone:
+      break;
+  }
+
+  // Decision layer: the station's advice while it lasts, else its own choice.
+  const auto& mission = beliefs_.mission();
+  std::optional<EntityId> target;
+  Plan plan = Plan::kOwnFire;
+  EntityId stand = kNoEntity;
+  if (mission && mission != dropped_ && beliefs_.cycle() <= mission->until_cycle && world_.map.building(mission->target) != nullptr) {
+    target = mission->target;
+    stand = mission->stand;
+    plan = Plan::kMission;
+  }
+  const auto hops = roads_.hops_from(self.position, beliefs_.cycle());
+  if (!target) target = nearest_fire(hops);
+  if (target) {
+    const agent::BuildingBelief* belief = beliefs_.building(*target);
+    const bool burning = belief != nullptr && belief->fieryness >= 1 && belief->fieryness <= 3;
+    if (burning && in_range(*target) && self.water_l > 0) {
+      Decision d;
+      d.plan = plan;
+      d.action = Decision::Action::kExtinguish;
+      d.target = *target;
+      d.water_l = std::min(config_.extinguish_max_l, self.water_l);
+      return d;
+    }
+    // Toward it: to where the station said to stand, else to the nearest road within range of
+    // it (spraying works from outside; burning buildings are no place to stand).
+    if (stand != kNoEntity) return go_to(plan, stand, *target);
+    Decision d = go_to_nearest(plan, roads_in_range(*target));
+    d.target = *target;
+    return d;
+  }
+  if (!beliefs_.fires().empty()) {
+    // Fires known, none reachable: trapped (the core layer decides).
+    Decision d;
+    d.plan = Plan::kOwnFire;
+    d.no_path = true;
+    return d;
+  }
+  if (const auto goal = wander_goal(hops)) return go_to(Plan::kWander, *goal, kNoEntity);
+  Decision d;
+  d.plan = Plan::kWander;
+  d.no_path = !world_.map.buildings.empty();  // nothing left to explore that it can reach
+  return d;
+}
+
+void Brigade::drop_mission() { dropped_ = beliefs_.mission(); }
+
+std::vector<agent::Record> Brigade::feedback(const Decision& decision) const {
+  std::vector<agent::Record> out = beliefs_.news();
+  const agent::BodyState& self = beliefs_.self();
+  agent::Activity activity = agent::Activity::kIdle;
+  if (decision.action == Decision::Action::kExtinguish) activity = agent::Activity::kExtinguishing;
+  else if (decision.plan == Plan::kRefill) activity = agent::Activity::kRefilling;
+  else if (decision.plan == Plan::kRefuge) activity = agent::Activity::kToRefuge;
+  else if (decision.action == Decision::Action::kMove) activity = agent::Activity::kMoving;
+  if (decision.no_path) activity = agent::Activity::kTrapped;
+  out.emplace_back(agent::AgentReport{me_, self.position, self.water_l, self.hp, self.damage, activity, decision.target, beliefs_.cycle()});
+  return out;
+}
+
+}  // namespace fais::brigade

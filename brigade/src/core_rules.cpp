@@ -1,0 +1,42 @@
+// The core layer's rule base (paper, section 4.3), as data: each rule names the special case it
+// handles. Add a rule here, with a test in tests/unit/brigade/test_brigade.cpp.
+#include "fais/brigade/core_rules.hpp"
+
+#include <array>
+
+namespace fais::brigade {
+namespace {
+
+const std::array<CoreRule, 2> kRules = {{
+    {"trapped",
+     "no path to anything it wants: every way out is closed or was removed by collision detection",
+     [](const CoreRuleContext& c) { return c.decision.no_path; },
+     [](CoreRuleContext& c) {
+       // Removed edges are guesses about jams that may have cleared: forget them and plan again;
+       // if it is still trapped it rests and says so (Activity::kTrapped).
+       c.brigade.forget_blocked_edges();
+       Decision again = c.brigade.decide();
+       again.rules = c.decision.rules;
+       c.decision = again;
+     }},
+    {"target-out",
+     "the station's target is no longer burning (put out, or burnt out) before the mission's time is up",
+     [](const CoreRuleContext& c) {
+       if (c.decision.plan != Plan::kMission) return false;
+       const agent::BuildingBelief* b = c.brigade.beliefs().building(c.decision.target);
+       return b != nullptr && b->seen_cycle >= 0 && (b->fieryness < 1 || b->fieryness > 3);
+     },
+     [](CoreRuleContext& c) {
+       // Drop the mission (the station counts the brigade free after its time anyway) and choose.
+       c.brigade.drop_mission();
+       Decision again = c.brigade.decide();
+       again.rules = c.decision.rules;
+       c.decision = again;
+     }},
+}};
+
+}  // namespace
+
+std::span<const CoreRule> core_rules() { return kRules; }
+
+}  // namespace fais::brigade

@@ -1,0 +1,176 @@
+// The FAIS brigade's layers together (fais/brigade/brigade.hpp) on the hand-built grid of
+// grid_map.hpp, with building 200 (door to 102) the refuge and road 108 a hydrant:
+//
+//   106 107 108(H)
+//   103 104 105  200 (refuge)
+//   100 101 102
+//
+// Extinguish range 20 m: from 102 or 105 (15.8 m to 200's centre) it can spray 200, from 101
+// (25.5 m) it cannot.
+#include <catch2/catch.hpp>
+
+#include "../common/grid_map.hpp"
+#include "fais/brigade/brigade.hpp"
+
+namespace {
+
+using namespace fais::brigade;
+using fais::EntityId;
+using fais::agent::FireReport;
+using fais::agent::Mission;
+using fais::agent::Sense;
+using Action = Decision::Action;
+
+constexpr EntityId kMe = 500;
+constexpr EntityId kStation = 900;
+
+fais::World grid_world() {
+  fais::World w;
+  w.map = fais_test::grid::grid_map();
+  w.scenario.refuges.push_back(fais::Refuge{200});
+  w.scenario.hydrants.push_back(108);
+  return w;
+}
+
+BrigadeConfig config() {
+  BrigadeConfig c;
+  c.extinguish_range_mm = 20'000;
+  return c;
+}
+
+struct Fixture {
+  fais::World world = grid_world();
+  fais::RoadGraph graph{world.map};
+  Brigade brigade{world, graph, kMe, config()};
+
+  Sense at(int cycle, EntityId position, int water = 15000) const {
+    Sense s;
+    s.cycle = cycle;
+    s.self.id = kMe;
+    s.self.position = position;
+    s.self.location = world.map.area(position)->centroid;
+    s.self.water_l = water;
+    return s;
+  }
+};
+
+fais::agent::HeardMessage from_station(const std::vector<fais::agent::Record>& records) {
+  return {kStation, 1, fais::agent::encode(records)};
+}
+
+}  // namespace
+
+TEST_CASE("with no fire known the brigade wanders to what it has no news of", "[brigade][decision]") {
+  Fixture f;
+  const Decision d = f.brigade.think(f.at(1, 100));
+  CHECK(d.plan == Plan::kWander);
+  CHECK(d.action == Action::kMove);
+  CHECK(d.path == std::vector<EntityId>{100, 101, 102, 200});
+}
+
+TEST_CASE("it goes to the nearest fire it knows, up to its door, and sprays the most it may once in range", "[brigade][decision]") {
+  Fixture f;
+  Sense s = f.at(4, 100);
+  s.buildings.push_back({200, 1, 250});
+  Decision d = f.brigade.think(s);
+  CHECK(d.plan == Plan::kOwnFire);
+  CHECK(d.action == Action::kMove);
+  CHECK(d.path == std::vector<EntityId>{100, 101, 102});  // to the nearest road in range, not into it
+  CHECK(d.target == 200);
+
+  d = f.brigade.think(f.at(5, 102, 700));
+  CHECK(d.action == Action::kExtinguish);
+  CHECK(d.target == 200);
+  CHECK(d.water_l == 700);  // all it has: less than the 1000 L a cycle allows
+  d = f.brigade.think(f.at(6, 102));
+  CHECK(d.water_l == 1000);
+  // Its feedback: its state, working on 200.
+  const auto said = f.brigade.feedback(d);
+  const auto& me = std::get<fais::agent::AgentReport>(said.back());
+  CHECK(me.activity == fais::agent::Activity::kExtinguishing);
+  CHECK(me.target == 200);
+}
+
+TEST_CASE("critical injury and water insufficiency pre-empt the fire it was fighting", "[brigade][heuristic]") {
+  Fixture f;
+  Sense s = f.at(4, 101, 100);  // less than a useful shot (333 L)
+  s.buildings.push_back({200, 2, 400});
+  Decision d = f.brigade.think(s);
+  CHECK(d.plan == Plan::kRefill);
+  CHECK(d.path == std::vector<EntityId>{101, 102, 200});  // the refuge (2 hops) before the hydrant (3)
+
+  Sense hurt = f.at(5, 104, 15000);
+  hurt.self.damage = 40;
+  d = f.brigade.think(hurt);
+  CHECK(d.plan == Plan::kRefuge);
+  CHECK(d.path.back() == 200);
+
+  // At the refuge with a half tank it stays until full.
+  d = f.brigade.think(f.at(6, 200, 7000));
+  CHECK(d.plan == Plan::kRefill);
+  CHECK(d.action == Action::kRest);
+  CHECK_FALSE(d.no_path);
+}
+
+TEST_CASE("the station's mission is obeyed while it lasts, and dropped by the core layer once its target is out",
+          "[brigade][decision][core]") {
+  Fixture f;
+  Sense s = f.at(3, 100);
+  s.buildings.push_back({200, 1, 300});
+  s.heard.push_back(from_station({Mission{kMe, 200, 105, 10}}));
+  Decision d = f.brigade.think(s);
+  CHECK(d.plan == Plan::kMission);
+  CHECK(d.path.back() == 105);  // where the station said to stand
+
+  d = f.brigade.think(f.at(4, 105));
+  CHECK(d.plan == Plan::kMission);
+  CHECK(d.action == Action::kExtinguish);
+
+  Sense out = f.at(5, 105);
+  out.buildings.push_back({200, 4, 90});  // put out (water damage)
+  d = f.brigade.think(out);
+  CHECK(d.rules == std::vector<std::string>{"target-out"});
+  CHECK(d.plan == Plan::kWander);  // no other fire known
+  CHECK(f.brigade.rule_counts().at("target-out") == 1);
+}
+
+TEST_CASE("a road seen closed is planned around; with every way closed the trapped rule fires and it says so",
+          "[brigade][heuristic][core]") {
+  Fixture f;
+  Sense s = f.at(2, 100);
+  s.buildings.push_back({200, 2, 400});
+  s.blockades.push_back({7000, 101});
+  Decision d = f.brigade.think(s);
+  CHECK(d.path == std::vector<EntityId>{100, 103, 104, 105});  // around 101, to 105 within range
+
+  Sense walled = f.at(3, 100);
+  walled.blockades.push_back({7001, 103});
+  d = f.brigade.think(walled);
+  CHECK(d.no_path);
+  CHECK(d.action == Action::kRest);
+  CHECK(d.rules == std::vector<std::string>{"trapped"});
+  CHECK(std::get<fais::agent::AgentReport>(f.brigade.feedback(d).back()).activity == fais::agent::Activity::kTrapped);
+}
+
+TEST_CASE("a brigade that fails to leave its area twice plans around that edge, and the trapped rule puts it back",
+          "[brigade][heuristic][collision]") {
+  Fixture f;
+  Sense s = f.at(1, 100);
+  s.buildings.push_back({200, 2, 400});
+  Decision d = f.brigade.think(s);
+  REQUIRE(d.path == std::vector<EntityId>{100, 101, 102});
+  d = f.brigade.think(f.at(2, 100));  // stuck once
+  CHECK(d.path == std::vector<EntityId>{100, 101, 102});
+  d = f.brigade.think(f.at(3, 100));  // stuck twice: 100 -> 101 leaves the graph for 10 cycles
+  CHECK(f.brigade.roads().is_blocked(100, 101, 3));
+  CHECK(d.path == std::vector<EntityId>{100, 103, 104, 105});
+  // Walled in on the other side too: the trapped rule puts the removed edge back, and it tries
+  // that way again.
+  Sense walled = f.at(4, 100);
+  walled.blockades.push_back({7001, 103});
+  d = f.brigade.think(walled);
+  CHECK(d.rules == std::vector<std::string>{"trapped"});
+  CHECK_FALSE(d.no_path);
+  CHECK(d.path == std::vector<EntityId>{100, 101, 102});
+  CHECK_FALSE(f.brigade.roads().is_blocked(100, 101, 4));
+}
