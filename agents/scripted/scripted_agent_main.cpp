@@ -3,7 +3,6 @@
 // adjacent areas (or towards --goal), says a voice message and tells a radio message. --forge
 // makes it also send, once each, the bad commands the kernel must reject. At the end it writes a
 // JSON report: senses received per cycle, positions, and how many messages each sense carried.
-#include <malloc.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -11,9 +10,7 @@
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <atomic>
 #include <map>
-#include <mutex>
 #include <optional>
 #include <random>
 #include <string_view>
@@ -21,10 +18,7 @@
 #include "fais/core/geometry.hpp"
 #include "fais/core/road_graph.hpp"
 #include "fais/core/stop_signal.hpp"
-#include "fais/gis/map_loader.hpp"
-#include "fais/gis/world_subscriber.hpp"
-#include "fais/launch/fork_server.hpp"
-#include "fais/transport/world_codec.hpp"
+#include "fais/agent/session.hpp"
 #include "fais/transport/node_flags.hpp"
 
 namespace {
@@ -47,67 +41,18 @@ msg::Utterance utterance(int channel, std::size_t bytes, std::uint8_t fill) {
   return u;
 }
 
-/// What a fork server loaded for every agent it forks (fork_server.hpp).
-struct Preloaded {
-  fais::World world;
-  std::uint64_t digest = 0;
-};
-
-int agent_main(int argc, char** argv, Preloaded* preloaded);
-
-/// `scripted_agent --fork-server --map DIR [--seed S] [--scenario FILE]`: loads the map folder as
-/// the gis does, then forks one agent per request (argv as for a scripted_agent of its own).
-/// Nothing here may start a thread: each child keeps only this one.
-int serve_forks(int argc, char** argv) {
-  CLI::App app{"scripted_agent --fork-server: forks scripted agents that share one loaded map", "scripted_agent"};
-  std::filesystem::path map_dir;
-  std::optional<std::filesystem::path> scenario;
-  std::optional<std::uint64_t> seed;
-  bool serve = false;
-  app.add_flag("--fork-server", serve, "serve forks on stdin/stdout")->required();
-  app.add_option("--map", map_dir, "map folder, as given to the gis")->required();
-  app.add_option("--scenario", scenario, "scenario file, as given to the gis");
-  app.add_option("--seed", seed, "random seed, as given to the gis");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e);
-  }
-  Preloaded preloaded;
-  try {
-    fais::gis::LoadOptions load;
-    load.scenario = scenario;
-    load.seed = seed;
-    preloaded.world = fais::gis::load_map_folder(map_dir, load);
-    preloaded.digest = fais::transport::world_digest(preloaded.world);
-    // Every child maps what this process has resident: hand the loader's freed memory (the GML
-    // documents, the digest's parts) back first, or each agent's RSS carries it (paris: 38 MB
-    // per agent without this, against 20 MB exec'd).
-    ::malloc_trim(0);
-  } catch (const std::exception& e) {
-    std::cerr << "scripted_agent --fork-server: " << e.what() << std::endl;
-    return 2;
-  }
-  std::cerr << "scripted_agent --fork-server: " << preloaded.world.map.name << " loaded, digest " << std::hex << preloaded.digest
-            << std::dec << "; forking agents" << std::endl;
-  return fais::launch::serve_forks(STDIN_FILENO, STDOUT_FILENO, [&](std::vector<std::string>& args) {
-    std::vector<char*> child_argv;
-    for (std::string& a : args) child_argv.push_back(a.data());
-    child_argv.push_back(nullptr);
-    return agent_main(static_cast<int>(args.size()), child_argv.data(), &preloaded);
-  }, fais::launch::ServerArgs{argc, argv});
-}
+int agent_main(int argc, char** argv, fais::agent::Preloaded* preloaded);
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc > 1 && std::string_view(argv[1]) == "--fork-server") return serve_forks(argc, argv);
+  if (argc > 1 && std::string_view(argv[1]) == "--fork-server") return fais::agent::serve_agent_forks(argc, argv, "scripted_agent", agent_main);
   return agent_main(argc, argv, nullptr);
 }
 
 namespace {
 
-int agent_main(int argc, char** argv, Preloaded* preloaded) {
+int agent_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
   fais::StopLatch stop;
   fais::StopSignal signals([&](int) { stop.stop(); });
   CLI::App app{"scripted_agent: a test agent that walks random legal paths and talks", "scripted_agent"};
@@ -143,86 +88,20 @@ int agent_main(int argc, char** argv, Preloaded* preloaded) {
            std::to_string(cpu_ms) + " ms)";
   };
   return fais::transport::guarded_main(app, argc, argv, [&] {
-    // Before the participant, whose DDS thread reads them until it is gone.
-    std::mutex kernel_mutex;
-    std::string kernel_participant;  // GUID prefix of the senses' writer
-    std::atomic<bool> kernel_gone{false};
     fais::transport::Participant participant(flags.participant("scripted_agent"));
     std::cout << "scripted_agent: participant up at " << since_start() << std::endl;
-    // Its own sense only (kernel/sense is partitioned by agent): made before asking when the
-    // agent knows which it wants, so the kernel's writer has matched it by the first cycle.
-    std::unique_ptr<fais::transport::Reader<msg::AgentSense>> senses;
-    auto read_senses_of = [&](fais::EntityId agent) {
-      senses = std::make_unique<fais::transport::Reader<msg::AgentSense>>(
-          participant, std::function<void()>{}, fais::transport::Partition{fais::transport::agent_partition(agent)});
-    };
-    if (wanted >= 0) read_senses_of(wanted);
-    // No kernel/cycle reader: its two samples per cycle to every agent were half of a full
-    // team's datagrams (paris, 90 agents: ~360 of ~740 per cycle). An agent ends when the
-    // kernel that sent its senses leaves the domain (a clean exit says so at once; a crash
-    // within the 4 s lease).
-    participant.on_participant_lost([&](const std::string& who) {
-      std::lock_guard lock(kernel_mutex);
-      if (!kernel_participant.empty() && who == kernel_participant) kernel_gone = true;
-    });
-    fais::transport::Reader<msg::AgentConnectReply> replies(participant);
-    fais::transport::Writer<msg::AgentConnect> connect(participant);
-    fais::transport::Writer<msg::AgentCommand> commands(participant);
+    fais::agent::Session session(participant, "scripted_agent", wanted);
 
     fais::gis::ReceiveHooks hooks;
     hooks.keep_going = [&] { return !stop.stopped(); };
     // One deadline for the whole start (--start-by from the launcher): the map, the kernel, the join.
     const auto start_deadline = flags.start_deadline(60s);
-    // Forked with the map loaded: the gis's digest says whether it is the world served (one
-    // small sample); otherwise, or when the gis serves another, the whole map over DDS.
-    const bool have_map = preloaded != nullptr && fais::gis::gis_serves(participant, preloaded->digest, start_deadline, hooks);
-    if (preloaded != nullptr && !have_map) std::cout << "scripted_agent: the gis serves another world than the fork server loaded; receiving it" << std::endl;
-    const fais::World world = have_map ? std::move(preloaded->world) : fais::gis::receive_world(participant, start_deadline, hooks);
-    std::cout << "scripted_agent: map " << (have_map ? "confirmed" : "received") << " at " << since_start() << std::endl;
+    auto say = [&](const std::string& what) { std::cout << "scripted_agent: " << what << " at " << since_start() << std::endl; };
+    const fais::World world = fais::agent::obtain_world(participant, preloaded, start_deadline, hooks, say);
     const fais::RoadGraph graph(world.map);
     std::mt19937_64 rng(seed);
-
-    // Handshake: ask until the kernel answers (its reader may match after our first write). A
-    // restarted agent may find its body still held by its killed predecessor until the kernel
-    // sees that participant's lease expire (4 s): then it asks again.
-    std::uint32_t attempt = 0;
-    msg::AgentConnect ask;
-    ask.header().sender("scripted_agent");
-    ask.kind(kind == "station" ? msg::AGENT_KIND_FIRE_STATION : msg::AGENT_KIND_FIRE_BRIGADE);
-    ask.wanted(wanted);
-    ask.team("tests");
-    auto send_ask = [&] {
-      ask.request_id((static_cast<std::uint64_t>(::getpid()) << 32) | ++attempt);
-      connect.write(ask);
-    };
-    connect.wait_for_readers(1, start_deadline);
-    std::cout << "scripted_agent: kernel matched at " << since_start() << std::endl;
-    send_ask();
-    fais::EntityId me = fais::kNoEntity;
-    const auto connect_deadline = std::max(start_deadline, Clock::now() + 5s);
-    auto ask_again = Clock::time_point::max();
-    while (me == fais::kNoEntity) {
-      if (stop.stopped() || Clock::now() >= connect_deadline) throw fais::Error("no reply from the kernel to AgentConnect");
-      replies.wait(Clock::now() + 200ms);
-      for (const auto& r : replies.take()) {
-        if (r.request_id() != ask.request_id()) continue;
-        if (r.accepted()) {
-          me = r.agent().id();
-        } else if (r.reason().find("controlled by another process") != std::string::npos) {
-          // Soon: a lockstep kernel runs on without this agent at ~100 cycles/s once it has
-          // seen the old process go.
-          std::cout << "scripted_agent: " << r.reason() << "; asking again in 100 ms" << std::endl;
-          ask_again = Clock::now() + 100ms;
-        } else {
-          throw fais::Error("the kernel refused: " + r.reason());
-        }
-      }
-      if (me == fais::kNoEntity && Clock::now() >= ask_again) {
-        ask_again = Clock::time_point::max();
-        send_ask();
-      }
-    }
-    if (me != wanted) read_senses_of(me);
+    const fais::EntityId me = session.join(kind == "station" ? msg::AGENT_KIND_FIRE_STATION : msg::AGENT_KIND_FIRE_BRIGADE, "tests",
+                                           start_deadline, [&] { return stop.stopped(); }, say);
     std::cout << "scripted_agent: controls agent " << me << " at " << since_start() << std::endl;
 
     nlohmann::json report;
@@ -231,23 +110,13 @@ int agent_main(int argc, char** argv, Preloaded* preloaded) {
     std::size_t heard = 0;  // messages heard in all senses
     report["sprayed"] = nlohmann::json::array();
     std::map<fais::EntityId, int> fieryness;  // what this agent has seen of each building
-    int foreign_senses = 0;                    // senses of other agents that reached this reader
     bool shutdown = false;  // the kernel is gone
     int forged = 0;
     auto last_sense = Clock::now();
     while (!shutdown && !stop.stopped()) {
-      senses->wait(Clock::now() + 200ms);
-      if (kernel_gone) shutdown = true;
-      for (auto& [sense, origin] : senses->take_with_origin()) {
-        {
-          std::lock_guard lock(kernel_mutex);
-          kernel_participant = origin.participant;
-        }
-        if (sense.agent() != me) {
-          // The partition keeps other agents' senses off this reader; one here is a fault.
-          ++foreign_senses;
-          continue;
-        }
+      auto senses = session.senses(Clock::now() + 200ms);
+      if (session.kernel_gone()) shutdown = true;
+      for (auto& sense : senses) {
         last_sense = Clock::now();
         const int cycle = static_cast<int>(sense.header().cycle());
         if (report["senses"].empty()) std::cout << "scripted_agent: first sense (cycle " << cycle << ") at " << since_start() << std::endl;
@@ -356,13 +225,13 @@ int agent_main(int argc, char** argv, Preloaded* preloaded) {
           }
           if (forgery == 2) bad.header().cycle(static_cast<std::uint32_t>(cycle + 5));  // wrong cycle
           // forgery 3: the same command again, a second action in one cycle
-          commands.write(bad);
+          session.send(bad);
         }
-        commands.write(command);
+        session.send(command);
       }
       if (Clock::now() - last_sense > std::chrono::seconds(timeout_s)) throw fais::Error("no sense for " + std::to_string(timeout_s) + " s");
     }
-    report["foreign_senses"] = foreign_senses;
+    report["foreign_senses"] = session.foreign_senses();
     if (!report_file.empty()) std::ofstream(report_file) << report.dump() << "\n";
     report["heard"] = heard;
     std::cout << "scripted_agent: " << report["senses"].size() << " senses, " << heard << " messages heard, done at " << since_start() << "\n";

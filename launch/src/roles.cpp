@@ -38,6 +38,8 @@ RunContext make_run_context(const World& world, const RunSettings& settings) {
     if (settings.station && a.kind == AgentKind::kFireStation) run.stations.insert(a.id);
   }
   run.drop_data = parse_drops(settings.drops);
+  if (settings.team != "scripted" && settings.team != "fais") throw InputError("--team: '" + settings.team + "' is neither scripted nor fais");
+  run.team = settings.team;
   // Read once: process_argv needs it for every agent (100 of them at a full team).
   run.map_config = std::make_shared<const Config>(gis::load_map_config(run.map_dir, run.seed));
   run.start_by_ms = transport::unix_ms_now() + std::int64_t{settings.start_timeout_s} * 1000;
@@ -105,15 +107,22 @@ std::filesystem::path drop_report_file(const RunContext& run, const std::string&
   return run.dir / "drops" / (process + ".json");
 }
 
+std::string agent_executable(const RunContext& run, EntityId agent) {
+  return run.team == "fais" && !run.stations.contains(agent) ? "brigade" : "scripted_agent";
+}
+
 std::vector<std::string> fork_server_argv(const RunContext& run) {
-  std::vector<std::string> argv = {(run.bin_dir / "scripted_agent").string(), "--fork-server", "--map", run.map_dir.string(), "--seed",
+  // The brigades' program: the station (a scripted agent until it exists) is exec'd.
+  const std::string exe = run.team == "fais" ? "brigade" : "scripted_agent";
+  std::vector<std::string> argv = {(run.bin_dir / exe).string(), "--fork-server", "--map", run.map_dir.string(), "--seed",
                                    std::to_string(run.seed)};
   if (run.scenario) argv.insert(argv.end(), {"--scenario", run.scenario->string()});
   return argv;
 }
 
 std::vector<std::string> process_argv(const RunContext& run, const std::string& process, bool restart) {
-  const std::string exe = process.starts_with("agent_") ? "scripted_agent" : process;
+  const std::string exe =
+      process.starts_with("agent_") ? agent_executable(run, static_cast<EntityId>(std::stoll(process.substr(6)))) : process;
   std::vector<std::string> argv = {(run.bin_dir / exe).string()};
   auto add = [&](std::initializer_list<std::string> more) { argv.insert(argv.end(), more); };
 
@@ -131,6 +140,12 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
     if (!run.cache_dir.empty()) add({"--cache", run.cache_dir.string()});
     if (restart) add({"--resume"});
     if (!restart && run.firesim_crash_after_update) add({"--crash-after-update", std::to_string(*run.firesim_crash_after_update)});
+  } else if (process.starts_with("agent_") && exe == "brigade") {
+    const std::string id = process.substr(6);
+    add({"--want", id, "--map", run.map_dir.string(), "--seed", std::to_string(run.seed), "--report",
+         (run.dir / (process + ".json")).string(), "--timeout", "120"});
+    const FlowLimit flow = agent_flow_limit(*run.map_config, run.mode);
+    add({"--flow-limit", std::to_string(flow.bytes) + "/" + std::to_string(flow.period_ms)});
   } else if (process.starts_with("agent_")) {
     const std::string id = process.substr(6);
     // Spray as much as one brigade may per cycle, from as far as allowed (resq-fire.cfg).

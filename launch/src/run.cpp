@@ -134,7 +134,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
               {"buildings", world.map.buildings.size()},
               {"roads", world.map.roads.size()},
               {"agents", world.scenario.agents.size()}};
-  r["options"] = {{"seed", run.seed}, {"mode", options.mode},       {"domain", run.domain},
+  r["options"] = {{"seed", run.seed}, {"mode", options.mode}, {"team", run.team},       {"domain", run.domain},
                   {"qos", run.qos.string()}, {"agents", brigades}, {"remote", options.remote}};
   if (!run.discovery_server.empty()) r["options"]["discovery_server"] = run.discovery_server;
   if (run.udp_only) r["options"]["udp_only"] = true;
@@ -247,7 +247,10 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
     } else if (!remote.contains("agents")) {
       if (forks) {
         try {
-          for (EntityId id : brigades) start_forked("agent_" + std::to_string(id));
+          for (EntityId id : brigades) {
+            // The fork server runs one program; an agent of another (the station) is exec'd below.
+            if (agent_executable(run, id) == std::filesystem::path(fork_server_argv(run)[0]).filename()) start_forked("agent_" + std::to_string(id));
+          }
           if (const ExitStatus ended = forks->finish(start_deadline(run)); !ended.ok()) {
             throw Error("the fork server ended with " + ended.describe());
           }

@@ -189,7 +189,8 @@ Packed pack(std::span<const Record> by_usefulness, const ChannelBudget& budget) 
     current.clear();
     current_bytes = 1;
   };
-  for (const Record& r : by_usefulness) {
+  for (std::size_t index = 0; index < by_usefulness.size(); ++index) {
+    const Record& r = by_usefulness[index];
     const std::size_t size = encoded_size(r);
     // In the open message if it fits there and in the total; else in a new one if one is left.
     const bool fits_here = current_bytes + size <= budget.max_message_bytes && total + current_bytes + size <= budget.max_total_bytes;
@@ -198,12 +199,14 @@ Packed pack(std::span<const Record> by_usefulness, const ChannelBudget& budget) 
                             total + current_bytes + 1 + size <= budget.max_total_bytes;
       if (!fits_new) {
         ++out.records_left;
+        out.unsent.push_back(index);
         continue;
       }
       close();
     }
     if (current.empty() && out.messages.size() >= budget.max_messages) {
       ++out.records_left;
+      out.unsent.push_back(index);
       continue;
     }
     current.push_back(r);

@@ -77,6 +77,7 @@ TEST_CASE("a record too big for the room left gives way to smaller ones after it
   REQUIRE(p.messages.size() == 1);
   CHECK(decode(p.messages[0]).records == std::vector<Record>{records[0], records[2]});
   CHECK(p.records_left == 1);
+  CHECK(p.unsent == std::vector<std::size_t>{1});
   CHECK(pack(records, ChannelBudget{256, 0, 256}).messages.empty());
   CHECK(pack(records, ChannelBudget{256, 2, 0}).records_sent == 0);
 }

@@ -53,6 +53,9 @@ struct RunSettings {
   /// exec'ing each, which then pulls the whole map over DDS (--exec-agents). Restarted agents and
   /// a node's agents are always exec'd.
   bool fork_agents = true;
+  /// Who plays the brigades: "scripted" (agents/scripted, the test team) or "fais" (the FAIS
+  /// brigade, brigade/). The fire station stays a scripted agent until the station exists.
+  std::string team = "scripted";
 };
 
 /// What every process of a run shares.
@@ -82,6 +85,7 @@ struct RunContext {
   std::int64_t start_by_ms = 0;
   std::shared_ptr<const Config> map_config;        ///< the map's config with the run's seed
   std::optional<int> firesim_crash_after_update;  ///< --kill firesim@N:after-update: its first run crashes there
+  std::string team = "scripted";                  ///< RunSettings::team
 };
 
 /// The context of a run on `world` from `settings` (dir left empty: each host's own folder;
@@ -120,6 +124,8 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
 /// The command line of the agents' fork server: the agent executable with --fork-server and the
 /// gis's map, scenario and seed, so it loads the world the gis serves.
 std::vector<std::string> fork_server_argv(const RunContext& run);
+/// The executable an agent process runs: "brigade" for a FAIS brigade, else "scripted_agent".
+std::string agent_executable(const RunContext& run, EntityId agent);
 
 /// The flow controller of an agent's command writer (--flow-limit): bytes per period in ms.
 struct FlowLimit {

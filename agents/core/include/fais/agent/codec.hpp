@@ -96,6 +96,7 @@ struct Packed {
   std::vector<std::vector<std::uint8_t>> messages;
   std::size_t records_sent = 0;
   std::size_t records_left = 0;  ///< did not fit the budget
+  std::vector<std::size_t> unsent;  ///< their indices in the input, in order
 };
 /// Packs records given most useful first into messages within `budget`: records keep their order
 /// of usefulness, and a record that no longer fits is left out while smaller ones after it may

@@ -1,0 +1,83 @@
+#pragma once
+// What every agent process does over DDS, whatever its strategy (scripted agents, FAIS brigades,
+// the station): start as a fork server's child or on its own, get and check the map, join the
+// kernel as an agent, read its own senses (kernel/sense in its partition), send its commands, and
+// notice when the kernel has gone.
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "fais/core/world.hpp"
+#include "fais/gis/world_subscriber.hpp"
+#include "fais/transport/endpoint.hpp"
+
+namespace fais::agent {
+
+/// What a fork server loaded for every agent it forks (fais/launch/fork_server.hpp).
+struct Preloaded {
+  World world;
+  std::uint64_t digest = 0;
+};
+
+/// `PROGRAM --fork-server --map DIR [--seed S] [--scenario FILE]`: loads the map folder as the gis
+/// does, then forks one agent per request, each running `agent_main(argc, argv, &preloaded)`.
+/// Nothing before the fork may start a thread: each child keeps only this one.
+int serve_agent_forks(int argc, char** argv, const std::string& program,
+                      const std::function<int(int, char**, Preloaded*)>& agent_main);
+
+/// The map: a forked agent checks its preloaded copy against the gis's digest (one small sample)
+/// and receives the whole map over DDS only when they differ; others receive it. `said` gets a
+/// line for the log.
+World obtain_world(transport::Participant& participant, Preloaded* preloaded, transport::Deadline deadline,
+                   const gis::ReceiveHooks& hooks, const std::function<void(const std::string&)>& said);
+
+class Session {
+public:
+  /// Readers and writers on `participant`; with `wanted` the sense reader is made at once, so the
+  /// kernel's writer has matched it by the first cycle.
+  Session(transport::Participant& participant, std::string sender, EntityId wanted);
+  ~Session();
+
+  /// Asks the kernel for `wanted` (or any free agent of `kind`) until it answers; a body still
+  /// held by a killed predecessor is asked for again once the kernel has seen that process go.
+  /// Throws fais::Error when refused or when no reply comes before the deadline.
+  EntityId join(msg::AgentKind kind, const std::string& team, transport::Deadline deadline, const std::function<bool()>& stopped,
+                const std::function<void(const std::string&)>& said);
+
+  /// Waits until `deadline` for senses; returns this agent's own (a foreign one is counted).
+  std::vector<msg::AgentSense> senses(transport::Deadline deadline);
+  /// The kernel that sent this agent's senses has left the domain.
+  bool kernel_gone() const { return kernel_->gone; }
+  int foreign_senses() const { return foreign_senses_; }
+  void send(const msg::AgentCommand& command);
+  EntityId me() const { return me_; }
+
+private:
+  void read_senses_of(EntityId agent);
+
+  /// Shared with the participant's lost-participant callback, which may run until the
+  /// participant itself is gone (after this session).
+  struct KernelWatch {
+    std::mutex mutex;
+    std::string participant;  ///< GUID prefix of the senses' writer
+    std::atomic<bool> gone{false};
+  };
+
+  transport::Participant& participant_;
+  std::string sender_;
+  EntityId wanted_;
+  EntityId me_ = kNoEntity;
+  std::shared_ptr<KernelWatch> kernel_ = std::make_shared<KernelWatch>();
+  int foreign_senses_ = 0;
+  std::unique_ptr<transport::Reader<msg::AgentSense>> senses_;
+  transport::Reader<msg::AgentConnectReply> replies_;
+  transport::Writer<msg::AgentConnect> connect_;
+  transport::Writer<msg::AgentCommand> commands_;
+};
+
+}  // namespace fais::agent

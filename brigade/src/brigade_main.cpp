@@ -1,0 +1,102 @@
+// brigade: one FAIS fire brigade (the paper's three layers, fais/brigade/brigade.hpp) as its own
+// process. It joins the kernel, and each cycle turns its sense into a decision and a command,
+// saying what it found within the map's message budget. At the end it writes a JSON report: the
+// plans it followed, the core rules that fired, the messages it could not decode.
+#include <sys/resource.h>
+
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "fais/agent/session.hpp"
+#include "fais/brigade/brigade.hpp"
+#include "fais/brigade/brigade_node.hpp"
+#include "fais/core/stop_signal.hpp"
+#include "fais/gis/map_loader.hpp"
+#include "fais/transport/node_flags.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+/// Radio subscriptions count from kernel.agents.ignoreuntil (3): ask in each of the first cycles.
+constexpr int kSubscribeUntilCycle = 5;
+
+int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
+  fais::StopLatch stop;
+  fais::StopSignal signals([&](int) { stop.stop(); });
+  CLI::App app{"brigade: one FAIS fire brigade (heuristic, decision and core layers)", "brigade"};
+  fais::transport::NodeFlags flags;
+  int wanted = -1;
+  std::filesystem::path map_dir;
+  std::optional<std::uint64_t> seed;
+  std::filesystem::path report_file;
+  int timeout_s = 120;
+  app.add_option("--want", wanted, "agent id to ask for (default: any free fire brigade)");
+  app.add_option("--map", map_dir, "the run's map folder: its config (extinguishing, tank, comms)")->required();
+  app.add_option("--seed", seed, "the run's seed");
+  app.add_option("--report", report_file, "JSON report written at the end");
+  app.add_option("--timeout", timeout_s, "seconds without a sense before giving up");
+  fais::transport::add_node_flags(app, flags);
+  return fais::transport::guarded_main(app, argc, argv, [&] {
+    const fais::Config config = fais::gis::load_map_config(map_dir, seed);
+    fais::transport::Participant participant(flags.participant("brigade"));
+    fais::agent::Session session(participant, "brigade", wanted);
+    fais::gis::ReceiveHooks hooks;
+    hooks.keep_going = [&] { return !stop.stopped(); };
+    const auto start_deadline = flags.start_deadline(60s);
+    auto say = [](const std::string& what) { std::cout << "brigade: " << what << std::endl; };
+    const fais::World world = fais::agent::obtain_world(participant, preloaded, start_deadline, hooks, say);
+    const fais::RoadGraph graph(world.map);
+    const fais::EntityId me = session.join(fais::msg::AGENT_KIND_FIRE_BRIGADE, "fais", start_deadline, [&] { return stop.stopped(); }, say);
+    std::cout << "brigade: controls agent " << me << std::endl;
+
+    fais::brigade::Brigade brigade(world, graph, me, fais::brigade::BrigadeConfig::from(config));
+    const fais::brigade::Channels channels = fais::brigade::channels_from(config, static_cast<int>(world.scenario.agents.size()));
+    std::map<std::string, int> plans;
+    int senses = 0;
+    double think_ms_max = 0;
+    std::vector<double> think_ms;
+    auto last_sense = Clock::now();
+    while (!stop.stopped() && !session.kernel_gone()) {
+      for (const auto& wire : session.senses(Clock::now() + 200ms)) {
+        last_sense = Clock::now();
+        ++senses;
+        const auto t0 = Clock::now();
+        const fais::agent::Sense sense = fais::brigade::from_wire(wire);
+        const fais::brigade::Decision decision = brigade.think(sense);
+        const auto command = fais::brigade::to_command(me, sense.cycle, decision, brigade.feedback(decision), channels,
+                                                       sense.cycle <= kSubscribeUntilCycle);
+        think_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        think_ms_max = std::max(think_ms_max, think_ms.back());
+        session.send(command);
+        ++plans[std::string(fais::brigade::to_string(decision.plan))];
+        for (const auto& rule : decision.rules) std::cout << "brigade: cycle " << sense.cycle << ": core rule " << rule << std::endl;
+      }
+      if (Clock::now() - last_sense > std::chrono::seconds(timeout_s)) throw fais::Error("no sense for " + std::to_string(timeout_s) + " s");
+    }
+    std::sort(think_ms.begin(), think_ms.end());
+    nlohmann::json report;
+    report["agent"] = me;
+    report["senses"] = senses;
+    report["plans"] = plans;
+    report["rules"] = brigade.rule_counts();
+    report["messages_decoded"] = brigade.beliefs().messages_decoded();
+    report["messages_dropped"] = brigade.beliefs().messages_dropped();
+    report["think_ms"] = {{"median", think_ms.empty() ? 0.0 : think_ms[think_ms.size() / 2]}, {"max", think_ms_max}};
+    report["foreign_senses"] = session.foreign_senses();
+    if (!report_file.empty()) std::ofstream(report_file) << report.dump(2) << "\n";
+    std::cout << "brigade: " << senses << " senses, rules " << nlohmann::json(brigade.rule_counts()).dump() << ", "
+              << brigade.beliefs().messages_dropped() << " messages dropped\n";
+    return 0;
+  });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc > 1 && std::string_view(argv[1]) == "--fork-server") return fais::agent::serve_agent_forks(argc, argv, "brigade", brigade_main);
+  return brigade_main(argc, argv, nullptr);
+}
