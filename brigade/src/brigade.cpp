@@ -224,7 +224,14 @@ std::vector<agent::Record> Brigade::feedback(const Decision& decision) const {
   else if (decision.action == Decision::Action::kMove) activity = agent::Activity::kMoving;
   if (decision.no_path) activity = agent::Activity::kTrapped;
   out.emplace_back(agent::AgentReport{me_, self.position, self.water_l, self.hp, self.damage, activity, decision.target, beliefs_.cycle()});
+  // Fires it sees burning now, again: news is said once, and a brigade out of earshot then (or a
+  // message lost to noise) would never learn of them.
+  for (const EntityId fire : beliefs_.fires()) {
+    const agent::BuildingBelief* b = beliefs_.building(fire);
+    if (!b->seen_by_me || b->seen_cycle != beliefs_.cycle()) continue;
+    const agent::FireReport report{fire, b->fieryness, static_cast<int>(b->temperature_c + 0.5), b->seen_cycle};
+    if (std::find(out.begin(), out.end(), agent::Record{report}) == out.end()) out.emplace_back(report);
+  }
   return out;
 }
-
 }  // namespace fais::brigade

@@ -83,18 +83,16 @@ msg::AgentCommand to_command(EntityId me, int cycle, const Decision& decision, c
       command.action(msg::ACTION_KIND_REST);
       break;
   }
+  // Radio first: it reaches the whole team, voice only who is within range; what does not fit
+  // the radio share goes by voice, still most useful first.
   std::vector<agent::Record> left = feedback;
-  if (channels.voice.channel >= 0 && !left.empty()) {
-    agent::Packed said = agent::pack(left, channels.voice.budget);
-    for (auto& m : said.messages) command.say().push_back(utterance(channels.voice.channel, std::move(m)));
-    // What did not fit the voice channel goes by radio, still most useful first.
+  for (const Voice* channel : {&channels.radio, &channels.voice}) {
+    if (channel->channel < 0 || left.empty()) continue;
+    agent::Packed packed = agent::pack(left, channel->budget);
+    for (auto& m : packed.messages) command.say().push_back(utterance(channel->channel, std::move(m)));
     std::vector<agent::Record> rest;
-    for (const std::size_t i : said.unsent) rest.push_back(left[i]);
+    for (const std::size_t i : packed.unsent) rest.push_back(left[i]);
     left = std::move(rest);
-  }
-  if (channels.radio.channel >= 0 && !left.empty()) {
-    const agent::Packed told = agent::pack(left, channels.radio.budget);
-    for (auto& m : told.messages) command.say().push_back(utterance(channels.radio.channel, std::move(m)));
   }
   if (subscribe && channels.radio.channel >= 0) {
     command.change_subscription(true);

@@ -81,3 +81,12 @@ fais_add_unit_test(NAME fais_team_e2e_tests
 target_include_directories(fais_team_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(fais_team_e2e_tests PRIVATE FAIS_RUN_EXE="$<TARGET_FILE:fais_run>" FAIS_SPY_EXE="$<TARGET_FILE:fais_spy>")
 add_dependencies(fais_team_e2e_tests fais_run fais_spy)
+
+# The FAIS brigade as a team (issue 12): 48 brigade processes on sakae against nobody.
+fais_add_unit_test(NAME fais_brigade_e2e_tests
+  SOURCES test_brigade_team.cpp
+  LIBS fais::launch fais::kernel_record nlohmann_json::nlohmann_json
+  LABELS e2e SERIAL)
+target_include_directories(fais_brigade_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(fais_brigade_e2e_tests PRIVATE FAIS_RUN_EXE="$<TARGET_FILE:fais_run>")
+add_dependencies(fais_brigade_e2e_tests fais_run brigade)

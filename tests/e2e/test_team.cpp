@@ -25,12 +25,7 @@ using nlohmann::json;
 /// Runs fais run with `args` (and a private domain) to the end; its run folder.
 std::filesystem::path run_to_end(const fais_test::ScratchDir& dir, const std::string& tag, std::vector<std::string> args,
                                  const std::vector<std::string>& prefix = {}) {
-  std::vector<std::string> argv = prefix;
-  for (const std::string& a : std::vector<std::string>{FAIS_RUN_EXE, "--root", FAIS_SOURCE_DIR, "--runs", (dir / tag).string()}) {
-    argv.push_back(a);
-  }
-  argv.insert(argv.end(), args.begin(), args.end());
-  return fais_test::run_to_end(argv, dir / (tag + ".log"), dir / tag, 300s);
+  return fais_test::fais_run_to_end(dir, tag, args, prefix);
 }
 
 }  // namespace

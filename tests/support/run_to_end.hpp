@@ -35,4 +35,18 @@ inline std::filesystem::path run_to_end(const std::vector<std::string>& argv, co
   return run_folder(runs);
 }
 
+#ifdef FAIS_RUN_EXE
+/// `fais run ARGS` of this build to the end, its runs under `dir`/`tag` and its output in
+/// `dir`/`tag`.log; `prefix` goes before it (strace, a namespace).
+inline std::filesystem::path fais_run_to_end(const ScratchDir& dir, const std::string& tag, const std::vector<std::string>& args,
+                                             const std::vector<std::string>& prefix = {}) {
+  std::vector<std::string> argv = prefix;
+  for (const std::string& a : std::vector<std::string>{FAIS_RUN_EXE, "--root", FAIS_SOURCE_DIR, "--runs", (dir / tag).string()}) {
+    argv.push_back(a);
+  }
+  argv.insert(argv.end(), args.begin(), args.end());
+  return run_to_end(argv, dir / (tag + ".log"), dir / tag, std::chrono::seconds(300));
+}
+#endif
+
 }  // namespace fais_test

@@ -43,3 +43,6 @@ fais_add_unit_test(NAME fais_brigade_unit_tests
 fais_add_unit_test(NAME fais_agent_unit_tests
   SOURCES agent/test_codec.cpp agent/test_agent_world.cpp
   LIBS fais::agent_core)
+fais_add_unit_test(NAME fais_brigade_node_unit_tests
+  SOURCES brigade/test_brigade_node.cpp
+  LIBS fais::brigade_node)

@@ -33,7 +33,7 @@ struct Channels {
 Channels channels_from(const Config& config, int team_size);
 
 /// The command for `decision` in `cycle`, with `feedback` packed on the channels: the most
-/// useful first on voice, and what is left on radio. `subscribe`: ask for the radio channel.
+/// useful first on radio (the whole team hears it), and what is left on voice. `subscribe`: ask for the radio channel.
 msg::AgentCommand to_command(EntityId me, int cycle, const Decision& decision, const std::vector<agent::Record>& feedback,
                              const Channels& channels, bool subscribe);
 
