@@ -35,6 +35,8 @@ find_package(pugixml REQUIRED)
 # nlohmann-json: run records (run.json) and JSON lines; a correct, well-kept JSON writer beats
 # hand-escaping strings (Debian: nlohmann-json3-dev).
 find_package(nlohmann_json 3 REQUIRED)
+# Eigen: the B0 baseline's K-means sectors (and later the station's linear algebra).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FaisHelpers)

@@ -3,8 +3,9 @@
 # injury and water pre-emptions. The decision and core layers, the node and the `brigade`
 # process come next (issue 12).
 fais_add_library(NAME fais_brigade_core ALIAS fais::brigade_core
-  SOURCES src/road_knowledge.cpp src/collision_detector.cpp src/urges.cpp src/brigade.cpp src/core_rules.cpp
-  PUBLIC_LIBS fais::core fais::agent_core)
+  SOURCES src/road_knowledge.cpp src/collision_detector.cpp src/urges.cpp src/brigade.cpp src/core_rules.cpp src/sectors.cpp
+  PUBLIC_LIBS fais::core fais::agent_core
+  PRIVATE_LIBS Eigen3::Eigen)
 # The brigade over DDS: kernel/sense in, agent/command out, feedback packed to comms.cfg.
 fais_add_library(NAME fais_brigade_node ALIAS fais::brigade_node
   SOURCES src/brigade_node.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "fais/brigade/core_rules.hpp"
+#include "fais/brigade/sectors.hpp"
 #include "fais/core/geometry.hpp"
 
 namespace fais::brigade {
@@ -39,6 +40,19 @@ Brigade::Brigade(const World& world, const RoadGraph& graph, EntityId me, Brigad
   for (const Refuge& r : world.scenario.refuges) refuges_.push_back(r.building);
   refill_points_ = refuges_;
   refill_points_.insert(refill_points_.end(), world.scenario.hydrants.begin(), world.scenario.hydrants.end());
+  if (config_.team == Team::kSampleNearest) {
+    // One sector per brigade; the i-th brigade by id takes sector i (ADF assigns clusters to
+    // agents; by id keeps it deterministic without talking).
+    std::vector<EntityId> brigades;
+    for (const AgentStart& a : world.scenario.agents) {
+      if (a.kind == AgentKind::kFireBrigade) brigades.push_back(a.id);
+    }
+    std::sort(brigades.begin(), brigades.end());
+    const Sectors sectors = kmeans_sectors(world.map, static_cast<int>(std::max<std::size_t>(1, brigades.size())));
+    sector_of_building_ = sectors.of_building;
+    const auto rank = std::find(brigades.begin(), brigades.end(), me) - brigades.begin();
+    my_sector_ = sectors.count > 0 ? static_cast<int>(rank % sectors.count) : 0;
+  }
 }
 
 Decision Brigade::think(const agent::Sense& sense) {
@@ -51,8 +65,13 @@ Decision Brigade::think(const agent::Sense& sense) {
       roads_.mark_open(road);
     }
   }
-  if (const auto hit = collisions_.observe(last_path_, beliefs_.self().position, cycle)) roads_.block_edge(hit->from, hit->to, hit->until);
   visited_[beliefs_.self().position] = cycle;
+  if (config_.team != Team::kFais) {
+    Decision decision = config_.team == Team::kNull ? Decision{} : decide_sample_nearest();
+    last_path_ = decision.path;
+    return decision;
+  }
+  if (const auto hit = collisions_.observe(last_path_, beliefs_.self().position, cycle)) roads_.block_edge(hit->from, hit->to, hit->until);
 
   Decision decision = decide();
   CoreRuleContext context{*this, decision};
@@ -209,6 +228,89 @@ Decision Brigade::decide() {
   Decision d;
   d.plan = Plan::kWander;
   d.no_path = !world_.map.buildings.empty();  // nothing left to explore that it can reach
+  return d;
+}
+
+Decision Brigade::decide_sample_nearest() {
+  // strategies.md 1.1 (ADF's SampleBuildingDetector and DefaultExtActionFireFighting): no layers,
+  // no collision detection, blockades ignored by the planner (Dijkstra on the whole graph).
+  const agent::BodyState& self = beliefs_.self();
+  const EntityId here = self.position;
+  auto walk = [&](Plan plan, EntityId goal, EntityId target, bool drop_last_building) {
+    Decision d;
+    d.plan = plan;
+    d.target = target;
+    if (goal == here) return d;
+    if (auto path = graph_.shortest_path(here, goal)) {
+      d.action = Decision::Action::kMove;
+      d.path = std::move(path->areas);
+      if (drop_last_building && d.path.size() > 2 && world_.map.building(d.path.back()) != nullptr) d.path.pop_back();
+    } else {
+      d.no_path = true;
+    }
+    return d;
+  };
+  auto nearest_of = [&](const std::vector<EntityId>& goals) -> std::optional<EntityId> {
+    std::optional<EntityId> best;
+    double best_mm = 0;
+    for (const EntityId g : goals) {
+      const auto p = graph_.shortest_path(here, g);
+      if (p && (!best || p->length_mm < best_mm)) {
+        best = g;
+        best_mm = p->length_mm;
+      }
+    }
+    return best;
+  };
+  // Rest at a refuge when badly hurt (damage >= 100).
+  if (self.damage >= 100) {
+    if (const auto refuge = nearest_of(refuges_)) return walk(Plan::kRefuge, *refuge, kNoEntity, false);
+  }
+  // Refill from one full shot or less, to a full tank; refuges first, then hydrants.
+  if (self.water_l <= config_.extinguish_max_l) refilling_ = true;
+  if (refilling_ && self.water_l >= config_.tank_max_l) refilling_ = false;
+  if (refilling_) {
+    if (at_refill_point()) {
+      Decision d;
+      d.plan = Plan::kRefill;
+      return d;
+    }
+    auto goal = nearest_of(refuges_);
+    if (!goal) goal = nearest_of(world_.scenario.hydrants);
+    if (goal) return walk(Plan::kRefill, *goal, kNoEntity, false);
+  }
+  // Burning buildings it knows in its sector, else all; infernos last, then the nearest.
+  std::vector<EntityId> candidates;
+  for (const EntityId fire : beliefs_.fires()) {
+    const auto index = static_cast<std::size_t>(world_.map.building(fire) - world_.map.buildings.data());
+    if (index < sector_of_building_.size() && sector_of_building_[index] == my_sector_) candidates.push_back(fire);
+  }
+  if (candidates.empty()) candidates = beliefs_.fires();
+  std::optional<EntityId> target;
+  std::pair<int, double> best_key{0, 0};
+  for (const EntityId fire : candidates) {
+    const std::pair<int, double> key{beliefs_.building(fire)->fieryness == 3 ? 1 : 0,
+                                     distance_mm(self.location, world_.map.building(fire)->centroid)};
+    if (!target || key < best_key) {
+      target = fire;
+      best_key = key;
+    }
+  }
+  if (target) {
+    if (best_key.second < config_.extinguish_range_mm && self.water_l > 0) {
+      Decision d;
+      d.plan = Plan::kOwnFire;
+      d.action = Decision::Action::kExtinguish;
+      d.target = *target;
+      d.water_l = std::min(config_.extinguish_max_l, self.water_l);
+      return d;
+    }
+    return walk(Plan::kOwnFire, *target, *target, true);
+  }
+  const auto hops = graph_.bfs_hops(here);
+  if (const auto goal = wander_goal(hops)) return walk(Plan::kWander, *goal, kNoEntity, false);
+  Decision d;
+  d.plan = Plan::kWander;
   return d;
 }
 

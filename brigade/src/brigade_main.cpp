@@ -34,6 +34,9 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
   std::optional<std::uint64_t> seed;
   std::filesystem::path report_file;
   int timeout_s = 120;
+  std::string strategy = "fais";
+  app.add_option("--strategy", strategy, "fais (the paper's layers), b0 (Sample-Nearest) or null (never extinguishes)")
+      ->check(CLI::IsMember({"fais", "b0", "null"}));
   app.add_option("--want", wanted, "agent id to ask for (default: any free fire brigade)");
   app.add_option("--map", map_dir, "the run's map folder: its config (extinguishing, tank, comms)")->required();
   app.add_option("--seed", seed, "the run's seed");
@@ -53,7 +56,11 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
     const fais::EntityId me = session.join(fais::msg::AGENT_KIND_FIRE_BRIGADE, "fais", start_deadline, [&] { return stop.stopped(); }, say);
     std::cout << "brigade: controls agent " << me << std::endl;
 
-    fais::brigade::Brigade brigade(world, graph, me, fais::brigade::BrigadeConfig::from(config));
+    fais::brigade::BrigadeConfig brigade_config = fais::brigade::BrigadeConfig::from(config);
+    brigade_config.team = strategy == "b0" ? fais::brigade::Team::kSampleNearest
+                          : strategy == "null" ? fais::brigade::Team::kNull
+                                               : fais::brigade::Team::kFais;
+    fais::brigade::Brigade brigade(world, graph, me, brigade_config);
     const fais::brigade::Channels channels = fais::brigade::channels_from(config, static_cast<int>(world.scenario.agents.size()));
     std::map<std::string, int> plans;
     int senses = 0;
@@ -80,6 +87,7 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
     std::sort(think_ms.begin(), think_ms.end());
     nlohmann::json report;
     report["agent"] = me;
+    report["strategy"] = strategy;
     report["senses"] = senses;
     report["plans"] = plans;
     report["rules"] = brigade.rule_counts();

@@ -4,10 +4,18 @@
 
 namespace fais::brigade {
 
-RoadKnowledge::RoadKnowledge(const RoadGraph& graph) : graph_(graph) {}
+RoadKnowledge::RoadKnowledge(const RoadGraph& graph, int closed_memory) : graph_(graph), closed_memory_(closed_memory) {}
+
+bool RoadKnowledge::is_closed(EntityId area, int cycle) const {
+  const auto it = closed_.find(area);
+  return it != closed_.end() && cycle - it->second < closed_memory_;
+}
 
 void RoadKnowledge::mark_closed(EntityId area, int cycle) {
-  if (graph_.node_of(area)) closed_[area] = cycle;
+  if (graph_.node_of(area)) {
+    int& seen = closed_[area];
+    seen = std::max(seen, cycle);
+  }
 }
 
 void RoadKnowledge::mark_open(EntityId area) { closed_.erase(area); }
@@ -28,11 +36,11 @@ bool RoadKnowledge::is_blocked(EntityId from, EntityId to, int cycle) const {
 
 RoadGraph::ArcMask RoadKnowledge::mask(int cycle, std::span<const EntityId> exempt) const {
   RoadGraph::ArcMask blocked;
-  if (closed_.empty() && blocked_until_.empty()) return blocked;
+  if (closed_.empty() && blocked_until_.empty()) return blocked;  // nothing known: every arc
   blocked.assign(graph_.arc_count(), false);
   // An arc into a closed area is closed; leaving one is allowed (the agent may stand in it).
   for (const auto& [area, seen] : closed_) {
-    (void)seen;
+    if (cycle - seen >= closed_memory_) continue;  // not seen closed for a while: try it again
     if (std::find(exempt.begin(), exempt.end(), area) != exempt.end()) continue;
     const auto node = graph_.node_of(area);
     const auto [first, last] = graph_.arcs_of(*node);

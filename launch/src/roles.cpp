@@ -38,7 +38,9 @@ RunContext make_run_context(const World& world, const RunSettings& settings) {
     if (settings.station && a.kind == AgentKind::kFireStation) run.stations.insert(a.id);
   }
   run.drop_data = parse_drops(settings.drops);
-  if (settings.team != "scripted" && settings.team != "fais") throw InputError("--team: '" + settings.team + "' is neither scripted nor fais");
+  if (settings.team != "scripted" && settings.team != "fais" && settings.team != "b0" && settings.team != "null") {
+    throw InputError("--team: '" + settings.team + "' is none of scripted, fais, b0, null");
+  }
   run.team = settings.team;
   // Read once: process_argv needs it for every agent (100 of them at a full team).
   run.map_config = std::make_shared<const Config>(gis::load_map_config(run.map_dir, run.seed));
@@ -108,12 +110,12 @@ std::filesystem::path drop_report_file(const RunContext& run, const std::string&
 }
 
 std::string agent_executable(const RunContext& run, EntityId agent) {
-  return run.team == "fais" && !run.stations.contains(agent) ? "brigade" : "scripted_agent";
+  return run.team != "scripted" && !run.stations.contains(agent) ? "brigade" : "scripted_agent";
 }
 
 std::vector<std::string> fork_server_argv(const RunContext& run) {
   // The brigades' program: the station (a scripted agent until it exists) is exec'd.
-  const std::string exe = run.team == "fais" ? "brigade" : "scripted_agent";
+  const std::string exe = run.team != "scripted" ? "brigade" : "scripted_agent";
   std::vector<std::string> argv = {(run.bin_dir / exe).string(), "--fork-server", "--map", run.map_dir.string(), "--seed",
                                    std::to_string(run.seed)};
   if (run.scenario) argv.insert(argv.end(), {"--scenario", run.scenario->string()});
@@ -142,7 +144,7 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
     if (!restart && run.firesim_crash_after_update) add({"--crash-after-update", std::to_string(*run.firesim_crash_after_update)});
   } else if (process.starts_with("agent_") && exe == "brigade") {
     const std::string id = process.substr(6);
-    add({"--want", id, "--map", run.map_dir.string(), "--seed", std::to_string(run.seed), "--report",
+    add({"--strategy", run.team, "--want", id, "--map", run.map_dir.string(), "--seed", std::to_string(run.seed), "--report",
          (run.dir / (process + ".json")).string(), "--timeout", "120"});
     const FlowLimit flow = agent_flow_limit(*run.map_config, run.mode);
     add({"--flow-limit", std::to_string(flow.bytes) + "/" + std::to_string(flow.period_ms)});

@@ -144,6 +144,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
   r["started"] = local_time("%Y-%m-%dT%H:%M:%S%z");
   r["status"] = "running";
   r["processes"] = json::array();
+  r["warnings"] = json::array();
   if (!noise_cfg.empty()) {
     std::ofstream(run.dir / "noise.cfg") << noise_cfg;
     run.kernel_configs.push_back(run.dir / "noise.cfg");
@@ -270,6 +271,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
     auto next_progress = Clock::now();
     int printed_tenth = 0;
     bool shutdown_seen = false;
+    std::set<std::string> after_shutdown;  ///< agents that ended badly after the kernel's shutdown
     std::optional<msg::Score> latest;
     std::optional<ExitStatus> kernel_exit;
     auto fault_event = [&](const std::string& what) {
@@ -334,6 +336,17 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
         if (&p == &kernel || kernel_exit) continue;
         auto status = p.poll();
         if (!status || (shutdown_seen && status->ok())) continue;
+        if (shutdown_seen && p.name().starts_with("agent_")) {
+          // After the kernel ended the run, an agent's end cannot spoil the record. Fast DDS 2.9
+          // can abort an agent while it removes the departed kernel (PDP.cpp:1140, the lease check
+          // of a proxy being released): 1 of ~12 runs of 48 brigades here. Said, not a failure.
+          if (!after_shutdown.contains(p.name())) {
+            after_shutdown.insert(p.name());
+            r["warnings"].push_back(p.name() + " " + status->describe() + " after the kernel ended the run; see its log");
+            say("warning: " + p.name() + " " + status->describe() + " after the kernel ended the run; see its log");
+          }
+          continue;
+        }
         // A process ends cleanly when it sees the kernel's shutdown, which may reach it before
         // it reaches us: then the kernel ends within moments too. Any other end is a failure.
         if (status->ok()) kernel_exit = kernel.wait_until(Clock::now() + std::chrono::seconds(5));

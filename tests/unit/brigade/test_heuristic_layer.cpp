@@ -33,7 +33,7 @@ bool passes(const std::optional<RoadGraph::Path>& p, EntityId area) {
 
 }  // namespace
 
-TEST_CASE("BFS plans the fewest hops over roads believed open, and a road seen closed is avoided until seen open",
+TEST_CASE("BFS plans the fewest hops over roads believed open; a road seen closed is avoided until seen open or not seen closed for a while",
           "[brigade][path]") {
   const fais::Map map = grid_map();
   const RoadGraph graph(map);
@@ -42,7 +42,7 @@ TEST_CASE("BFS plans the fewest hops over roads believed open, and a road seen c
   CHECK(areas(roads.plan(100, 200, 1)) == std::vector<EntityId>{100, 101, 102, 200});
 
   roads.mark_closed(101, 3);
-  CHECK(roads.is_closed(101));
+  CHECK(roads.is_closed(101, 3));
   const auto around = roads.plan(100, 102, 4);
   CHECK(areas(around) == std::vector<EntityId>{100, 103, 104, 105, 102});
   CHECK_FALSE(passes(around, 101));
@@ -51,8 +51,14 @@ TEST_CASE("BFS plans the fewest hops over roads believed open, and a road seen c
   CHECK(areas(roads.plan(101, 100, 4)) == std::vector<EntityId>{101, 100});
   CHECK(areas(roads.plan(100, 101, 4)) == std::vector<EntityId>{100, 101});
 
+  // Not seen closed for 20 cycles: believed open again (the scenario may have opened it).
+  CHECK(roads.is_closed(101, 22));
+  CHECK_FALSE(roads.is_closed(101, 23));
+  CHECK(areas(roads.plan(100, 102, 23)) == std::vector<EntityId>{100, 101, 102});
+  roads.mark_closed(101, 30);
+  CHECK(areas(roads.plan(100, 102, 30)) == std::vector<EntityId>{100, 103, 104, 105, 102});
   roads.mark_open(101);
-  CHECK(areas(roads.plan(100, 102, 5)) == std::vector<EntityId>{100, 101, 102});
+  CHECK(areas(roads.plan(100, 102, 31)) == std::vector<EntityId>{100, 101, 102});
 }
 
 TEST_CASE("the nearest refuge or hydrant is the one fewest hops away over open roads, ties to the lower id", "[brigade][path]") {

@@ -23,7 +23,13 @@
 
 namespace fais::brigade {
 
+/// Who plays the brigade: FAIS (the paper's layers), B0 Sample-Nearest (strategies.md 1.1 and
+/// 1.7: the current ADF sample's fire logic, no coordination), or B-null (never extinguishes:
+/// the damage a scenario does by itself).
+enum class Team { kFais, kSampleNearest, kNull };
+
 struct BrigadeConfig {
+  Team team = Team::kFais;
   int extinguish_max_l = 1000;      ///< fire.extinguish.max-sum: water per brigade per cycle
   int extinguish_range_mm = 50000;  ///< fire.extinguish.max-distance
   int tank_max_l = 15000;           ///< fire.tank.maximum
@@ -78,6 +84,7 @@ private:
   std::optional<EntityId> nearest_fire(const std::vector<int>& hops) const;
   std::optional<EntityId> wander_goal(const std::vector<int>& hops) const;
   bool at_refill_point() const;
+  Decision decide_sample_nearest();
   /// Roads whose centre is within extinguishing range of the building: where to stand.
   std::vector<EntityId> roads_in_range(EntityId building) const;
 
@@ -94,6 +101,9 @@ private:
   std::map<EntityId, int> visited_;      ///< area -> last cycle the brigade stood there (wander)
   std::map<std::string, int> rule_counts_;
   std::optional<agent::Mission> dropped_;  ///< a mission the core layer dropped
+  std::vector<int> sector_of_building_;      ///< B0: K-means sector per building (map order)
+  int my_sector_ = 0;                        ///< B0: this brigade's sector
+  bool refilling_ = false;                   ///< B0: refilling until the tank is full
 };
 
 }  // namespace fais::brigade

@@ -16,14 +16,17 @@ namespace fais::brigade {
 
 class RoadKnowledge {
 public:
-  /// `graph` must outlive this object (the agent's graph of the static map).
-  explicit RoadKnowledge(const RoadGraph& graph);
+  /// `graph` must outlive this object (the agent's graph of the static map). A closure not seen
+  /// again for `closed_memory` cycles is believed gone: the scenario opens closed roads at given
+  /// cycles (traffic.hpp), and a brigade that avoids a road would otherwise never learn it opened.
+  explicit RoadKnowledge(const RoadGraph& graph, int closed_memory = 20);
 
   /// The area was seen impassable (a blockade across it) in `cycle`: no plan enters it.
   void mark_closed(EntityId area, int cycle);
   /// The area was seen passable again (a police force cleared it).
   void mark_open(EntityId area);
-  bool is_closed(EntityId area) const { return closed_.contains(area); }
+  /// Believed closed at `cycle`: seen closed within the last closed_memory cycles.
+  bool is_closed(EntityId area, int cycle) const;
   std::size_t closed_count() const { return closed_.size(); }
 
   /// The directed edge from -> to leaves the graph until cycle `until` (exclusive); the reverse
@@ -50,6 +53,7 @@ private:
   RoadGraph::ArcMask mask(int cycle, std::span<const EntityId> exempt) const;
 
   const RoadGraph& graph_;
+  int closed_memory_;
   std::map<EntityId, int> closed_;                 ///< area -> cycle seen closed
   std::map<RoadGraph::ArcIndex, int> blocked_until_;  ///< arc -> first cycle it is back
 };

@@ -53,8 +53,9 @@ struct RunSettings {
   /// exec'ing each, which then pulls the whole map over DDS (--exec-agents). Restarted agents and
   /// a node's agents are always exec'd.
   bool fork_agents = true;
-  /// Who plays the brigades: "scripted" (agents/scripted, the test team) or "fais" (the FAIS
-  /// brigade, brigade/). The fire station stays a scripted agent until the station exists.
+  /// Who plays the brigades: "scripted" (agents/scripted, the test team), or the brigade process
+  /// (brigade/) as "fais", "b0" (Sample-Nearest) or "null" (never extinguishes). The fire station
+  /// stays a scripted agent until the station exists.
   std::string team = "scripted";
 };
 
@@ -124,7 +125,8 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
 /// The command line of the agents' fork server: the agent executable with --fork-server and the
 /// gis's map, scenario and seed, so it loads the world the gis serves.
 std::vector<std::string> fork_server_argv(const RunContext& run);
-/// The executable an agent process runs: "brigade" for a FAIS brigade, else "scripted_agent".
+/// The executable an agent process runs: "brigade" for a brigade of fais, b0 or null, else
+/// "scripted_agent".
 std::string agent_executable(const RunContext& run, EntityId agent);
 
 /// The flow controller of an agent's command writer (--flow-limit): bytes per period in ms.

@@ -54,8 +54,10 @@ inline void add_run_settings_flags(CLI::App& app, RunSettings& s, std::filesyste
                  "process that loaded it (the default: a full team starts in half the CPU)");
   }
   app.add_option("--team", s.team,
-                 node ? "the run's --team" : "who plays the brigades: scripted (default; the test team) or fais (the FAIS brigade)")
-      ->check(CLI::IsMember({"scripted", "fais"}));
+                 node ? "the run's --team"
+                      : "who plays the brigades: scripted (default; the test team), fais (the FAIS brigade), b0 (Sample-Nearest) or "
+                        "null (brigades that never extinguish)")
+      ->check(CLI::IsMember({"scripted", "fais", "b0", "null"}));
   app.add_option("--start-timeout", s.start_timeout_s,
                  "seconds from now by which every process must have the map and have joined (one deadline for all; default 120)")
       ->check(CLI::PositiveNumber);
