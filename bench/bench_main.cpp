@@ -7,6 +7,8 @@
 //          of the real processes over DDS (bench_kernel.hpp)
 //   faults `fais run` on sakae with talking scripted brigades at noise 0/0.1/0.2/0.3 and
 //          transport loss 0/10/20/30% (not part of all: about a minute)
+//   brigade the FAIS brigade's think time: `fais run --team fais` on sakae (48) and paris (90)
+//          (bench_brigade.hpp; not part of all)
 //   scale  a full team: `fais run` on kobe with 10, 30, 60 scripted brigades and paris with 90
 //          (bench_scale.hpp; not part of all: a few minutes)
 #include <algorithm>
@@ -20,6 +22,7 @@
 #include <vector>
 
 #include "bench_kernel.hpp"
+#include "bench_brigade.hpp"
 #include "bench_faults.hpp"
 #include "bench_scale.hpp"
 #include "bench_firesim.hpp"
@@ -79,7 +82,8 @@ int main(int argc, char** argv) {
   std::string what = argc > 1 ? argv[1] : "all";
   std::filesystem::path maps = std::filesystem::path(FAIS_SOURCE_DIR) / "maps";
   fais::bench::KernelBenchOptions kernel_options;
-  bool ok = what == "all" || what == "map" || what == "graph" || what == "kernel" || what == "firesim" || what == "faults" || what == "scale";
+  bool ok = what == "all" || what == "map" || what == "graph" || what == "kernel" || what == "firesim" || what == "faults" || what == "scale" ||
+            what == "brigade";
   for (int i = 2; i < argc && ok; ++i) {
     const std::string arg = argv[i];
     if (arg == "--keep") {
@@ -101,7 +105,7 @@ int main(int argc, char** argv) {
     }
   }
   if (!ok) {
-    std::fprintf(stderr, "usage: fais bench [map|graph|kernel|firesim|faults|scale|all] [--maps DIR] [--agents N,N...] [--keep]\n");
+    std::fprintf(stderr, "usage: fais bench [map|graph|kernel|firesim|faults|scale|brigade|all] [--maps DIR] [--agents N,N...] [--keep]\n");
     return 2;
   }
   if (what == "scale") {
@@ -113,6 +117,7 @@ int main(int argc, char** argv) {
     }
     return fais::bench::bench_scale(maps, scale_options);
   }
+  if (what == "brigade") return fais::bench::bench_brigade(maps, kernel_options.keep);
   if (what == "faults") {
     fais::bench::FaultBenchOptions fault_options;
     if (kernel_options.agents.size() == 1) fault_options.agents = kernel_options.agents.front();

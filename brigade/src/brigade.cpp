@@ -178,11 +178,18 @@ Decision Brigade::decide() {
   state.water_l = self.water_l;
   state.tank_max_l = config_.tank_max_l;
   state.at_refill_point = at_refill_point();
+  state.at_hydrant = state.at_refill_point && std::find(refuges_.begin(), refuges_.end(), self.position) == refuges_.end();
   switch (urge_of(state, config_.urges)) {
     case Urge::kRefugeForInjury:
       return go_to_nearest(Plan::kRefuge, refuges_);
-    case Urge::kRefill:
+    case Urge::kRefill: {
+      if (state.at_refill_point) return go_to_nearest(Plan::kRefill, refill_points_);  // stays: rest
+      // A refuge fills almost four times as fast as a hydrant: the nearest refuge it can reach,
+      // else the nearest hydrant (strategies.md 1.1, ADF's refill order).
+      Decision to_refuge = go_to_nearest(Plan::kRefill, refuges_);
+      if (!to_refuge.no_path && !refuges_.empty()) return to_refuge;
       return go_to_nearest(Plan::kRefill, refill_points_);
+    }
     case Urge::kNone:
       break;
   }
@@ -213,7 +220,11 @@ Decision Brigade::decide() {
     // Toward it: to where the station said to stand, else to the nearest road within range of
     // it (spraying works from outside; burning buildings are no place to stand).
     if (stand != kNoEntity) return go_to(plan, stand, *target);
-    Decision d = go_to_nearest(plan, roads_in_range(*target));
+    // Not where it stands: it is out of range here (agents stop at an area's centre, where they
+    // arrive, but may stand anywhere on an area they were placed or stopped in).
+    std::vector<EntityId> stands = roads_in_range(*target);
+    std::erase(stands, self.position);
+    Decision d = go_to_nearest(plan, stands);
     d.target = *target;
     return d;
   }

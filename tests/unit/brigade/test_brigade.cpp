@@ -91,6 +91,24 @@ TEST_CASE("it goes to the nearest fire it knows, up to its door, and sprays the 
   CHECK(me.target == 200);
 }
 
+TEST_CASE("a brigade out of range on a road that is in range from its centre walks to another stand", "[brigade][decision]") {
+  Fixture f;
+  Sense s = f.at(4, 102);
+  s.self.location = {20'500, 500};  // the far corner of 102: 20.1 m from 200's centre
+  s.buildings.push_back({200, 1, 250});
+  const Decision d = f.brigade.think(s);
+  CHECK(d.action == Action::kMove);
+  CHECK(d.path == std::vector<EntityId>{102, 105});
+}
+
+TEST_CASE("a dry brigade goes to a refuge before a nearer hydrant", "[brigade][heuristic]") {
+  Fixture f;
+  const Decision d = f.brigade.think(f.at(4, 105, 100));
+  CHECK(d.plan == Plan::kRefill);
+  // The hydrant 108 is one hop from 105, the refuge 200 two (105, 102, 200).
+  CHECK(d.path == std::vector<EntityId>{105, 102, 200});
+}
+
 TEST_CASE("critical injury and water insufficiency pre-empt the fire it was fighting", "[brigade][heuristic]") {
   Fixture f;
   Sense s = f.at(4, 101, 100);  // less than a useful shot (333 L)

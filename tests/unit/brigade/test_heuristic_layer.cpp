@@ -163,5 +163,11 @@ TEST_CASE("critical injury pre-empts everything, then water insufficiency; a ref
   CHECK(urge_of(s, config) == Urge::kRefill);
   s.water_l = s.tank_max_l;
   CHECK(urge_of(s, config) == Urge::kNone);
+  // A hydrant fills slowly: two thirds of a tank is enough there.
+  s.at_hydrant = true;
+  s.water_l = 9999;
+  CHECK(urge_of(s, config) == Urge::kRefill);
+  s.water_l = 10000;
+  CHECK(urge_of(s, config) == Urge::kNone);
   CHECK(fais::brigade::to_string(Urge::kRefill) == "refill");
 }

@@ -16,6 +16,9 @@ struct UrgeConfig {
   /// The smallest shot worth making, litres: below it the tank is as good as empty. Default: a
   /// third of fire.extinguish.max-sum (1000 L), so a nearly full shot is not wasted on refilling.
   int useful_shot_l = 330;
+  /// A hydrant fills 400 L a cycle against a refuge's 1 500 (rcrs-model.md 1.9): a brigade leaves
+  /// one at two thirds of a tank (MRL's rule, strategies.md 1.2) rather than wait 37 cycles.
+  double hydrant_leave_fraction = 2.0 / 3.0;
 };
 
 /// What the brigade's own state forces on it this cycle.
@@ -30,11 +33,12 @@ struct BrigadeState {
   int damage = 0;
   int water_l = 0;
   bool at_refill_point = false;  ///< standing where the tank fills (a refuge, or a hydrant of its own)
+  bool at_hydrant = false;       ///< that point is a hydrant
   int tank_max_l = 15000;
 };
 
-/// The urge for `state`. A brigade refilling stays until its tank is full: it leaves a refill
-/// point only full (or injured), so it does not shuttle with a third of a tank.
+/// The urge for `state`. A brigade refilling stays until its tank is full (at a hydrant, two
+/// thirds full), so it does not shuttle with a third of a tank.
 Urge urge_of(const BrigadeState& state, const UrgeConfig& config);
 std::string_view to_string(Urge urge);
 
