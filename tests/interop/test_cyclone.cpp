@@ -20,6 +20,10 @@ using fais_test::read_file;
 using nlohmann::json;
 
 constexpr int kCycles = 100;
+/// kernel/score is volatile, and a run without agents starts cycling as soon as the kernel has
+/// the map: Cyclone, which learns of the kernel only from its own announcements (every 100 ms),
+/// matched the score writer after cycle 5 in 2 of 6 tries. It must read the scores from then on.
+constexpr int kScoresRead = kCycles - 20;
 
 /// Cyclone on loopback only, like every participant of ours: the lo interface, no multicast,
 /// unicast discovery to 127.0.0.1 on the ports of participant indices 0..60 (our profile
@@ -40,7 +44,7 @@ TEST_CASE("Cyclone DDS reads kernel/score and gis/map_info of a running system",
   const fais_test::ScratchDir dir("cyclone");
   const std::string domain = std::to_string(lease.domain());
   // The readers first: kernel/score is VOLATILE, so they must have matched before the kernel writes.
-  Process scores("cyclone_scores", {FAIS_CYCLONE_READER_EXE, domain, "score", std::to_string(kCycles), "60"}, dir / "scores.jsonl",
+  Process scores("cyclone_scores", {FAIS_CYCLONE_READER_EXE, domain, "score", std::to_string(kScoresRead), "60"}, dir / "scores.jsonl",
                  {cyclone_uri()});
   Process map("cyclone_map", {FAIS_CYCLONE_READER_EXE, domain, "map_info", "1", "60"}, dir / "map.jsonl", {cyclone_uri()});
   Process run("fais_run",
@@ -71,13 +75,20 @@ TEST_CASE("Cyclone DDS reads kernel/score and gis/map_info of a running system",
   const auto cycles = fais::kernel::RunRecord::read_cycles(folder / "run.sqlite");
   REQUIRE(cycles.size() == kCycles);
   const auto lines = fais_test::lines_of(read_file(dir / "scores.jsonl"));
-  REQUIRE(lines.size() == kCycles);
-  for (std::size_t i = 0; i < lines.size(); ++i) {
-    const json s = json::parse(lines[i]);
-    INFO(lines[i]);
-    REQUIRE(s["cycle"] == static_cast<int>(i) + 1);
+  REQUIRE(lines.size() == kScoresRead);
+  int previous = 0;
+  for (const std::string& line : lines) {
+    const json s = json::parse(line);
+    INFO(line);
+    const int cycle = s["cycle"].get<int>();
+    // In order, none missing once it reads.
+    if (previous > 0) REQUIRE(cycle == previous + 1);
+    REQUIRE(cycle >= 1);
+    REQUIRE(cycle <= kCycles);
+    previous = cycle;
+    const auto& row = cycles[static_cast<std::size_t>(cycle - 1)];
     CHECK(s["sender"] == "kernel");
-    CHECK(s["building_damage_score"].get<double>() == Approx(cycles[i].building_damage_score).margin(1e-6));
-    CHECK(s["buildings_on_fire"] == cycles[i].buildings_on_fire);
+    CHECK(s["building_damage_score"].get<double>() == Approx(row.building_damage_score).margin(1e-6));
+    CHECK(s["buildings_on_fire"] == row.buildings_on_fire);
   }
 }
