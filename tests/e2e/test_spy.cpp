@@ -321,7 +321,9 @@ TEST_CASE("fais_spy lists every topic of the table with its type and echoes a ru
   }
 
   // The table form names the topics too.
-  Spy table_list = spy("table", {"list", "--duration", "1"});
+  // As long as the JSON list above: under load (the first test of a CI run, beside another) one
+  // second was not always enough to discover every participant.
+  Spy table_list = spy("table", {"list", "--duration", "3"});
   table_list.require_ok();
   const std::string text = table_list.out();
   CHECK(text.find("kernel/score") != std::string::npos);
