@@ -11,7 +11,7 @@
 namespace fais::gis {
 
 namespace {
-const std::string kSender = "gis";
+const std::string kSender(transport::kGisSender);
 }
 
 struct GisNode::Writers {
@@ -45,7 +45,7 @@ int GisNode::run() {
     for (const msg::Road& r : p.roads()) write(writers_->roads.write(r), "gis/road", r.id());
   }
   write(writers_->scenario.write(transport::scenario_to_wire(world_.scenario, kSender)), "gis/scenario", kNoEntity);
-  write(writers_->status.write(transport::ready_status(world_, parts.size(), kSender)), "gis/status", kNoEntity);
+  write(writers_->status.write(transport::ready_status(world_, parts)), "gis/status", kNoEntity);
   const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   log_->info("serving map {} on domain {}: {} buildings, {} roads in {} parts, {} agents (published in {:.1f} ms)", world_.map.name,
              participant_.domain(), world_.map.buildings.size(), world_.map.roads.size(), parts.size(), world_.scenario.agents.size(), ms);

@@ -109,14 +109,15 @@ std::filesystem::path drop_report_file(const RunContext& run, const std::string&
   return run.dir / "drops" / (process + ".json");
 }
 
+std::string brigade_executable(const RunContext& run) { return run.team != "scripted" ? "brigade" : "scripted_agent"; }
+
 std::string agent_executable(const RunContext& run, EntityId agent) {
-  return run.team != "scripted" && !run.stations.contains(agent) ? "brigade" : "scripted_agent";
+  return run.stations.contains(agent) ? "scripted_agent" : brigade_executable(run);
 }
 
 std::vector<std::string> fork_server_argv(const RunContext& run) {
   // The brigades' program: the station (a scripted agent until it exists) is exec'd.
-  const std::string exe = run.team != "scripted" ? "brigade" : "scripted_agent";
-  std::vector<std::string> argv = {(run.bin_dir / exe).string(), "--fork-server", "--map", run.map_dir.string(), "--seed",
+  std::vector<std::string> argv = {(run.bin_dir / brigade_executable(run)).string(), "--fork-server", "--map", run.map_dir.string(), "--seed",
                                    std::to_string(run.seed)};
   if (run.scenario) argv.insert(argv.end(), {"--scenario", run.scenario->string()});
   return argv;

@@ -160,15 +160,22 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
     }
     return nullptr;
   };
+  // One entry in run.json and one line for every process started, forked or not.
+  auto started = [&](Process& p, const std::vector<std::string>& argv, const std::filesystem::path& log, const std::string& how,
+                     json extra = json::object()) -> Process& {
+    apply_niceness(p.name(), p.pid());
+    json entry = {{"name", p.name()}, {"argv", argv}, {"log", log.filename().string()}, {"pid", p.pid()}, {"nice", niceness_of(p.name())}};
+    entry.update(extra);
+    r["processes"].push_back(std::move(entry));
+    if (!extra.contains("forked_by")) record.save();  // a team's forks: saved once, after the last
+    say(how + " " + p.name() + " (pid " + std::to_string(p.pid()) + ", " + (extra.empty() ? "" : "forked, ") + "log " +
+        log.filename().string() + ")");
+    return p;
+  };
   auto start = [&](const std::string& name, bool restart = false) -> Process& {
     const auto log = record.dir() / (name + ".log");
     const auto argv = process_argv(run, name, restart);
-    Process& p = processes.emplace_back(name, argv, log);
-    apply_niceness(name, p.pid());
-    r["processes"].push_back({{"name", name}, {"argv", argv}, {"log", log.filename().string()}, {"pid", p.pid()}, {"nice", niceness_of(name)}});
-    record.save();
-    say(std::string(restart ? "restarted " : "started ") + name + " (pid " + std::to_string(p.pid()) + ", log " + log.filename().string() + ")");
-    return p;
+    return started(processes.emplace_back(name, argv, log), argv, log, restart ? "restarted" : "started");
   };
   // The agents' fork server (fork_server.hpp), started with the gis so it loads the map while
   // the gis does; its children become this process's when it exits.
@@ -177,11 +184,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
     const auto log = record.dir() / (name + ".log");
     const auto argv = process_argv(run, name);
     const pid_t pid = forks->fork(argv, log, start_deadline(run));
-    Process& p = processes.emplace_back(Process::adopt(name, pid));
-    apply_niceness(name, p.pid());
-    r["processes"].push_back({{"name", name}, {"argv", argv}, {"log", log.filename().string()}, {"pid", p.pid()},
-                              {"nice", niceness_of(name)}, {"forked_by", forks->pid()}});
-    say("started " + name + " (pid " + std::to_string(p.pid()) + ", forked, log " + log.filename().string() + ")");
+    started(processes.emplace_back(Process::adopt(name, pid)), argv, log, "started", {{"forked_by", forks->pid()}});
   };
   auto note_exit = [&](const Process& p, const ExitStatus& status) {
     for (auto& entry : r["processes"]) {
@@ -250,8 +253,9 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
         try {
           for (EntityId id : brigades) {
             // The fork server runs one program; an agent of another (the station) is exec'd below.
-            if (agent_executable(run, id) == std::filesystem::path(fork_server_argv(run)[0]).filename()) start_forked("agent_" + std::to_string(id));
+            if (agent_executable(run, id) == brigade_executable(run)) start_forked("agent_" + std::to_string(id));
           }
+          record.save();
           if (const ExitStatus ended = forks->finish(start_deadline(run)); !ended.ok()) {
             throw Error("the fork server ended with " + ended.describe());
           }

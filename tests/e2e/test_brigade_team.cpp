@@ -9,6 +9,7 @@
 
 #include "e2e.hpp"
 #include "fais/kernel/run_record.hpp"
+#include "lockstep.hpp"
 #include "run_to_end.hpp"
 
 namespace {
@@ -31,12 +32,7 @@ TEST_CASE("48 FAIS brigades on sakae answer every cycle, spray, refill and talk,
   const auto record = fais / "run.sqlite";
   const auto cycles = RunRecord::read_cycles(record);
   REQUIRE(cycles.size() == static_cast<std::size_t>(kCycles));
-  for (const auto& c : cycles) {
-    INFO("cycle " << c.cycle);
-    CHECK(c.agents_answered + c.agents_idle == kBrigades);
-    CHECK(c.commands_late == 0);
-    if (c.cycle > 3) CHECK(c.agents_answered == kBrigades);
-  }
+  fais_test::check_every_agent_answered(cycles, kBrigades);
 
   int extinguished = 0;
   for (const auto& c : RunRecord::read_commands(record)) {

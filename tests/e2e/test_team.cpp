@@ -13,6 +13,7 @@
 
 #include "e2e.hpp"
 #include "fais/kernel/run_record.hpp"
+#include "lockstep.hpp"
 #include "run_to_end.hpp"
 
 namespace {
@@ -109,14 +110,7 @@ TEST_CASE("60 scripted brigades on kobe: every one joins and answers every cycle
     INFO(folder);
     const auto cycles = fais::kernel::RunRecord::read_cycles(folder / "run.sqlite");
     REQUIRE(cycles.size() == static_cast<std::size_t>(kCycles));
-    for (const auto& c : cycles) {
-      INFO("cycle " << c.cycle);
-      // Every brigade is controlled: answered or idle, none missing; none late.
-      CHECK(c.agents_answered + c.agents_idle == kBrigades);
-      CHECK(c.commands_late == 0);
-      // From kernel.agents.ignoreuntil on, every one answers.
-      if (c.cycle > 3) CHECK(c.agents_answered == kBrigades);
-    }
+    fais_test::check_every_agent_answered(cycles, kBrigades);
     for (const auto& e : fais::kernel::RunRecord::read_events(folder / "run.sqlite")) CHECK(e.row.kind != "start_missing");
   }
 

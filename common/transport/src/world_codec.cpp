@@ -167,18 +167,6 @@ std::vector<msg::WorldPart> world_parts(const World& world, const std::string& s
   return parts;
 }
 
-msg::GisStatus ready_status(const World& world, std::size_t parts, const std::string& sender) {
-  msg::GisStatus out;
-  out.header(header(sender));
-  out.state(msg::GIS_STATE_READY);
-  out.map_name(world.map.name);
-  out.building_count(static_cast<std::uint32_t>(world.map.buildings.size()));
-  out.road_count(static_cast<std::uint32_t>(world.map.roads.size()));
-  out.part_count(static_cast<std::uint32_t>(parts));
-  out.world_digest(world_digest(world));
-  return out;
-}
-
 namespace {
 
 /// FNV-1a, 64 bit: stable across builds and hosts, and enough to tell two maps apart (a check
@@ -199,15 +187,31 @@ private:
   std::uint64_t hash_ = 1469598103934665603ull;
 };
 
-}  // namespace
-
-std::uint64_t world_digest(const World& world) {
-  const std::string sender = "digest";  // headers carry no time, only cycle and sender
+/// The digest of `world` served as `parts` (world_parts(world, kGisSender)).
+std::uint64_t digest_of(const World& world, const std::vector<msg::WorldPart>& parts) {
+  const std::string sender(kGisSender);
   Fnv1a h;
   h.add(map_info_to_wire(world, sender));
-  for (const msg::WorldPart& part : world_parts(world, sender)) h.add(part);
+  for (const msg::WorldPart& part : parts) h.add(part);
   h.add(scenario_to_wire(world.scenario, sender));
   return h.value();
+}
+
+}  // namespace
+
+std::uint64_t world_digest(const World& world) { return digest_of(world, world_parts(world, std::string(kGisSender))); }
+
+msg::GisStatus ready_status(const World& world, const std::vector<msg::WorldPart>& parts) {
+  const std::string sender(kGisSender);
+  msg::GisStatus out;
+  out.header(header(sender));
+  out.state(msg::GIS_STATE_READY);
+  out.map_name(world.map.name);
+  out.building_count(static_cast<std::uint32_t>(world.map.buildings.size()));
+  out.road_count(static_cast<std::uint32_t>(world.map.roads.size()));
+  out.part_count(static_cast<std::uint32_t>(parts.size()));
+  out.world_digest(digest_of(world, parts));
+  return out;
 }
 
 Building from_wire(const msg::Building& sample) {

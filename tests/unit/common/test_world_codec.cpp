@@ -48,7 +48,7 @@ TEST_CASE("WorldAssembler is complete with every part, in any order, and rebuild
   const fais::World& world = kobe();
   const auto parts = fais::transport::world_parts(world, "gis");
   fais::transport::WorldAssembler assembler;
-  assembler.add(fais::transport::ready_status(world, parts.size(), "gis"));
+  assembler.add(fais::transport::ready_status(world, parts));
   assembler.add(fais::transport::map_info_to_wire(world, "gis"));
   assembler.add(fais::transport::scenario_to_wire(world.scenario, "gis"));
   // Backwards, and one part twice (a restarted gis): still incomplete until the last one.
@@ -86,7 +86,7 @@ TEST_CASE("world_digest is the same for the same map folder and differs when one
   const std::uint64_t digest = fais::transport::world_digest(world);
   CHECK(fais::transport::world_digest(again) == digest);
   // What the gis announces is that digest: a forked agent compares its own copy with it.
-  CHECK(fais::transport::ready_status(world, 1, "gis").world_digest() == digest);
+  CHECK(fais::transport::ready_status(world, fais::transport::world_parts(world, "gis")).world_digest() == digest);
 
   fais::World taller = world;
   taller.map.buildings[10].floors += 1;

@@ -125,8 +125,10 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
 /// The command line of the agents' fork server: the agent executable with --fork-server and the
 /// gis's map, scenario and seed, so it loads the world the gis serves.
 std::vector<std::string> fork_server_argv(const RunContext& run);
-/// The executable an agent process runs: "brigade" for a brigade of fais, b0 or null, else
-/// "scripted_agent".
+/// The executable of the run's brigades: "brigade" for team fais, b0 or null, else
+/// "scripted_agent"; the fork server runs it.
+std::string brigade_executable(const RunContext& run);
+/// The executable an agent process runs: the brigades', or "scripted_agent" for a station.
 std::string agent_executable(const RunContext& run, EntityId agent);
 
 /// The flow controller of an agent's command writer (--flow-limit): bytes per period in ms.

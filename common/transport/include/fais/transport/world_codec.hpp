@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "fais/core/world.hpp"
@@ -30,11 +31,13 @@ msg::Scenario scenario_to_wire(const Scenario& scenario, const std::string& send
 /// of its own.
 inline constexpr std::size_t kWorldPartBytes = 56 * 1024;
 std::vector<msg::WorldPart> world_parts(const World& world, const std::string& sender, std::size_t max_bytes = kWorldPartBytes);
-/// READY with the counts a reader must collect and the world's digest; `parts` is
-/// world_parts(...).size().
-msg::GisStatus ready_status(const World& world, std::size_t parts, const std::string& sender);
-/// FNV-1a over the CDR of everything the gis serves of `world` (map info, parts, scenario):
-/// equal digests, equal worlds on the wire. ~20-30 ms for kobe: computed once per process.
+/// The sender every gis/* sample carries (headers hold it, so the digest depends on it).
+inline constexpr std::string_view kGisSender = "gis";
+/// READY with the counts a reader must collect and the world's digest; `parts` are
+/// world_parts(world, kGisSender), the ones served, so the digest reuses their encoding.
+msg::GisStatus ready_status(const World& world, const std::vector<msg::WorldPart>& parts);
+/// FNV-1a over the CDR of everything the gis serves of `world` (map info, parts, scenario, all
+/// from kGisSender): equal digests, equal worlds on the wire. ~20-30 ms for kobe: once per process.
 std::uint64_t world_digest(const World& world);
 
 Building from_wire(const msg::Building& sample);
