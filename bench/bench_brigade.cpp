@@ -26,7 +26,8 @@ struct Case {
 
 int bench_brigade(const std::filesystem::path& maps, bool keep) {
   std::printf("brigade: one `fais run --team fais` per map, lockstep, seed 1, 2 cores; think = a brigade's sense to its command\n");
-  std::printf("%-6s %8s %6s | %12s %12s %12s | %8s\n", "map", "brigades", "cycles", "median_ms", "p95_med_ms", "worst_ms", "score");
+  std::printf("%-6s %8s %6s | %9s %9s %9s %6s | %9s %9s | %8s\n", "map", "brigades", "cycles", "cpu_med", "cpu_p95m", "cpu_worst",
+              "at", "wall_med", "wall_wst", "score");
   int failures = 0;
   for (const Case c : {Case{"sakae", 48, 200}, Case{"paris", 90, 100}}) {
     const auto runs = std::filesystem::temp_directory_path() / ("fais_bench_brigade_" + std::to_string(::getpid()) + "_" + c.map);
@@ -47,18 +48,27 @@ int bench_brigade(const std::filesystem::path& maps, bool keep) {
       continue;
     }
     std::vector<double> medians;
+    std::vector<double> wall_medians;
     double worst = 0;
+    int worst_cycle = -1;
+    double wall_worst = 0;
     for (const auto& e : std::filesystem::directory_iterator(folder)) {
       const std::string name = e.path().filename();
       if (!name.starts_with("agent_") || e.path().extension() != ".json") continue;
       const json report = json::parse(std::ifstream(e.path()), nullptr, false);
-      if (report.is_discarded() || !report.contains("think_ms")) continue;
-      medians.push_back(report["think_ms"]["median"].get<double>());
-      worst = std::max(worst, report["think_ms"]["max"].get<double>());
+      if (report.is_discarded() || !report.contains("think_cpu_ms")) continue;
+      const json& cpu = report["think_cpu_ms"];
+      medians.push_back(cpu["median"].get<double>());
+      if (cpu["max"].get<double>() > worst) {
+        worst = cpu["max"].get<double>();
+        worst_cycle = cpu.value("max_cycle", -1);
+      }
+      wall_medians.push_back(report["think_ms"]["median"].get<double>());
+      wall_worst = std::max(wall_worst, report["think_ms"]["max"].get<double>());
     }
     const json r = json::parse(std::ifstream(folder / "run.json"));
-    std::printf("%-6s %8d %6d | %12.3f %12.3f %12.3f | %8.4f\n", c.map, c.brigades, c.cycles, median(medians), percentile(medians, 0.95),
-                worst, r["score"].value("building_damage_score", 0.0));
+    std::printf("%-6s %8d %6d | %9.3f %9.3f %9.3f %6d | %9.3f %9.3f | %8.4f\n", c.map, c.brigades, c.cycles, median(medians),
+                percentile(medians, 0.95), worst, worst_cycle, median(wall_medians), wall_worst, r["score"].value("building_damage_score", 0.0));
     std::fflush(stdout);
     if (keep) {
       std::printf("         record %s\n", folder.c_str());
@@ -66,8 +76,9 @@ int bench_brigade(const std::filesystem::path& maps, bool keep) {
       std::filesystem::remove_all(runs);
     }
   }
-  std::printf("columns: median_ms the median over brigades of each one's median think time per cycle; p95_med_ms the 95th "
-              "percentile of those medians; worst_ms the slowest cycle of any brigade\n");
+  std::printf("columns: cpu_med the median over brigades of each one's median think CPU time per cycle (ms, the thread's own "
+              "clock); cpu_p95m the 95th percentile of those medians; cpu_worst the slowest cycle of any brigade, at its cycle; "
+              "wall_med and wall_wst the same in wall time, which counts the waits of 100 processes on 2 cores\n");
   return failures == 0 ? 0 : 1;
 }
 

@@ -3,6 +3,7 @@
 // saying what it found within the map's message budget. At the end it writes a JSON report: the
 // plans it followed, the core rules that fired, the messages it could not decode.
 #include <sys/resource.h>
+#include <time.h>
 
 #include <fstream>
 #include <iostream>
@@ -20,6 +21,32 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
+
+/// This thread's CPU time: think time without the waits of a preempted process (100 brigades
+/// share 2 cores, so wall time measures the scheduler as much as the brigade).
+double thread_cpu_ms() {
+  timespec t{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
+}
+
+/// Median and worst of one brigade's think times, with the cycle of the worst.
+struct ThinkTimes {
+  std::vector<double> ms;
+  double worst_ms = 0;
+  int worst_cycle = -1;
+  void add(double t, int cycle) {
+    ms.push_back(t);
+    if (t > worst_ms) {
+      worst_ms = t;
+      worst_cycle = cycle;
+    }
+  }
+  nlohmann::json to_json() {
+    std::sort(ms.begin(), ms.end());
+    return {{"median", ms.empty() ? 0.0 : ms[ms.size() / 2]}, {"max", worst_ms}, {"max_cycle", worst_cycle}};
+  }
+};
 
 /// Radio subscriptions count from kernel.agents.ignoreuntil (3): ask in each of the first cycles.
 constexpr int kSubscribeUntilCycle = 5;
@@ -64,27 +91,27 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
     const fais::brigade::Channels channels = fais::brigade::channels_from(config, static_cast<int>(world.scenario.agents.size()));
     std::map<std::string, int> plans;
     int senses = 0;
-    double think_ms_max = 0;
-    std::vector<double> think_ms;
+    ThinkTimes think_wall;
+    ThinkTimes think_cpu;
     auto last_sense = Clock::now();
     while (!stop.stopped() && !session.kernel_gone()) {
       for (const auto& wire : session.senses(Clock::now() + 200ms)) {
         last_sense = Clock::now();
         ++senses;
         const auto t0 = Clock::now();
+        const double cpu0 = thread_cpu_ms();
         const fais::agent::Sense sense = fais::brigade::from_wire(wire);
         const fais::brigade::Decision decision = brigade.think(sense);
         const auto command = fais::brigade::to_command(me, sense.cycle, decision, brigade.feedback(decision), channels,
                                                        sense.cycle <= kSubscribeUntilCycle);
-        think_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-        think_ms_max = std::max(think_ms_max, think_ms.back());
+        think_wall.add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count(), sense.cycle);
+        think_cpu.add(thread_cpu_ms() - cpu0, sense.cycle);
         session.send(command);
         ++plans[std::string(fais::brigade::to_string(decision.plan))];
         for (const auto& rule : decision.rules) std::cout << "brigade: cycle " << sense.cycle << ": core rule " << rule << std::endl;
       }
       if (Clock::now() - last_sense > std::chrono::seconds(timeout_s)) throw fais::Error("no sense for " + std::to_string(timeout_s) + " s");
     }
-    std::sort(think_ms.begin(), think_ms.end());
     nlohmann::json report;
     report["agent"] = me;
     report["strategy"] = strategy;
@@ -93,7 +120,8 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
     report["rules"] = brigade.rule_counts();
     report["messages_decoded"] = brigade.beliefs().messages_decoded();
     report["messages_dropped"] = brigade.beliefs().messages_dropped();
-    report["think_ms"] = {{"median", think_ms.empty() ? 0.0 : think_ms[think_ms.size() / 2]}, {"max", think_ms_max}};
+    report["think_ms"] = think_wall.to_json();
+    report["think_cpu_ms"] = think_cpu.to_json();
     report["foreign_senses"] = session.foreign_senses();
     if (!report_file.empty()) std::ofstream(report_file) << report.dump(2) << "\n";
     std::cout << "brigade: " << senses << " senses, rules " << nlohmann::json(brigade.rule_counts()).dump() << ", "
