@@ -29,7 +29,7 @@ std::optional<Outcome> run(const std::filesystem::path& maps, const std::filesys
                            const std::vector<std::string>& extra) {
   std::filesystem::remove_all(runs);
   std::vector<std::string> argv = {launch::sibling_executable("fais_run").string(), "--root", FAIS_SOURCE_DIR, "--map",
-                                   (maps / "sakae").string(), "--runs", runs.string(), "--agents", std::to_string(o.agents),
+                                   (maps / "sakae").string(), "--runs", runs.string(), "--agents", std::to_string(o.agents), "--team", "scripted",
                                    "--cycles", std::to_string(o.cycles), "--seed", "7"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   launch::Process p("fais_run", argv, runs.string() + ".log");

@@ -124,7 +124,7 @@ int bench_scale(const std::filesystem::path& maps, const ScaleBenchOptions& opti
     std::filesystem::remove_all(runs);
     const std::vector<std::string> argv = {launch::sibling_executable("fais_run").string(), "--root", FAIS_SOURCE_DIR, "--map",
                                            (maps / c.map).string(), "--runs", runs.string(), "--agents", std::to_string(c.agents),
-                                           "--cycles", std::to_string(c.cycles), "--seed", "7", "--station"};
+                                           "--cycles", std::to_string(c.cycles), "--seed", "7", "--station", "--team", "scripted"};
     std::filesystem::create_directories(runs);
     const auto t0 = Clock::now();
     launch::Process p("fais_run", argv, runs / "fais_run.log");

@@ -33,7 +33,7 @@ RunContext make_run_context(const World& world, const RunSettings& settings) {
   run.cycles = settings.cycles;
   run.mode = settings.mode;
   run.cache_dir = settings.cache_dir.empty() ? std::filesystem::path() : std::filesystem::absolute(settings.cache_dir);
-  run.agents = scripted_agents(world, settings);  // refuses more agents than the scenario has
+  run.agents = team_agents(world, settings);  // refuses more agents than the scenario has
   for (const AgentStart& a : world.scenario.agents) {
     if (settings.station && a.kind == AgentKind::kFireStation) run.stations.insert(a.id);
   }
@@ -59,7 +59,7 @@ gis::LoadOptions map_load_options(const RunSettings& settings, const std::functi
 
 std::string group_of(const std::string& process) { return process.starts_with("agent_") ? "agents" : process; }
 
-std::vector<EntityId> scripted_brigades(const World& world, int n) {
+std::vector<EntityId> first_brigades(const World& world, int n) {
   std::vector<EntityId> out;
   for (const auto& a : world.scenario.agents) {
     if (static_cast<int>(out.size()) < n && a.kind == AgentKind::kFireBrigade) out.push_back(a.id);
@@ -77,8 +77,8 @@ void apply_niceness(const std::string& process, int pid) {
   if (const int nice = niceness_of(process); nice != 0) ::setpriority(PRIO_PROCESS, static_cast<id_t>(pid), nice);
 }
 
-std::vector<EntityId> scripted_agents(const World& world, const RunSettings& settings) {
-  std::vector<EntityId> out = scripted_brigades(world, settings.agents);
+std::vector<EntityId> team_agents(const World& world, const RunSettings& settings) {
+  std::vector<EntityId> out = first_brigades(world, settings.agents);
   if (settings.station) {
     for (const auto& a : world.scenario.agents) {
       if (a.kind == AgentKind::kFireStation) out.push_back(a.id);

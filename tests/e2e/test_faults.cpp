@@ -45,7 +45,7 @@ Run fais_run(const fais_test::ScratchDir& dir, const std::string& tag, int domai
              int cycles = kCycles) {
   std::vector<std::string> argv = {FAIS_RUN_EXE, "--root", FAIS_SOURCE_DIR, "--map", fais_test::sakae().string(), "--scenario",
                                    (dir / "scenario.xml").string(), "--runs", (dir / tag).string(), "--domain", std::to_string(domain),
-                                   "--cycles", std::to_string(cycles), "--agents", std::to_string(kAgents), "--seed", "7"};
+                                   "--cycles", std::to_string(cycles), "--agents", std::to_string(kAgents), "--team", "scripted", "--seed", "7"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   Run out;
   out.folder = fais_test::run_to_end(argv, dir / (tag + ".log"), dir / tag, 180s);

@@ -39,7 +39,7 @@ const std::string kSeed = "7";
 /// The run's options, given alike to fais run and to every fais node: that is the whole contract.
 std::vector<std::string> run_flags(const fais_test::ScratchDir& dir, int domain) {
   return {"--root", FAIS_SOURCE_DIR, "--map", fais_test::sakae().string(), "--scenario", (dir / "scenario.xml").string(), "--seed", kSeed,
-          "--agents", std::to_string(kAgents), "--cycles", std::to_string(kCycles), "--domain", std::to_string(domain)};
+          "--agents", std::to_string(kAgents), "--team", "scripted", "--cycles", std::to_string(kCycles), "--domain", std::to_string(domain)};
 }
 
 std::vector<std::string> joined(std::vector<std::string> a, const std::vector<std::string>& b) {

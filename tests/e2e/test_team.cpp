@@ -43,7 +43,7 @@ TEST_CASE("an agent process receives its own sense only, and fais spy sees every
                "200", "--wait", "120", "--domain", domain},
               dir / "spy.out");
   const auto folder = run_to_end(dir, "runs",
-                                 {"--map", fais_test::bundled_map("sakae").string(), "--agents", std::to_string(kBrigades), "--station",
+                                 {"--map", fais_test::bundled_map("sakae").string(), "--agents", std::to_string(kBrigades), "--team", "scripted", "--station",
                                   "--cycles", std::to_string(kCycles), "--domain", domain, "--seed", "3"});
   const auto spied = spy.wait_until(std::chrono::steady_clock::now() + 60s);
   INFO("spy stderr:\n" << read_file(dir / "spy.err"));
@@ -98,7 +98,7 @@ TEST_CASE("60 scripted brigades on kobe: every one joins and answers every cycle
   constexpr int kCycles = 30;
   auto args = [&] {
     return std::vector<std::string>{"--map",   fais_test::bundled_map("kobe").string(), "--agents", std::to_string(kBrigades),
-                                    "--cycles", std::to_string(kCycles), "--seed", "5", "--domain",
+                                    "--team", "scripted", "--cycles", std::to_string(kCycles), "--seed", "5", "--domain",
                                     std::to_string(fais_test::private_domain())};
   };
   // The same two runs; the loopback rule for a team of this size is checked under strace by

@@ -74,7 +74,7 @@ TEST_CASE("tshark on a --udp-only run sees our topics and types in discovery and
   }
 
   Process run("fais_run",
-              ns.exec({FAIS_RUN_EXE, "--root", FAIS_SOURCE_DIR, "--map", fais_test::bundled_map("test").string(), "--agents", "1", "--cycles",
+              ns.exec({FAIS_RUN_EXE, "--root", FAIS_SOURCE_DIR, "--map", fais_test::bundled_map("test").string(), "--agents", "1", "--team", "scripted", "--cycles",
                        std::to_string(kCycles), "--udp-only", "--runs", (dir / "runs").string(), "--domain", std::to_string(lease.domain())}),
               dir / "run.log");
   {

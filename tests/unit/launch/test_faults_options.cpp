@@ -105,7 +105,7 @@ TEST_CASE("the run context takes the run's settings, and every process's flags f
   CHECK(run.seed == 7);
   CHECK(run.domain == 42);
   CHECK(run.drop_data.at("agents") == 20);
-  const auto brigades = fais::launch::scripted_brigades(world, 2);
+  const auto brigades = fais::launch::first_brigades(world, 2);
   REQUIRE(brigades.size() == 2);
 
   const auto argv = fais::launch::process_argv(run, "agent_" + std::to_string(brigades[0]));
@@ -115,7 +115,8 @@ TEST_CASE("the run context takes the run's settings, and every process's flags f
     }
     return false;
   };
-  CHECK(argv[0] == "/opt/fais/bin/scripted_agent");
+  CHECK(argv[0] == "/opt/fais/bin/brigade");  // the default team: fais
+  CHECK(has(argv, "--strategy", "fais"));
   CHECK(has(argv, "--want", std::to_string(brigades[0])));
   CHECK(has(argv, "--domain", "42"));
   CHECK(has(argv, "--discovery-server", "10.250.1.1:11811"));

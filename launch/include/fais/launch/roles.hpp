@@ -38,8 +38,7 @@ struct RunSettings {
   /// fais run is the discovery server of its run on 127.0.0.1 and every process its client.
   std::string discovery = "simple";
   bool udp_only = false;                          ///< every process leaves shared memory out (tshark sees only UDP)
-  /// Scripted brigades (agents/scripted): the first N fire brigades of the scenario. The FAIS
-  /// brigades and station come in later issues.
+  /// Brigades: the first N fire brigades of the scenario, played by `team`.
   int agents = 0;
   /// Also the scenario's fire stations as scripted agents (--station): a whole team, brigades
   /// and station, until the FAIS station exists.
@@ -56,7 +55,7 @@ struct RunSettings {
   /// Who plays the brigades: "scripted" (agents/scripted, the test team), or the brigade process
   /// (brigade/) as "fais", "b0" (Sample-Nearest) or "null" (never extinguishes). The fire station
   /// stays a scripted agent until the station exists.
-  std::string team = "scripted";
+  std::string team = "fais";
 };
 
 /// What every process of a run shares.
@@ -74,7 +73,7 @@ struct RunContext {
   std::uint64_t seed = 0;
   std::optional<int> cycles;
   std::string mode = "lockstep";
-  /// The scripted agents, which the kernel waits for: scripted_agents(world, settings).
+  /// The agents of the run, which the kernel waits for: team_agents(world, settings).
   std::vector<EntityId> agents;
   std::set<EntityId> stations;                    ///< scripted agents that are fire stations
   /// Transport loss per process group ("gis", "kernel", "firesim", "agents"), percent of DATA.
@@ -86,7 +85,7 @@ struct RunContext {
   std::int64_t start_by_ms = 0;
   std::shared_ptr<const Config> map_config;        ///< the map's config with the run's seed
   std::optional<int> firesim_crash_after_update;  ///< --kill firesim@N:after-update: its first run crashes there
-  std::string team = "scripted";                  ///< RunSettings::team
+  std::string team = "fais";                      ///< RunSettings::team
 };
 
 /// The context of a run on `world` from `settings` (dir left empty: each host's own folder;
@@ -103,8 +102,8 @@ gis::LoadOptions map_load_options(const RunSettings& settings, const std::functi
 /// The group a process belongs to for --drop and --remote: "agents" for agent_<id>, else its name.
 std::string group_of(const std::string& process);
 
-/// The scripted brigades' ids: the first `n` fire brigades of the scenario. InputError if fewer.
-std::vector<EntityId> scripted_brigades(const World& world, int n);
+/// The brigades' ids: the first `n` fire brigades of the scenario. InputError if fewer.
+std::vector<EntityId> first_brigades(const World& world, int n);
 
 /// The niceness a run gives `process`: agents 10, everything else 0 (as started). The gis, kernel
 /// and fire simulator are the run's serial path: a full team of agents starting at once on 2 cores
@@ -114,9 +113,9 @@ inline constexpr int kAgentNiceness = 10;
 int niceness_of(const std::string& process);
 /// Sets `pid`'s niceness to niceness_of(process) (raising one's own child's is never refused).
 void apply_niceness(const std::string& process, int pid);
-/// The scripted agents of a run: scripted_brigades(settings.agents), then with --station every
+/// The agent processes of a run: first_brigades(settings.agents), then with --station every
 /// fire station of the scenario.
-std::vector<EntityId> scripted_agents(const World& world, const RunSettings& settings);
+std::vector<EntityId> team_agents(const World& world, const RunSettings& settings);
 
 /// The command line of one process: "gis", "kernel", "firesim" or "agent_<id>". `restart`:
 /// started again after a kill (the fire simulator resumes from its checkpoint; every restarted

@@ -26,8 +26,8 @@ inline void add_run_settings_flags(CLI::App& app, RunSettings& s, std::filesyste
       ->check(CLI::PositiveNumber);
   app.add_option("--mode", s.mode, node ? "the run's --mode" : "lockstep (default) or realtime")->check(CLI::IsMember({"lockstep", "realtime"}));
   app.add_option("--agents", s.agents,
-                 node ? "the run's --agents N: its scripted brigades are the scenario's first N"
-                      : "scripted brigades to run: the scenario's first N fire brigades (default 0)")
+                 node ? "the run's --agents N: its brigades are the scenario's first N"
+                      : "brigades to run: the scenario's first N fire brigades, played by --team (default 0)")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--station", s.station,
                node ? "the run's --station" : "also run the scenario's fire stations as scripted agents (a whole team with --agents)");
@@ -55,8 +55,8 @@ inline void add_run_settings_flags(CLI::App& app, RunSettings& s, std::filesyste
   }
   app.add_option("--team", s.team,
                  node ? "the run's --team"
-                      : "who plays the brigades: scripted (default; the test team), fais (the FAIS brigade), b0 (Sample-Nearest) or "
-                        "null (brigades that never extinguish)")
+                      : "who plays the brigades: fais (default: the FAIS brigade), b0 (Sample-Nearest), null (brigades that never "
+                        "extinguish) or scripted (random walkers that spray what they pass: the test team)")
       ->check(CLI::IsMember({"scripted", "fais", "b0", "null"}));
   app.add_option("--start-timeout", s.start_timeout_s,
                  "seconds from now by which every process must have the map and have joined (one deadline for all; default 120)")
