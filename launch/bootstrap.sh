@@ -11,7 +11,7 @@ FAIS_BUILD_DIR=${FAIS_BUILD_DIR:-$FAIS_ROOT/build}
 FAIS_PACKAGES=(
   cmake ninja-build g++ pkg-config ccache
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
-  libeigen3-dev libcgal-dev coinor-libipopt-dev libfann-dev
+  libeigen3-dev libcgal-dev coinor-libipopt-dev libfann-dev libglpk-dev
   libspdlog-dev catch2 libcli11-dev libpugixml-dev nlohmann-json3-dev libsqlite3-dev sqlite3 strace
   iproute2 tshark cyclonedds-dev cyclonedds-tools
 )

@@ -11,7 +11,7 @@
 
 #include "../common/grid_map.hpp"
 #include "fais/brigade/collision_detector.hpp"
-#include "fais/brigade/road_knowledge.hpp"
+#include "fais/agent/road_knowledge.hpp"
 #include "fais/brigade/urges.hpp"
 #include "fais/core/road_graph.hpp"
 
@@ -22,7 +22,7 @@ using fais::RoadGraph;
 using fais::brigade::BlockedEdge;
 using fais::brigade::CollisionConfig;
 using fais::brigade::CollisionDetector;
-using fais::brigade::RoadKnowledge;
+using fais::agent::RoadKnowledge;
 using fais::brigade::Urge;
 using fais_test::grid::grid_map;
 

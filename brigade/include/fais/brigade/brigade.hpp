@@ -16,12 +16,14 @@
 
 #include "fais/agent/agent_world.hpp"
 #include "fais/brigade/collision_detector.hpp"
-#include "fais/brigade/road_knowledge.hpp"
+#include "fais/agent/road_knowledge.hpp"
 #include "fais/brigade/urges.hpp"
 #include "fais/core/config.hpp"
 #include "fais/core/road_graph.hpp"
 
 namespace fais::brigade {
+
+using agent::RoadKnowledge;  // shared with the station (agents/core)
 
 /// Who plays the brigade: FAIS (the paper's layers), B0 Sample-Nearest (strategies.md 1.1 and
 /// 1.7: the current ADF sample's fire logic, no coordination), or B-null (never extinguishes:

@@ -12,7 +12,7 @@
 
 #include "fais/core/road_graph.hpp"
 
-namespace fais::brigade {
+namespace fais::agent {
 
 class RoadKnowledge {
 public:
@@ -58,4 +58,4 @@ private:
   std::map<RoadGraph::ArcIndex, int> blocked_until_;  ///< arc -> first cycle it is back
 };
 
-}  // namespace fais::brigade
+}  // namespace fais::agent

@@ -1,8 +1,8 @@
-#include "fais/brigade/road_knowledge.hpp"
+#include "fais/agent/road_knowledge.hpp"
 
 #include <algorithm>
 
-namespace fais::brigade {
+namespace fais::agent {
 
 RoadKnowledge::RoadKnowledge(const RoadGraph& graph, int closed_memory) : graph_(graph), closed_memory_(closed_memory) {}
 
@@ -87,4 +87,4 @@ std::vector<int> RoadKnowledge::hops_from(EntityId from, int cycle) const {
   return graph_.bfs_hops(from, mask(cycle, exempt));
 }
 
-}  // namespace fais::brigade
+}  // namespace fais::agent
