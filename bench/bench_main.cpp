@@ -9,6 +9,8 @@
 //          transport loss 0/10/20/30% (not part of all: about a minute)
 //   brigade the FAIS brigade's think time: `fais run --team fais` on sakae (48) and paris (90)
 //          (bench_brigade.hpp; not part of all)
+//   assign the station's mission assignment: Ipopt cold and warm beside the exact min-cost flow
+//          (bench_assign.hpp; not part of all)
 //   scale  a full team: `fais run` on kobe with 10, 30, 60 scripted brigades and paris with 90
 //          (bench_scale.hpp; not part of all: a few minutes)
 #include <algorithm>
@@ -21,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_assign.hpp"
 #include "bench_kernel.hpp"
 #include "bench_brigade.hpp"
 #include "bench_faults.hpp"
@@ -83,7 +86,7 @@ int main(int argc, char** argv) {
   std::filesystem::path maps = std::filesystem::path(FAIS_SOURCE_DIR) / "maps";
   fais::bench::KernelBenchOptions kernel_options;
   bool ok = what == "all" || what == "map" || what == "graph" || what == "kernel" || what == "firesim" || what == "faults" || what == "scale" ||
-            what == "brigade";
+            what == "brigade" || what == "assign";
   for (int i = 2; i < argc && ok; ++i) {
     const std::string arg = argv[i];
     if (arg == "--keep") {
@@ -105,7 +108,7 @@ int main(int argc, char** argv) {
     }
   }
   if (!ok) {
-    std::fprintf(stderr, "usage: fais bench [map|graph|kernel|firesim|faults|scale|brigade|all] [--maps DIR] [--agents N,N...] [--keep]\n");
+    std::fprintf(stderr, "usage: fais bench [map|graph|kernel|firesim|faults|scale|brigade|assign|all] [--maps DIR] [--agents N,N...] [--keep]\n");
     return 2;
   }
   if (what == "scale") {
@@ -117,6 +120,7 @@ int main(int argc, char** argv) {
     }
     return fais::bench::bench_scale(maps, scale_options);
   }
+  if (what == "assign") return fais::bench::bench_assign();
   if (what == "brigade") return fais::bench::bench_brigade(maps, kernel_options.keep);
   if (what == "faults") {
     fais::bench::FaultBenchOptions fault_options;

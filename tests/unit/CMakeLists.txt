@@ -46,3 +46,10 @@ fais_add_unit_test(NAME fais_agent_unit_tests
 fais_add_unit_test(NAME fais_brigade_node_unit_tests
   SOURCES brigade/test_brigade_node.cpp
   LIBS fais::brigade_node)
+
+# fais::station_core: the station's assignment against GLPK as an exact oracle (an LP solver
+# independent of ours: Debian's libglpk-dev), valuation on hand-made layouts (issue 13).
+find_library(GLPK_LIBRARY glpk REQUIRED)  # Debian's glpk ships no .pc file
+fais_add_unit_test(NAME fais_station_unit_tests
+  SOURCES station/test_assignment.cpp
+  LIBS fais::station_core ${GLPK_LIBRARY})

@@ -1,0 +1,465 @@
+#include "fais/station/assignment.hpp"
+
+#include <IpIpoptApplication.hpp>
+#include <IpSolveStatistics.hpp>
+#include <IpTNLP.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <queue>
+#include <random>
+
+namespace fais::station {
+
+double AssignmentProblem::reward_or_default() const {
+  if (reward > 0) return reward;
+  double longest = 0;
+  for (const Pair& p : pairs) longest = std::max(longest, p.distance_m);
+  return 2 * longest + 1;
+}
+
+std::vector<std::size_t> prune_pairs(const AssignmentProblem& problem) {
+  std::vector<std::vector<std::size_t>> of_brigade(static_cast<std::size_t>(problem.brigades));
+  for (std::size_t k = 0; k < problem.pairs.size(); ++k) of_brigade[static_cast<std::size_t>(problem.pairs[k].brigade)].push_back(k);
+  std::vector<std::size_t> kept;
+  for (auto& mine : of_brigade) {
+    std::sort(mine.begin(), mine.end(), [&](std::size_t a, std::size_t b) {
+      const auto& pa = problem.pairs[a];
+      const auto& pb = problem.pairs[b];
+      return std::pair(pa.distance_m, pa.building) < std::pair(pb.distance_m, pb.building);
+    });
+    int need = 0;
+    for (const std::size_t k : mine) {
+      if (need >= problem.brigades) break;
+      kept.push_back(k);
+      need += problem.need[static_cast<std::size_t>(problem.pairs[k].building)];
+    }
+  }
+  std::sort(kept.begin(), kept.end());
+  return kept;
+}
+
+namespace {
+
+/// The answer's figures from building_of.
+void total_up(const AssignmentProblem& problem, Assignment& a, const std::vector<std::size_t>& pair_of_brigade) {
+  const double reward = problem.reward_or_default();
+  a.assigned = 0;
+  a.total_distance_m = 0;
+  for (std::size_t i = 0; i < pair_of_brigade.size(); ++i) {
+    if (pair_of_brigade[i] == std::numeric_limits<std::size_t>::max()) continue;
+    ++a.assigned;
+    a.total_distance_m += problem.pairs[pair_of_brigade[i]].distance_m;
+  }
+  a.objective = a.total_distance_m - reward * a.assigned;
+}
+
+}  // namespace
+
+Assignment exact_assignment(const AssignmentProblem& problem, std::span<const std::size_t> only) {
+  std::vector<std::size_t> all;
+  if (only.empty()) {
+    all.resize(problem.pairs.size());
+    std::iota(all.begin(), all.end(), std::size_t{0});
+    only = all;
+  }
+  const double reward = problem.reward_or_default();
+  const int brigades = problem.brigades;
+  const int buildings = static_cast<int>(problem.need.size());
+  const int source = 0;
+  const int sink = 1 + brigades + buildings;
+  const int nodes = sink + 1;
+  struct Edge {
+    int to;
+    int capacity;
+    double cost;
+    std::size_t pair;  // for brigade -> building edges, else max
+  };
+  std::vector<Edge> edges;
+  std::vector<std::vector<int>> out(static_cast<std::size_t>(nodes));
+  auto add = [&](int from, int to, int capacity, double cost, std::size_t pair) {
+    out[static_cast<std::size_t>(from)].push_back(static_cast<int>(edges.size()));
+    edges.push_back({to, capacity, cost, pair});
+    out[static_cast<std::size_t>(to)].push_back(static_cast<int>(edges.size()));
+    edges.push_back({from, 0, -cost, pair});
+  };
+  constexpr std::size_t kNoPair = std::numeric_limits<std::size_t>::max();
+  for (int i = 0; i < brigades; ++i) add(source, 1 + i, 1, 0, kNoPair);
+  for (int j = 0; j < buildings; ++j) add(1 + brigades + j, sink, problem.need[static_cast<std::size_t>(j)], 0, kNoPair);
+  for (const std::size_t k : only) {
+    const auto& p = problem.pairs[k];
+    add(1 + p.brigade, 1 + brigades + p.building, 1, p.distance_m - reward, k);
+  }
+  // Potentials for Dijkstra: the graph starts acyclic (source, brigades, buildings, sink), so
+  // shortest distances by layers are exact.
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  std::vector<double> potential(static_cast<std::size_t>(nodes), kInf);
+  potential[source] = 0;
+  for (int i = 0; i < brigades; ++i) potential[static_cast<std::size_t>(1 + i)] = 0;
+  for (const std::size_t k : only) {
+    const auto& p = problem.pairs[k];
+    double& pj = potential[static_cast<std::size_t>(1 + brigades + p.building)];
+    pj = std::min(pj, p.distance_m - reward);
+  }
+  for (int j = 0; j < buildings; ++j) potential[sink] = std::min(potential[sink], potential[static_cast<std::size_t>(1 + brigades + j)]);
+  for (double& p : potential) {
+    if (p == kInf) p = 0;  // unreachable now, and for ever: augmenting only adds edges into reached nodes
+  }
+
+  std::vector<double> dist(static_cast<std::size_t>(nodes));
+  std::vector<int> via(static_cast<std::size_t>(nodes));
+  for (;;) {
+    std::fill(dist.begin(), dist.end(), kInf);
+    std::fill(via.begin(), via.end(), -1);
+    dist[source] = 0;
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    queue.emplace(0.0, source);
+    while (!queue.empty()) {
+      const auto [d, v] = queue.top();
+      queue.pop();
+      if (d > dist[static_cast<std::size_t>(v)]) continue;
+      for (const int e : out[static_cast<std::size_t>(v)]) {
+        const Edge& edge = edges[static_cast<std::size_t>(e)];
+        if (edge.capacity <= 0) continue;
+        // Reduced costs are >= 0 up to rounding; clamp so Dijkstra stays sound.
+        const double reduced = std::max(0.0, edge.cost + potential[static_cast<std::size_t>(v)] - potential[static_cast<std::size_t>(edge.to)]);
+        const double nd = d + reduced;
+        if (nd < dist[static_cast<std::size_t>(edge.to)]) {
+          dist[static_cast<std::size_t>(edge.to)] = nd;
+          via[static_cast<std::size_t>(edge.to)] = e;
+          queue.emplace(nd, edge.to);
+        }
+      }
+    }
+    if (dist[sink] == kInf) break;
+    for (int v = 0; v < nodes; ++v) {
+      if (dist[static_cast<std::size_t>(v)] < kInf) potential[static_cast<std::size_t>(v)] += dist[static_cast<std::size_t>(v)];
+    }
+    // The path's true cost is the sink's potential now (the source's stays 0).
+    if (potential[sink] - potential[source] >= -1e-9) break;  // no longer lowers the cost
+    for (int v = sink; v != source;) {
+      const int e = via[static_cast<std::size_t>(v)];
+      edges[static_cast<std::size_t>(e)].capacity -= 1;
+      edges[static_cast<std::size_t>(e ^ 1)].capacity += 1;
+      v = edges[static_cast<std::size_t>(e ^ 1)].to;
+    }
+  }
+
+  Assignment a;
+  a.status = "exact";
+  a.building_of.assign(static_cast<std::size_t>(brigades), -1);
+  std::vector<std::size_t> pair_of_brigade(static_cast<std::size_t>(brigades), kNoPair);
+  for (std::size_t e = 0; e < edges.size(); e += 2) {
+    const Edge& edge = edges[e];
+    if (edge.pair == kNoPair || edge.capacity != 0 || edge.to == sink) continue;
+    const auto& p = problem.pairs[edge.pair];
+    a.building_of[static_cast<std::size_t>(p.brigade)] = p.building;
+    pair_of_brigade[static_cast<std::size_t>(p.brigade)] = edge.pair;
+  }
+  a.pairs_solved = only.size();
+  total_up(problem, a, pair_of_brigade);
+  a.lp_objective = a.objective;
+  return a;
+}
+
+namespace {
+
+using Ipopt::Index;
+using Ipopt::Number;
+
+/// The relaxed LP as an Ipopt TNLP: one variable per kept pair, one row per brigade and per
+/// building that has a pair. Linear: constant Jacobian, zero Hessian.
+class AssignmentLp : public Ipopt::TNLP {
+public:
+  AssignmentLp(const AssignmentProblem& problem, const std::vector<std::size_t>& pairs, const std::vector<double>* x0,
+               const std::vector<double>* z0, const std::vector<double>* lambda0)
+      : problem_(problem), pairs_(pairs), x0_(x0), z0_(z0), lambda0_(lambda0), reward_(problem.reward_or_default()) {
+    row_of_brigade_.assign(static_cast<std::size_t>(problem.brigades), -1);
+    row_of_building_.assign(problem.need.size(), -1);
+    for (const std::size_t k : pairs_) {
+      const auto& p = problem.pairs[k];
+      if (row_of_brigade_[static_cast<std::size_t>(p.brigade)] < 0) {
+        row_of_brigade_[static_cast<std::size_t>(p.brigade)] = static_cast<int>(rows_.size());
+        rows_.push_back({true, p.brigade});
+      }
+      if (row_of_building_[static_cast<std::size_t>(p.building)] < 0) {
+        row_of_building_[static_cast<std::size_t>(p.building)] = static_cast<int>(rows_.size());
+        rows_.push_back({false, p.building});
+      }
+    }
+  }
+
+  struct Row {
+    bool brigade;
+    int index;
+  };
+  const std::vector<Row>& rows() const { return rows_; }
+  const std::vector<double>& x() const { return x_; }
+  const std::vector<double>& z() const { return z_; }
+  const std::vector<double>& lambda() const { return lambda_; }
+  double objective() const { return objective_; }
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag, IndexStyleEnum& index_style) override {
+    n = static_cast<Index>(pairs_.size());
+    m = static_cast<Index>(rows_.size());
+    nnz_jac_g = 2 * n;
+    nnz_h_lag = 0;
+    index_style = C_STYLE;
+    return true;
+  }
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override {
+    // x <= 1 is implied by the brigade rows: leaving it out halves the bound multipliers.
+    for (Index k = 0; k < n; ++k) {
+      x_l[k] = 0;
+      x_u[k] = 2e19;
+    }
+    for (Index r = 0; r < m; ++r) {
+      const Row& row = rows_[static_cast<std::size_t>(r)];
+      g_l[r] = -2e19;
+      g_u[r] = row.brigade ? 1.0 : static_cast<double>(problem_.need[static_cast<std::size_t>(row.index)]);
+    }
+    return true;
+  }
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_l, Number* z_u, Index m, bool init_lambda,
+                          Number* lambda) override {
+    for (Index k = 0; k < n; ++k) {
+      if (init_x) x[k] = x0_ != nullptr ? (*x0_)[static_cast<std::size_t>(k)] : 0.0;
+      if (init_z) {
+        z_l[k] = z0_ != nullptr ? (*z0_)[static_cast<std::size_t>(k)] : 1.0;
+        z_u[k] = 0;
+      }
+    }
+    if (init_lambda) {
+      for (Index r = 0; r < m; ++r) lambda[r] = lambda0_ != nullptr ? (*lambda0_)[static_cast<std::size_t>(r)] : 0.0;
+    }
+    return true;
+  }
+  bool eval_f(Index n, const Number* x, bool, Number& f) override {
+    f = 0;
+    for (Index k = 0; k < n; ++k) f += cost(k) * x[k];
+    return true;
+  }
+  bool eval_grad_f(Index n, const Number*, bool, Number* grad) override {
+    for (Index k = 0; k < n; ++k) grad[k] = cost(k);
+    return true;
+  }
+  bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
+    std::fill(g, g + m, 0.0);
+    for (Index k = 0; k < n; ++k) {
+      const auto& p = problem_.pairs[pairs_[static_cast<std::size_t>(k)]];
+      g[row_of_brigade_[static_cast<std::size_t>(p.brigade)]] += x[k];
+      g[row_of_building_[static_cast<std::size_t>(p.building)]] += x[k];
+    }
+    return true;
+  }
+  bool eval_jac_g(Index n, const Number*, bool, Index, Index, Index* rows, Index* cols, Number* values) override {
+    if (values == nullptr) {
+      for (Index k = 0; k < n; ++k) {
+        const auto& p = problem_.pairs[pairs_[static_cast<std::size_t>(k)]];
+        rows[2 * k] = row_of_brigade_[static_cast<std::size_t>(p.brigade)];
+        cols[2 * k] = k;
+        rows[2 * k + 1] = row_of_building_[static_cast<std::size_t>(p.building)];
+        cols[2 * k + 1] = k;
+      }
+    } else {
+      std::fill(values, values + 2 * n, 1.0);
+    }
+    return true;
+  }
+  bool eval_h(Index, const Number*, bool, Number, Index, const Number*, bool, Index, Index*, Index*, Number*) override { return true; }
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_l, const Number*, Index m, const Number*,
+                         const Number* lambda, Number obj_value, const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+    x_.assign(x, x + n);
+    z_.assign(z_l, z_l + n);
+    lambda_.assign(lambda, lambda + m);
+    objective_ = obj_value;
+  }
+
+private:
+  double cost(Index k) const { return problem_.pairs[pairs_[static_cast<std::size_t>(k)]].distance_m - reward_; }
+
+  const AssignmentProblem& problem_;
+  const std::vector<std::size_t>& pairs_;
+  const std::vector<double>* x0_;
+  const std::vector<double>* z0_;
+  const std::vector<double>* lambda0_;
+  double reward_;
+  std::vector<Row> rows_;
+  std::vector<int> row_of_brigade_;
+  std::vector<int> row_of_building_;
+  std::vector<double> x_, z_, lambda_;
+  double objective_ = 0;
+};
+
+std::int64_t key_of(const std::vector<std::int64_t>& keys, int index) {
+  return keys.empty() ? index : keys[static_cast<std::size_t>(index)];
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> LpAssigner::ipopt_options() {
+  // toolchain.md 16a: an LP wants Mehrotra's predictor-corrector; compl_inf_tol (absolute, in
+  // metres of dual) is what binds, and the support step below makes a loose tolerance safe.
+  return {{"print_level", "0"},          {"sb", "yes"},
+          {"mehrotra_algorithm", "yes"}, {"fast_step_computation", "yes"},
+          {"mumps_pivot_order", "6"},    {"bound_push", "0.1"},
+          {"bound_frac", "0.1"},         {"least_square_init_primal", "no"},
+          {"tol", "1e-3"},               {"compl_inf_tol", "10"},
+          {"jac_c_constant", "yes"},     {"jac_d_constant", "yes"},
+          {"hessian_constant", "yes"},   {"warm_start_bound_push", "0.1"},
+          {"warm_start_mult_bound_push", "0.1"}};
+}
+
+struct LpAssigner::Application {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  bool ready = false;
+  Application() {
+    for (const auto& [name, value] : ipopt_options()) {
+      if (name == "print_level" || name == "mumps_pivot_order") {
+        app->Options()->SetIntegerValue(name, std::stoi(value));
+      } else if (name == "tol" || name == "compl_inf_tol" || name.find("push") != std::string::npos || name == "bound_frac") {
+        app->Options()->SetNumericValue(name, std::stod(value));
+      } else {
+        app->Options()->SetStringValue(name, value);
+      }
+    }
+    // No options file: a stray ipopt.opt in the working directory must not change the answer.
+    ready = app->Initialize("") == Ipopt::Solve_Succeeded;
+  }
+};
+
+LpAssigner::LpAssigner(LpOptions options) : options_(options), application_(std::make_unique<Application>()) {}
+LpAssigner::~LpAssigner() = default;
+LpAssigner::LpAssigner(LpAssigner&&) noexcept = default;
+LpAssigner& LpAssigner::operator=(LpAssigner&&) noexcept = default;
+
+Assignment LpAssigner::solve(const AssignmentProblem& problem) {
+  std::vector<std::size_t> pairs;
+  if (options_.prune) {
+    pairs = prune_pairs(problem);
+  } else {
+    pairs.resize(problem.pairs.size());
+    std::iota(pairs.begin(), pairs.end(), std::size_t{0});
+  }
+  Assignment none;
+  none.building_of.assign(static_cast<std::size_t>(problem.brigades), -1);
+  none.status = "no pairs";
+  if (pairs.empty()) return none;
+
+  // The warm start: last solve's values for the pairs and rows still here.
+  bool warm = options_.warm_start && !pair_start_.empty();
+  std::vector<double> x0(pairs.size(), 0.0), z0(pairs.size(), 1.0);
+  std::size_t known = 0;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const auto& p = problem.pairs[pairs[k]];
+    const auto it = pair_start_.find({key_of(problem.brigade_keys, p.brigade), key_of(problem.building_keys, p.building)});
+    if (it != pair_start_.end()) {
+      x0[k] = it->second.first;
+      z0[k] = it->second.second;
+      ++known;
+    }
+  }
+  warm = warm && known > 0;
+  auto lp_rows = AssignmentLp(problem, pairs, nullptr, nullptr, nullptr).rows();
+  std::vector<double> lambda0(lp_rows.size(), 0.0);
+  for (std::size_t r = 0; r < lp_rows.size(); ++r) {
+    const auto& row = lp_rows[r];
+    const auto& starts = row.brigade ? brigade_start_ : building_start_;
+    const auto it = starts.find(key_of(row.brigade ? problem.brigade_keys : problem.building_keys, row.index));
+    if (it != starts.end()) lambda0[r] = it->second;
+  }
+
+  Ipopt::SmartPtr<AssignmentLp> lp = new AssignmentLp(problem, pairs, warm ? &x0 : nullptr, warm ? &z0 : nullptr, warm ? &lambda0 : nullptr);
+  Ipopt::IpoptApplication& app = *application_->app;
+  if (!application_->ready) {
+    none.status = "ipopt did not initialise";
+    return none;
+  }
+  app.Options()->SetStringValue("warm_start_init_point", warm ? "yes" : "no");
+  const Ipopt::ApplicationReturnStatus status = app.OptimizeTNLP(Ipopt::SmartPtr<Ipopt::TNLP>(lp));
+  Assignment a;
+  if (Ipopt::IsValid(app.Statistics())) a.iterations = app.Statistics()->IterationCount();
+  const bool solved = status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  // The support: every pair of the optimal face has x > 0 at the point Ipopt ends in (the
+  // analytic centre of that face when ties leave several optima), so an exact answer on the
+  // support is an optimum of the whole LP. If Ipopt failed, the exact step takes every kept pair.
+  std::vector<std::size_t> support;
+  if (solved) {
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      if (lp->x()[k] > options_.support_threshold) support.push_back(pairs[k]);
+    }
+  } else {
+    support = pairs;
+  }
+  const Assignment exact = exact_assignment(problem, support.empty() ? std::span<const std::size_t>(pairs) : support);
+  a.building_of = exact.building_of;
+  a.assigned = exact.assigned;
+  a.total_distance_m = exact.total_distance_m;
+  a.objective = exact.objective;
+  a.lp_objective = solved ? lp->objective() : exact.objective;
+  a.pairs_solved = pairs.size();
+  a.support = support.size();
+  a.status = solved ? (status == Ipopt::Solve_Succeeded ? "solved" : "acceptable") : "ipopt status " + std::to_string(static_cast<int>(status));
+
+  if (solved) {
+    pair_start_.clear();
+    brigade_start_.clear();
+    building_start_.clear();
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const auto& p = problem.pairs[pairs[k]];
+      pair_start_[{key_of(problem.brigade_keys, p.brigade), key_of(problem.building_keys, p.building)}] = {lp->x()[k], lp->z()[k]};
+    }
+    for (std::size_t r = 0; r < lp->rows().size(); ++r) {
+      const auto& row = lp->rows()[r];
+      auto& starts = row.brigade ? brigade_start_ : building_start_;
+      starts[key_of(row.brigade ? problem.brigade_keys : problem.building_keys, row.index)] = lp->lambda()[r];
+    }
+  }
+  return a;
+}
+
+AssignmentProblem random_assignment_problem(std::uint64_t seed, int brigades, int buildings) {
+  std::mt19937_64 rng(seed);
+  AssignmentProblem p;
+  p.brigades = brigades;
+  std::uniform_int_distribution<int> need(1, 4);
+  for (int j = 0; j < buildings; ++j) p.need.push_back(need(rng));
+  const bool ties = std::bernoulli_distribution(0.5)(rng);
+  const double reach = std::uniform_real_distribution<double>(0.3, 1.0)(rng);
+  std::uniform_real_distribution<double> where(0, 3000);
+  std::vector<std::pair<double, double>> at_brigade, at_building;
+  for (int i = 0; i < brigades; ++i) at_brigade.emplace_back(where(rng), where(rng));
+  for (int j = 0; j < buildings; ++j) at_building.emplace_back(where(rng), where(rng));
+  for (int i = 0; i < brigades; ++i) {
+    for (int j = 0; j < buildings; ++j) {
+      if (!std::bernoulli_distribution(reach)(rng)) continue;
+      const auto& a = at_brigade[static_cast<std::size_t>(i)];
+      const auto& b = at_building[static_cast<std::size_t>(j)];
+      double d = std::hypot(a.first - b.first, a.second - b.second);
+      if (ties) d = 100 * std::round(d / 100);
+      p.pairs.push_back({i, j, d});
+    }
+  }
+  return p;
+}
+
+std::string check_assignment(const AssignmentProblem& problem, const Assignment& a) {
+  if (a.building_of.size() != static_cast<std::size_t>(problem.brigades)) return "building_of has " + std::to_string(a.building_of.size()) + " brigades";
+  std::vector<int> load(problem.need.size(), 0);
+  for (int i = 0; i < problem.brigades; ++i) {
+    const int j = a.building_of[static_cast<std::size_t>(i)];
+    if (j < 0) continue;
+    if (j >= static_cast<int>(problem.need.size())) return "brigade " + std::to_string(i) + " has building " + std::to_string(j) + ", out of range";
+    const bool allowed = std::any_of(problem.pairs.begin(), problem.pairs.end(), [&](const auto& p) { return p.brigade == i && p.building == j; });
+    if (!allowed) return "brigade " + std::to_string(i) + " -> building " + std::to_string(j) + " is not an allowed pair";
+    if (++load[static_cast<std::size_t>(j)] > problem.need[static_cast<std::size_t>(j)]) {
+      return "building " + std::to_string(j) + " has more brigades than its need " + std::to_string(problem.need[static_cast<std::size_t>(j)]);
+    }
+  }
+  return {};
+}
+
+}  // namespace fais::station
