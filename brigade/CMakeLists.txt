@@ -6,7 +6,6 @@ fais_add_library(NAME fais_brigade_core ALIAS fais::brigade_core
 # The brigade over DDS: kernel/sense in, agent/command out, feedback packed to comms.cfg.
 fais_add_library(NAME fais_brigade_node ALIAS fais::brigade_node
   SOURCES src/brigade_node.cpp
-  PUBLIC_LIBS fais::brigade_core fais::transport
-  PRIVATE_LIBS fais::kernel_comms)
+  PUBLIC_LIBS fais::brigade_core fais::agent_session)
 fais_add_process(NAME brigade SOURCES src/brigade_main.cpp
   LIBS fais::brigade_node fais::agent_session fais::gis_core CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -64,6 +64,8 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
   std::string strategy = "fais";
   app.add_option("--strategy", strategy, "fais (the paper's layers), b0 (Sample-Nearest) or null (never extinguishes)")
       ->check(CLI::IsMember({"fais", "b0", "null"}));
+  bool with_station = false;
+  app.add_flag("--with-station", with_station, "a FAIS station runs: it keeps its share of the radio (fais.station.radio-share)");
   app.add_option("--want", wanted, "agent id to ask for (default: any free fire brigade)");
   app.add_option("--map", map_dir, "the run's map folder: its config (extinguishing, tank, comms)")->required();
   app.add_option("--seed", seed, "the run's seed");
@@ -88,7 +90,8 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
                           : strategy == "null" ? fais::brigade::Team::kNull
                                                : fais::brigade::Team::kFais;
     fais::brigade::Brigade brigade(world, graph, me, brigade_config);
-    const fais::brigade::Channels channels = fais::brigade::channels_from(config, static_cast<int>(world.scenario.agents.size()));
+    const fais::brigade::Channels channels =
+        fais::agent::channels_from(config, fais::agent::radio_share(config, world, with_station, false));
     std::map<std::string, int> plans;
     int senses = 0;
     ThinkTimes think_wall;
@@ -100,7 +103,7 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
         ++senses;
         const auto t0 = Clock::now();
         const double cpu0 = thread_cpu_ms();
-        const fais::agent::Sense sense = fais::brigade::from_wire(wire);
+        const fais::agent::Sense sense = fais::agent::from_wire(wire);
         const fais::brigade::Decision decision = brigade.think(sense);
         const auto command = fais::brigade::to_command(me, sense.cycle, decision, brigade.feedback(decision), channels,
                                                        sense.cycle <= kSubscribeUntilCycle);

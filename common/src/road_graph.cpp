@@ -89,23 +89,28 @@ std::optional<RoadGraph::Path> RoadGraph::bfs_path(EntityId from, EntityId to, c
   return std::nullopt;
 }
 
-std::vector<int> RoadGraph::bfs_hops(EntityId from, const ArcMask& blocked) const {
-  std::vector<int> hops(ids_.size(), -1);
+std::vector<int> RoadGraph::bfs_hops(EntityId from, const ArcMask& blocked) const { return bfs_reach(from, blocked).hops; }
+
+RoadGraph::Reach RoadGraph::bfs_reach(EntityId from, const ArcMask& blocked) const {
+  Reach reach;
+  reach.hops.assign(ids_.size(), -1);
+  reach.metres.assign(ids_.size(), -1.0);
   const auto s = node_of(from);
-  if (!s) return hops;
-  std::deque<Node> queue{*s};
-  hops[*s] = 0;
-  while (!queue.empty()) {
-    const Node n = queue.front();
-    queue.pop_front();
+  if (!s) return reach;
+  std::vector<Node> queue{*s};
+  reach.hops[*s] = 0;
+  reach.metres[*s] = 0;
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const Node n = queue[head];
     for (ArcIndex i = first_arc_[n]; i < first_arc_[n + 1]; ++i) {
       const Node m = arcs_[i].to;
-      if (hops[m] >= 0 || blocked_arc(blocked, i)) continue;
-      hops[m] = hops[n] + 1;
+      if (reach.hops[m] >= 0 || blocked_arc(blocked, i)) continue;
+      reach.hops[m] = reach.hops[n] + 1;
+      reach.metres[m] = reach.metres[n] + arcs_[i].length_mm / 1000.0;
       queue.push_back(m);
     }
   }
-  return hops;
+  return reach;
 }
 
 std::optional<RoadGraph::Path> RoadGraph::shortest_path(EntityId from, EntityId to, const ArcMask& blocked) const {

@@ -87,4 +87,9 @@ std::vector<int> RoadKnowledge::hops_from(EntityId from, int cycle) const {
   return graph_.bfs_hops(from, mask(cycle, exempt));
 }
 
+RoadGraph::Reach RoadKnowledge::reach_from(EntityId from, int cycle) const {
+  const EntityId exempt[] = {from};
+  return graph_.bfs_reach(from, mask(cycle, exempt));
+}
+
 }  // namespace fais::agent

@@ -51,6 +51,13 @@ public:
   std::optional<Path> bfs_path(EntityId from, EntityId to, const ArcMask& blocked = {}) const;
   /// Hops from `from` to every node (-1 where unreachable): the BFS the station uses for domains.
   std::vector<int> bfs_hops(EntityId from, const ArcMask& blocked = {}) const;
+  /// One BFS: hops to every node (-1: unreachable) and the length in metres of the BFS path to it,
+  /// the path an agent planning by BFS would take (ties as in bfs_path).
+  struct Reach {
+    std::vector<int> hops;
+    std::vector<double> metres;
+  };
+  Reach bfs_reach(EntityId from, const ArcMask& blocked = {}) const;
   /// Shortest path by length (Dijkstra), or nullopt when unreachable.
   std::optional<Path> shortest_path(EntityId from, EntityId to, const ArcMask& blocked = {}) const;
 

@@ -46,6 +46,10 @@ public:
   /// Hops to every area over what may be open (-1: unreachable), e.g. for a brigade's domain.
   std::vector<int> hops_from(EntityId from, int cycle) const;
 
+  /// What one breadth-first search from `from` reaches over what may be open at `cycle`
+  /// (RoadGraph::bfs_reach): the station's domain of a brigade (issue 13, item 3).
+  RoadGraph::Reach reach_from(EntityId from, int cycle) const;
+
   const RoadGraph& graph() const { return graph_; }
 
 private:
