@@ -12,10 +12,10 @@ fais_add_library(NAME fais_launch ALIAS fais::launch
 
 fais_add_process(NAME fais_run SOURCES src/run_main.cpp LIBS fais::launch fais::transport CLI11::CLI11)
 # fais_run starts these from build/bin.
-add_dependencies(fais_run gis kernel firesim scripted_agent brigade)
+add_dependencies(fais_run gis kernel firesim scripted_agent brigade station)
 
 # fais_node is `./fais node`: the firesim and agents of a run started elsewhere (fais run --remote).
 target_sources(fais_launch PRIVATE src/node.cpp)
 fais_add_process(NAME fais_node SOURCES src/node_main.cpp LIBS fais::launch fais::transport CLI11::CLI11)
 # fais_node starts these from build/bin.
-add_dependencies(fais_node firesim scripted_agent brigade)
+add_dependencies(fais_node firesim scripted_agent brigade station)

@@ -40,7 +40,7 @@ Brigade::Brigade(const World& world, const RoadGraph& graph, EntityId me, Brigad
   for (const Refuge& r : world.scenario.refuges) refuges_.push_back(r.building);
   refill_points_ = refuges_;
   refill_points_.insert(refill_points_.end(), world.scenario.hydrants.begin(), world.scenario.hydrants.end());
-  if (config_.team == Team::kSampleNearest) {
+  if (config_.team == Team::kSampleNearest || config_.team == Team::kSampleStation) {
     // One sector per brigade; the i-th brigade by id takes sector i (ADF assigns clusters to
     // agents; by id keeps it deterministic without talking).
     std::vector<EntityId> brigades;
@@ -290,11 +290,18 @@ Decision Brigade::decide_sample_nearest() {
     if (!goal) goal = nearest_of(world_.scenario.hydrants);
     if (goal) return walk(Plan::kRefill, *goal, kNoEntity, false);
   }
-  // Burning buildings it knows in its sector, else all; infernos last, then the nearest.
+  // B2: the station's building while it burns (ADF's sample brigade takes the allocator's target).
   std::vector<EntityId> candidates;
-  for (const EntityId fire : beliefs_.fires()) {
-    const auto index = static_cast<std::size_t>(world_.map.building(fire) - world_.map.buildings.data());
-    if (index < sector_of_building_.size() && sector_of_building_[index] == my_sector_) candidates.push_back(fire);
+  if (const auto& mission = beliefs_.mission(); config_.team == Team::kSampleStation && mission && beliefs_.cycle() <= mission->until_cycle) {
+    const agent::BuildingBelief* b = beliefs_.building(mission->target);
+    if (b != nullptr && b->fieryness >= 1 && b->fieryness <= 3) candidates.push_back(mission->target);
+  }
+  // Else burning buildings it knows in its sector, else all; infernos last, then the nearest.
+  if (candidates.empty()) {
+    for (const EntityId fire : beliefs_.fires()) {
+      const auto index = static_cast<std::size_t>(world_.map.building(fire) - world_.map.buildings.data());
+      if (index < sector_of_building_.size() && sector_of_building_[index] == my_sector_) candidates.push_back(fire);
+    }
   }
   if (candidates.empty()) candidates = beliefs_.fires();
   std::optional<EntityId> target;

@@ -62,8 +62,9 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
   std::filesystem::path report_file;
   int timeout_s = 120;
   std::string strategy = "fais";
-  app.add_option("--strategy", strategy, "fais (the paper's layers), b0 (Sample-Nearest) or null (never extinguishes)")
-      ->check(CLI::IsMember({"fais", "b0", "null"}));
+  app.add_option("--strategy", strategy,
+                 "fais (the paper's layers), b0 (Sample-Nearest), b2 (Sample-Nearest obeying the B2 station) or null (never extinguishes)")
+      ->check(CLI::IsMember({"fais", "b0", "b2", "null"}));
   bool with_station = false;
   app.add_flag("--with-station", with_station, "a FAIS station runs: it keeps its share of the radio (fais.station.radio-share)");
   app.add_option("--want", wanted, "agent id to ask for (default: any free fire brigade)");
@@ -86,7 +87,8 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
     std::cout << "brigade: controls agent " << me << std::endl;
 
     fais::brigade::BrigadeConfig brigade_config = fais::brigade::BrigadeConfig::from(config);
-    brigade_config.team = strategy == "b0" ? fais::brigade::Team::kSampleNearest
+    brigade_config.team = strategy == "b0"     ? fais::brigade::Team::kSampleNearest
+                          : strategy == "b2"   ? fais::brigade::Team::kSampleStation
                           : strategy == "null" ? fais::brigade::Team::kNull
                                                : fais::brigade::Team::kFais;
     fais::brigade::Brigade brigade(world, graph, me, brigade_config);

@@ -35,11 +35,19 @@ RunContext make_run_context(const World& world, const RunSettings& settings) {
   run.cache_dir = settings.cache_dir.empty() ? std::filesystem::path() : std::filesystem::absolute(settings.cache_dir);
   run.agents = team_agents(world, settings);  // refuses more agents than the scenario has
   for (const AgentStart& a : world.scenario.agents) {
-    if (settings.station && a.kind == AgentKind::kFireStation) run.stations.insert(a.id);
+    if ((settings.station || runs_station(settings)) && a.kind == AgentKind::kFireStation) run.stations.insert(a.id);
   }
+  for (const std::string& module : settings.without) {
+    if (module != "station") throw InputError("--without: '" + module + "' is not a module that can be switched off (station)");
+  }
+  if (settings.without.contains("station") && settings.team != "fais") {
+    throw InputError("--without station: only team fais has a station to leave out (this run's team is " + settings.team + ")");
+  }
+  run.without = settings.without;
+  if (!settings.station_config.empty()) run.station_config = std::filesystem::absolute(settings.station_config);
   run.drop_data = parse_drops(settings.drops);
-  if (settings.team != "scripted" && settings.team != "fais" && settings.team != "b0" && settings.team != "null") {
-    throw InputError("--team: '" + settings.team + "' is none of scripted, fais, b0, null");
+  if (settings.team != "scripted" && settings.team != "fais" && settings.team != "b0" && settings.team != "b2" && settings.team != "null") {
+    throw InputError("--team: '" + settings.team + "' is none of scripted, fais, b0, b2, null");
   }
   run.team = settings.team;
   // Read once: process_argv needs it for every agent (100 of them at a full team).
@@ -77,9 +85,14 @@ void apply_niceness(const std::string& process, int pid) {
   if (const int nice = niceness_of(process); nice != 0) ::setpriority(PRIO_PROCESS, static_cast<id_t>(pid), nice);
 }
 
+bool runs_station(const RunSettings& settings) {
+  if (settings.agents == 0) return false;
+  return (settings.team == "fais" && !settings.without.contains("station")) || settings.team == "b2";
+}
+
 std::vector<EntityId> team_agents(const World& world, const RunSettings& settings) {
   std::vector<EntityId> out = first_brigades(world, settings.agents);
-  if (settings.station) {
+  if (settings.station || runs_station(settings)) {
     for (const auto& a : world.scenario.agents) {
       if (a.kind == AgentKind::kFireStation) out.push_back(a.id);
     }
@@ -112,7 +125,8 @@ std::filesystem::path drop_report_file(const RunContext& run, const std::string&
 std::string brigade_executable(const RunContext& run) { return run.team != "scripted" ? "brigade" : "scripted_agent"; }
 
 std::string agent_executable(const RunContext& run, EntityId agent) {
-  return run.stations.contains(agent) ? "scripted_agent" : brigade_executable(run);
+  if (!run.stations.contains(agent)) return brigade_executable(run);
+  return run.team == "fais" || run.team == "b2" ? "station" : "scripted_agent";
 }
 
 std::vector<std::string> fork_server_argv(const RunContext& run) {
@@ -143,10 +157,19 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
     if (!run.cache_dir.empty()) add({"--cache", run.cache_dir.string()});
     if (restart) add({"--resume"});
     if (!restart && run.firesim_crash_after_update) add({"--crash-after-update", std::to_string(*run.firesim_crash_after_update)});
+  } else if (process.starts_with("agent_") && exe == "station") {
+    const std::string id = process.substr(6);
+    add({"--team", run.team, "--want", id, "--map", run.map_dir.string(), "--seed", std::to_string(run.seed), "--report",
+         (run.dir / (process + ".json")).string(), "--config", run.station_config.string(), "--timeout", "120"});
+    const FlowLimit flow = agent_flow_limit(*run.map_config, run.mode);
+    add({"--flow-limit", std::to_string(flow.bytes) + "/" + std::to_string(flow.period_ms)});
   } else if (process.starts_with("agent_") && exe == "brigade") {
     const std::string id = process.substr(6);
     add({"--strategy", run.team, "--want", id, "--map", run.map_dir.string(), "--seed", std::to_string(run.seed), "--report",
          (run.dir / (process + ".json")).string(), "--timeout", "120"});
+    if (std::any_of(run.stations.begin(), run.stations.end(), [&](EntityId s) { return agent_executable(run, s) == "station"; })) {
+      add({"--with-station"});
+    }
     const FlowLimit flow = agent_flow_limit(*run.map_config, run.mode);
     add({"--flow-limit", std::to_string(flow.bytes) + "/" + std::to_string(flow.period_ms)});
   } else if (process.starts_with("agent_")) {

@@ -140,6 +140,10 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
   if (run.udp_only) r["options"]["udp_only"] = true;
   if (options.scenario) r["options"]["scenario"] = run.scenario->string();
   if (options.cycles) r["options"]["cycles"] = *options.cycles;
+  if (!run.without.empty()) r["options"]["without"] = run.without;
+  if (!run.stations.empty() && agent_executable(run, *run.stations.begin()) == "station") {
+    r["options"]["station_config"] = run.station_config.string();
+  }
   r["faults"] = {{"noise", options.noise}, {"drop", run.drop_data}, {"kill", options.kills}, {"events", json::array()}};
   r["started"] = local_time("%Y-%m-%dT%H:%M:%S%z");
   r["status"] = "running";

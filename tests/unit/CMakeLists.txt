@@ -51,5 +51,5 @@ fais_add_unit_test(NAME fais_brigade_node_unit_tests
 # independent of ours: Debian's libglpk-dev), valuation on hand-made layouts (issue 13).
 find_library(GLPK_LIBRARY glpk REQUIRED)  # Debian's glpk ships no .pc file
 fais_add_unit_test(NAME fais_station_unit_tests
-  SOURCES station/test_assignment.cpp
-  LIBS fais::station_core ${GLPK_LIBRARY})
+  SOURCES station/test_assignment.cpp station/test_valuation.cpp station/test_station.cpp
+  LIBS fais::station_core fais::brigade_core ${GLPK_LIBRARY})

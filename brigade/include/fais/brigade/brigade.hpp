@@ -26,9 +26,10 @@ namespace fais::brigade {
 using agent::RoadKnowledge;  // shared with the station (agents/core)
 
 /// Who plays the brigade: FAIS (the paper's layers), B0 Sample-Nearest (strategies.md 1.1 and
-/// 1.7: the current ADF sample's fire logic, no coordination), or B-null (never extinguishes:
-/// the damage a scenario does by itself).
-enum class Team { kFais, kSampleNearest, kNull };
+/// 1.7: the current ADF sample's fire logic, no coordination), B2 Sample-Station (B0's brigade
+/// that goes where the B2 station sends it), or B-null (never extinguishes: the damage a
+/// scenario does by itself).
+enum class Team { kFais, kSampleNearest, kSampleStation, kNull };
 
 struct BrigadeConfig {
   Team team = Team::kFais;

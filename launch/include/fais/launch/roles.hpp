@@ -40,9 +40,13 @@ struct RunSettings {
   bool udp_only = false;                          ///< every process leaves shared memory out (tshark sees only UDP)
   /// Brigades: the first N fire brigades of the scenario, played by `team`.
   int agents = 0;
-  /// Also the scenario's fire stations as scripted agents (--station): a whole team, brigades
-  /// and station, until the FAIS station exists.
+  /// Also the scenario's fire stations as scripted agents (--station) with the scripted team;
+  /// teams fais and b2 run their station whenever they run brigades (runs_station).
   bool station = false;
+  /// Modules switched off (--without): "station" (FAIS brigades alone).
+  std::set<std::string> without;
+  /// The FAIS station's settings file; empty: station/station.cfg in the source tree.
+  std::filesystem::path station_config;
   std::vector<std::string> drops;                 ///< --drop specs (faults.hpp)
   /// The run's one start-up deadline, from the launcher's start: every process it starts must
   /// have the map and have joined by then (--start-by), and the kernel starts at it with whoever
@@ -75,7 +79,8 @@ struct RunContext {
   std::string mode = "lockstep";
   /// The agents of the run, which the kernel waits for: team_agents(world, settings).
   std::vector<EntityId> agents;
-  std::set<EntityId> stations;                    ///< scripted agents that are fire stations
+  std::set<EntityId> stations;                    ///< the run's fire station agents (scripted, or the team's station)
+  std::filesystem::path station_config;           ///< RunSettings::station_config, absolute
   /// Transport loss per process group ("gis", "kernel", "firesim", "agents"), percent of DATA.
   std::map<std::string, int> drop_data;
   std::vector<std::filesystem::path> kernel_configs;  ///< cfg overlays for the kernel (--noise)
@@ -86,7 +91,11 @@ struct RunContext {
   std::shared_ptr<const Config> map_config;        ///< the map's config with the run's seed
   std::optional<int> firesim_crash_after_update;  ///< --kill firesim@N:after-update: its first run crashes there
   std::string team = "fais";                      ///< RunSettings::team
+  std::set<std::string> without;                  ///< RunSettings::without
 };
+
+/// The team's own station runs: teams fais (unless --without station) and b2, with brigades.
+bool runs_station(const RunSettings& settings);
 
 /// The context of a run on `world` from `settings` (dir left empty: each host's own folder;
 /// bin_dir the running executable's folder, build/bin).
@@ -113,8 +122,8 @@ inline constexpr int kAgentNiceness = 10;
 int niceness_of(const std::string& process);
 /// Sets `pid`'s niceness to niceness_of(process) (raising one's own child's is never refused).
 void apply_niceness(const std::string& process, int pid);
-/// The agent processes of a run: first_brigades(settings.agents), then with --station every
-/// fire station of the scenario.
+/// The agent processes of a run: first_brigades(settings.agents), then with --station or
+/// runs_station every fire station of the scenario.
 std::vector<EntityId> team_agents(const World& world, const RunSettings& settings);
 
 /// The command line of one process: "gis", "kernel", "firesim" or "agent_<id>". `restart`:

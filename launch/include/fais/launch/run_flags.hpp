@@ -55,9 +55,13 @@ inline void add_run_settings_flags(CLI::App& app, RunSettings& s, std::filesyste
   }
   app.add_option("--team", s.team,
                  node ? "the run's --team"
-                      : "who plays the brigades: fais (default: the FAIS brigade), b0 (Sample-Nearest), null (brigades that never "
-                        "extinguish) or scripted (random walkers that spray what they pass: the test team)")
-      ->check(CLI::IsMember({"scripted", "fais", "b0", "null"}));
+                      : "who plays the brigades: fais (default: FAIS brigades and the FAIS station), b0 (Sample-Nearest), b2 "
+                        "(Sample-Station: the B2 station and B0 brigades that obey it), null (brigades that never extinguish) or "
+                        "scripted (random walkers that spray what they pass: the test team)")
+      ->check(CLI::IsMember({"scripted", "fais", "b0", "b2", "null"}));
+  app.add_option("--without", s.without, node ? "the run's --without" : "switch a module of team fais off: station (FAIS brigades alone)")
+      ->check(CLI::IsMember({"station"}));
+  app.add_option("--station-config", s.station_config, "the FAIS station's settings (default: station/station.cfg)")->check(CLI::ExistingFile);
   app.add_option("--start-timeout", s.start_timeout_s,
                  "seconds from now by which every process must have the map and have joined (one deadline for all; default 120)")
       ->check(CLI::PositiveNumber);
@@ -68,6 +72,7 @@ inline void finish_run_settings(const CLI::App& app, RunSettings& s, const std::
   if (s.map_dir.empty()) s.map_dir = root / "maps" / "kobe";
   if (app.count("--runs") == 0) s.runs_dir = root / "runs";
   s.cache_dir = root / ".cache" / "view_factors";
+  if (s.station_config.empty()) s.station_config = root / "station" / "station.cfg";
 }
 
 }  // namespace fais::launch

@@ -1,0 +1,115 @@
+#pragma once
+// The FAIS fire station (paper, section 5), DDS-free: each cycle a Sense goes in and the missions
+// to say come out. It builds its world model from its own senses and the brigades' feedback
+// (agent::AgentWorld: fire reports, closed roads, each brigade's state), never ground truth.
+//   1. Missions end: their time ran out, or their building is believed out (the brigade drops it
+//      too: its target-out rule), and the brigade is free again.
+//   2. Free brigades: heard from lately, not refilling nor hurt, water for a useful shot, no mission.
+//   3. Domains: one BFS per free brigade over the roads the station believes open (agent domain).
+//   4. Value: V(b) of every building believed burning (valuation.hpp, hull.hpp).
+//   5. Critical section (the first critical_cycles): every free brigade to the best building it
+//      can reach. After it: the candidates (the most valuable buildings) go to the free brigades
+//      as the Ipopt assignment (assignment.hpp), each building at most its need.
+// B2 Sample-Station (strategies.md 1.1, 1.7) is the same station with step 4-5 replaced: each
+// reported fire, by id, to the nearest free brigade, one per building, and a brigade is free again
+// only after a full refill.
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "fais/agent/agent_world.hpp"
+#include "fais/agent/road_knowledge.hpp"
+#include "fais/core/config.hpp"
+#include "fais/core/road_graph.hpp"
+#include "fais/station/assignment.hpp"
+#include "fais/station/valuation.hpp"
+
+namespace fais::station {
+
+enum class StationTeam { kFais, kSampleStation };
+
+struct StationConfig {
+  StationTeam team = StationTeam::kFais;
+  ValuationConfig value;
+  int candidates = 20;         ///< the most valuable buildings offered to the assignment
+  int mission_cycles = 10;     ///< a mission's time; after it the brigade is free
+  int critical_cycles = 3;     ///< the critical section: the first cycles with fires known
+  int report_max_age = 10;     ///< a brigade not heard from for longer is not counted free
+  /// A building's need: one brigade per this much floor area (m^2), times 1, 1.5, 2 for
+  /// fieryness 1, 2, 3, between 1 and need_max (the prediction issue replaces it with water need).
+  double need_area_m2 = 1000;
+  int need_max = 4;
+  int useful_shot_l = 333;     ///< less water than this: the brigade is refilling, not free
+  int tank_max_l = 15000;      ///< B2: free again after a full refill
+  LpOptions lp;
+  /// From the map's config (fire keys) and the station's config file (`station.*` keys).
+  static StationConfig from(const Config& map_config, const Config& station_config);
+};
+
+/// What the station did in one cycle, for its log and report.
+struct StationCycle {
+  int cycle = 0;
+  int fires = 0;         ///< buildings believed burning
+  int free = 0;          ///< free brigades
+  int candidates = 0;
+  int missions = 0;      ///< new missions
+  bool critical = false;
+  Assignment assignment;  ///< the last solve (after the critical section)
+  double think_ms = 0;
+};
+
+class Station {
+public:
+  /// `world` and `graph` (of world.map) must outlive the station.
+  Station(const World& world, const RoadGraph& graph, EntityId me, StationConfig config = {});
+
+  /// One cycle: the new missions, most valuable first.
+  std::vector<agent::Mission> think(const agent::Sense& sense);
+  /// Missions that could not be said this cycle (over the budget): their brigades stay free.
+  void unsent(const std::vector<agent::Mission>& missions);
+
+  const agent::AgentWorld& beliefs() const { return beliefs_; }
+  const StationCycle& last_cycle() const { return last_; }
+  /// The missions the station believes running, by brigade.
+  const std::map<EntityId, agent::Mission>& missions() const { return missions_; }
+  /// Free brigades at the current cycle, by id.
+  std::vector<EntityId> free_brigades() const;
+  /// V(b) at the current beliefs for every building believed burning, with no brigade distances.
+  double value_of(EntityId building, double distance_sum_m) const;
+  /// need(b) at the current beliefs.
+  int need_of(EntityId building) const;
+
+private:
+  struct BrigadeView {
+    EntityId position = kNoEntity;
+    int water_l = 0;
+    int damage = 0;
+    agent::Activity activity = agent::Activity::kIdle;
+    int heard_cycle = -1;
+  };
+  std::map<EntityId, BrigadeView> brigades() const;
+  void end_missions();
+  std::vector<agent::Mission> assign_fais(const std::vector<EntityId>& free);
+  std::vector<agent::Mission> assign_sample(const std::vector<EntityId>& free);
+  agent::Mission mission_for(EntityId brigade, EntityId building, int until_cycle);
+
+  const World& world_;
+  const RoadGraph& graph_;
+  EntityId me_;
+  StationConfig config_;
+  agent::AgentWorld beliefs_;
+  agent::RoadKnowledge roads_;
+  Neighbourhood near_;
+  LpAssigner lp_;
+  std::map<EntityId, agent::Mission> missions_;
+  std::set<EntityId> refilling_;  ///< B2: brigades free again only when full
+  std::map<EntityId, EntityId> start_of_;  ///< brigade -> where the scenario put it
+  std::vector<EntityId> brigade_ids_;
+  std::optional<int> first_fire_cycle_;  ///< the critical section counts from it
+  StationCycle last_;
+};
+
+}  // namespace fais::station

@@ -1,0 +1,263 @@
+#include "fais/station/station.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "fais/station/hull.hpp"
+
+namespace fais::station {
+
+StationConfig StationConfig::from(const Config& map_config, const Config& station_config) {
+  StationConfig c;
+  c.value = ValuationConfig::from(station_config);
+  c.candidates = static_cast<int>(station_config.get_int("station.candidates", c.candidates));
+  c.mission_cycles = static_cast<int>(station_config.get_int("station.mission-cycles", c.mission_cycles));
+  c.critical_cycles = static_cast<int>(station_config.get_int("station.critical-cycles", c.critical_cycles));
+  c.report_max_age = static_cast<int>(station_config.get_int("station.report-max-age", c.report_max_age));
+  c.need_area_m2 = station_config.get_double("station.need.area-per-brigade", c.need_area_m2);
+  c.need_max = static_cast<int>(station_config.get_int("station.need.max", c.need_max));
+  const int max_sum = static_cast<int>(map_config.get_int("fire.extinguish.max-sum", 1000));
+  c.useful_shot_l = std::max(1, max_sum / 3);  // as the brigades' water urge (urges.hpp)
+  c.tank_max_l = static_cast<int>(map_config.get_int("fire.tank.maximum", c.tank_max_l));
+  return c;
+}
+
+Station::Station(const World& world, const RoadGraph& graph, EntityId me, StationConfig config)
+    : world_(world),
+      graph_(graph),
+      me_(me),
+      config_(config),
+      beliefs_(world, me),
+      roads_(graph),
+      near_(world.map, config.value.neighbour_radius_m),
+      lp_(config.lp) {
+  for (const AgentStart& a : world.scenario.agents) {
+    if (a.kind != AgentKind::kFireBrigade) continue;
+    brigade_ids_.push_back(a.id);
+    start_of_[a.id] = a.location;
+  }
+  std::sort(brigade_ids_.begin(), brigade_ids_.end());
+}
+
+std::map<EntityId, Station::BrigadeView> Station::brigades() const {
+  // What the station knows of each brigade: its feedback, else where the scenario put it.
+  std::map<EntityId, BrigadeView> out;
+  for (const EntityId id : brigade_ids_) {
+    BrigadeView v;
+    v.position = start_of_.at(id);
+    v.water_l = config_.tank_max_l;
+    const auto it = beliefs_.agents().find(id);
+    if (it != beliefs_.agents().end()) {
+      const agent::AgentReport& r = it->second;
+      v.position = r.position;
+      v.water_l = r.water_l;
+      v.damage = r.damage;
+      v.activity = r.activity;
+      v.heard_cycle = r.cycle;
+    }
+    out[id] = v;
+  }
+  return out;
+}
+
+std::vector<EntityId> Station::free_brigades() const {
+  std::vector<EntityId> free;
+  const int cycle = beliefs_.cycle();
+  for (const auto& [id, v] : brigades()) {
+    if (missions_.contains(id)) continue;
+    // Unheard brigades count free only at the start, before anyone could speak (radio from
+    // kernel.agents.ignoreuntil): afterwards silence means it is out of reach or gone.
+    if (v.heard_cycle < 0 && cycle > config_.report_max_age) continue;
+    if (v.heard_cycle >= 0 && cycle - v.heard_cycle > config_.report_max_age) continue;
+    if (v.activity == agent::Activity::kRefilling || v.activity == agent::Activity::kToRefuge) continue;
+    if (v.water_l < config_.useful_shot_l) continue;
+    if (refilling_.contains(id)) continue;
+    if (graph_.node_of(v.position) == std::nullopt) continue;
+    free.push_back(id);
+  }
+  return free;
+}
+
+int Station::need_of(EntityId building) const {
+  const Building* b = world_.map.building(building);
+  const agent::BuildingBelief* belief = beliefs_.building(building);
+  if (b == nullptr) return 1;
+  const int fieryness = belief ? belief->fieryness : 1;
+  const double factor = fieryness >= 3 ? 2.0 : fieryness == 2 ? 1.5 : 1.0;
+  const double need = std::ceil(b->total_area_m2() * factor / std::max(1.0, config_.need_area_m2));
+  return std::clamp(static_cast<int>(need), 1, std::max(1, config_.need_max));
+}
+
+double Station::value_of(EntityId building, double distance_sum_m) const {
+  const Building* b = world_.map.building(building);
+  if (b == nullptr) return 0;
+  const int index = static_cast<int>(b - world_.map.buildings.data());
+  std::vector<Point> neighbours_burning;
+  for (const int j : near_.of(index)) {
+    const Building& n = world_.map.buildings[static_cast<std::size_t>(j)];
+    if (believed_burning(beliefs_, n.id)) neighbours_burning.push_back(n.centroid);
+  }
+  std::vector<Point> burning;
+  for (const EntityId f : beliefs_.fires()) burning.push_back(world_.map.building(f)->centroid);
+  const double hv = hull_value(b->centroid, neighbours_burning, burning, config_.value);
+  return building_value(config_.value, unburnt_neighbours(world_.map, near_, beliefs_, index), hv, distance_sum_m);
+}
+
+void Station::end_missions() {
+  const int cycle = beliefs_.cycle();
+  std::erase_if(missions_, [&](const auto& entry) {
+    const agent::Mission& m = entry.second;
+    if (cycle > m.until_cycle) return true;                // its time is up: free (the brigade drops it too)
+    return !believed_burning(beliefs_, m.target);          // out: the brigade's target-out rule
+  });
+  if (config_.team == StationTeam::kSampleStation) {
+    // B2: a brigade that went to refill is free again only once full.
+    for (const auto& [id, v] : brigades()) {
+      if (v.water_l < config_.useful_shot_l || v.activity == agent::Activity::kRefilling) refilling_.insert(id);
+      if (v.water_l >= config_.tank_max_l) refilling_.erase(id);
+    }
+  }
+}
+
+agent::Mission Station::mission_for(EntityId brigade, EntityId building, int until_cycle) {
+  agent::Mission m{brigade, building, kNoEntity, until_cycle};
+  missions_[brigade] = m;
+  return m;
+}
+
+std::vector<agent::Mission> Station::think(const agent::Sense& sense) {
+  const auto t0 = std::chrono::steady_clock::now();
+  beliefs_.update(sense);
+  const int cycle = sense.cycle;
+  for (const auto& [road, belief] : beliefs_.roads()) {
+    if (belief.state == agent::RoadState::kClosed) {
+      roads_.mark_closed(road, belief.seen_cycle);
+    } else {
+      roads_.mark_open(road);
+    }
+  }
+  end_missions();
+  last_ = StationCycle{};
+  last_.cycle = cycle;
+  last_.fires = static_cast<int>(beliefs_.fires().size());
+  const std::vector<EntityId> free = free_brigades();
+  last_.free = static_cast<int>(free.size());
+  std::vector<agent::Mission> out;
+  if (!free.empty() && last_.fires > 0) {
+    out = config_.team == StationTeam::kSampleStation ? assign_sample(free) : assign_fais(free);
+  }
+  last_.missions = static_cast<int>(out.size());
+  last_.think_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+void Station::unsent(const std::vector<agent::Mission>& missions) {
+  for (const agent::Mission& m : missions) {
+    const auto it = missions_.find(m.brigade);
+    if (it != missions_.end() && it->second == m) missions_.erase(it);
+  }
+}
+
+std::vector<agent::Mission> Station::assign_fais(const std::vector<EntityId>& free) {
+  const int cycle = beliefs_.cycle();
+  const auto views = brigades();
+  // Domains: what each free brigade can reach, and how far, over the roads believed open.
+  std::vector<RoadGraph::Reach> reach;
+  for (const EntityId id : free) reach.push_back(roads_.reach_from(views.at(id).position, cycle));
+  // V(b) for every building believed burning: J = the free brigades whose domain holds b.
+  struct Candidate {
+    EntityId building;
+    RoadGraph::Node node;
+    double value;
+  };
+  std::vector<Candidate> candidates;
+  for (const EntityId fire : beliefs_.fires()) {
+    const auto node = graph_.node_of(fire);
+    if (!node) continue;
+    double sum = 0;
+    bool reachable = false;
+    for (const auto& r : reach) {
+      if (r.hops[*node] < 0) continue;
+      sum += r.metres[*node];
+      reachable = true;
+    }
+    if (!reachable) continue;  // offered to nobody: outside every domain
+    candidates.push_back({fire, *node, value_of(fire, sum)});
+  }
+  std::sort(candidates.begin(), candidates.end(),
+            [](const Candidate& a, const Candidate& b) { return a.value != b.value ? a.value > b.value : a.building < b.building; });
+  if (candidates.size() > static_cast<std::size_t>(config_.candidates)) candidates.resize(static_cast<std::size_t>(config_.candidates));
+  last_.candidates = static_cast<int>(candidates.size());
+  if (candidates.empty()) return {};
+
+  // The critical section: the first critical_cycles cycles with a fire known (the paper's
+  // start-up, when the first minutes decide whether a fire can still be held).
+  if (!first_fire_cycle_) first_fire_cycle_ = cycle;
+  std::vector<agent::Mission> out;
+  if (cycle < *first_fire_cycle_ + config_.critical_cycles) {
+    last_.critical = true;
+    for (std::size_t i = 0; i < free.size(); ++i) {
+      for (const Candidate& c : candidates) {  // the best one it can reach
+        if (reach[i].hops[c.node] < 0) continue;
+        out.push_back(mission_for(free[i], c.building, cycle + config_.mission_cycles));
+        break;
+      }
+    }
+    return out;
+  }
+
+  AssignmentProblem problem;
+  problem.brigades = static_cast<int>(free.size());
+  for (const EntityId id : free) problem.brigade_keys.push_back(id);
+  for (const Candidate& c : candidates) {
+    problem.need.push_back(need_of(c.building));
+    problem.building_keys.push_back(c.building);
+  }
+  for (std::size_t i = 0; i < free.size(); ++i) {
+    for (std::size_t j = 0; j < candidates.size(); ++j) {
+      const auto node = candidates[j].node;
+      if (reach[i].hops[node] < 0) continue;
+      problem.pairs.push_back({static_cast<int>(i), static_cast<int>(j), reach[i].metres[node]});
+    }
+  }
+  last_.assignment = lp_.solve(problem);
+  // Most valuable first: the order the budget cuts.
+  for (std::size_t j = 0; j < candidates.size(); ++j) {
+    for (std::size_t i = 0; i < free.size(); ++i) {
+      if (last_.assignment.building_of[i] == static_cast<int>(j)) {
+        out.push_back(mission_for(free[i], candidates[j].building, cycle + config_.mission_cycles));
+      }
+    }
+  }
+  return out;
+}
+
+std::vector<agent::Mission> Station::assign_sample(const std::vector<EntityId>& free) {
+  // strategies.md 1.1 (ADF's SampleFireTargetAllocator): each reported fire, one brigade per
+  // building, to the nearest free brigade; the mission lasts until the building is out.
+  const int cycle = beliefs_.cycle();
+  const auto views = brigades();
+  std::vector<RoadGraph::Reach> reach;
+  for (const EntityId id : free) reach.push_back(roads_.reach_from(views.at(id).position, cycle));
+  std::vector<bool> taken(free.size(), false);
+  std::set<EntityId> worked;
+  for (const auto& [id, m] : missions_) worked.insert(m.target);
+  std::vector<agent::Mission> out;
+  for (const EntityId fire : beliefs_.fires()) {
+    if (worked.contains(fire)) continue;
+    const auto node = graph_.node_of(fire);
+    if (!node) continue;
+    std::optional<std::size_t> best;
+    for (std::size_t i = 0; i < free.size(); ++i) {
+      if (taken[i] || reach[i].hops[*node] < 0) continue;
+      if (!best || reach[i].metres[*node] < reach[*best].metres[*node]) best = i;
+    }
+    if (!best) continue;
+    taken[*best] = true;
+    out.push_back(mission_for(free[*best], fire, cycle + 10000));
+  }
+  return out;
+}
+
+}  // namespace fais::station

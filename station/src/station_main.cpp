@@ -1,0 +1,135 @@
+// station: the FAIS fire station (the paper's section 5, fais/station/station.hpp) as its own
+// process. It joins the kernel as the scenario's fire station, builds its world model from its
+// senses and the brigades' feedback, and each cycle says missions to free brigades within its
+// share of the radio. At the end it writes a JSON report: missions said and left unsaid, the
+// assignment's solve times, the critical section's cycles.
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "fais/agent/session.hpp"
+#include "fais/agent/wire.hpp"
+#include "fais/core/stop_signal.hpp"
+#include "fais/gis/map_loader.hpp"
+#include "fais/station/station.hpp"
+#include "fais/station/station_node.hpp"
+#include "fais/transport/node_flags.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+
+/// Radio subscriptions count from kernel.agents.ignoreuntil (3): ask in each of the first cycles.
+constexpr int kSubscribeUntilCycle = 5;
+
+double median_of(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+int station_main(int argc, char** argv) {
+  fais::StopLatch stop;
+  fais::StopSignal signals([&](int) { stop.stop(); });
+  CLI::App app{"station: the FAIS fire station (valuation, domains, Ipopt mission assignment)", "station"};
+  fais::transport::NodeFlags flags;
+  int wanted = -1;
+  std::filesystem::path map_dir;
+  std::filesystem::path station_config_file;
+  std::optional<std::uint64_t> seed;
+  std::filesystem::path report_file;
+  int timeout_s = 120;
+  std::string team = "fais";
+  app.add_option("--team", team, "fais (value, domains, Ipopt assignment) or b2 (Sample-Station: nearest free brigade per fire)")
+      ->check(CLI::IsMember({"fais", "b2"}));
+  app.add_option("--want", wanted, "agent id to ask for (default: any free fire station)");
+  app.add_option("--map", map_dir, "the run's map folder: its config (extinguishing, tank, comms)")->required();
+  app.add_option("--config", station_config_file, "the station's settings (station/station.cfg)")->required()->check(CLI::ExistingFile);
+  app.add_option("--seed", seed, "the run's seed");
+  app.add_option("--report", report_file, "JSON report written at the end");
+  app.add_option("--timeout", timeout_s, "seconds without a sense before giving up");
+  fais::transport::add_node_flags(app, flags);
+  return fais::transport::guarded_main(app, argc, argv, [&] {
+    const fais::Config config = fais::gis::load_map_config(map_dir, seed);
+    const fais::Config station_config = fais::Config::load(station_config_file);
+    fais::station::StationConfig settings = fais::station::StationConfig::from(config, station_config);
+    settings.team = team == "b2" ? fais::station::StationTeam::kSampleStation : fais::station::StationTeam::kFais;
+    fais::transport::Participant participant(flags.participant("station"));
+    fais::agent::Session session(participant, "station", wanted);
+    fais::gis::ReceiveHooks hooks;
+    hooks.keep_going = [&] { return !stop.stopped(); };
+    const auto start_deadline = flags.start_deadline(60s);
+    auto say = [](const std::string& what) { std::cout << "station: " << what << std::endl; };
+    const fais::World world = fais::agent::obtain_world(participant, nullptr, start_deadline, hooks, say);
+    const fais::RoadGraph graph(world.map);
+    const fais::EntityId me = session.join(fais::msg::AGENT_KIND_FIRE_STATION, "fais", start_deadline, [&] { return stop.stopped(); }, say);
+    std::cout << "station: controls agent " << me << " as team " << team << std::endl;
+
+    fais::station::Station station(world, graph, me, settings);
+    const fais::agent::Channels channels = fais::agent::channels_from(config, fais::agent::radio_share(config, world, true, true));
+    std::cout << "station: radio budget " << channels.radio.budget.max_total_bytes << " bytes per cycle on channel " << channels.radio.channel
+              << std::endl;
+    int senses = 0;
+    int said = 0;
+    int unsaid = 0;
+    int critical_cycles = 0;
+    std::vector<double> think_ms;
+    std::vector<double> solve_iterations;
+    std::map<std::string, int> solve_status;
+    auto last_sense = Clock::now();
+    while (!stop.stopped() && !session.kernel_gone()) {
+      for (const auto& wire : session.senses(Clock::now() + 200ms)) {
+        last_sense = Clock::now();
+        ++senses;
+        const fais::agent::Sense sense = fais::agent::from_wire(wire);
+        const auto missions = station.think(sense);
+        auto command = fais::station::to_command(me, sense.cycle, missions, channels, sense.cycle <= kSubscribeUntilCycle);
+        station.unsent(command.unsent);
+        session.send(command.command);
+        const auto& c = station.last_cycle();
+        think_ms.push_back(c.think_ms);
+        said += static_cast<int>(missions.size() - command.unsent.size());
+        unsaid += static_cast<int>(command.unsent.size());
+        if (c.critical) ++critical_cycles;
+        if (!c.assignment.status.empty()) {
+          ++solve_status[c.assignment.status];
+          solve_iterations.push_back(c.assignment.iterations);
+        }
+        if (!missions.empty() || c.critical) {
+          std::cout << "station: cycle " << c.cycle << ": " << c.fires << " fires known, " << c.free << " free brigades, " << c.candidates
+                    << " candidates, " << missions.size() - command.unsent.size() << " missions said";
+          if (!command.unsent.empty()) std::cout << " (" << command.unsent.size() << " over the budget)";
+          if (c.critical) std::cout << ", critical section";
+          if (!c.assignment.status.empty()) {
+            std::cout << ", ipopt " << c.assignment.status << " in " << c.assignment.iterations << " iterations, " << c.assignment.pairs_solved
+                      << " pairs, support " << c.assignment.support;
+          }
+          std::cout << ", " << c.think_ms << " ms" << std::endl;
+        }
+      }
+      if (Clock::now() - last_sense > std::chrono::seconds(timeout_s)) throw fais::Error("no sense for " + std::to_string(timeout_s) + " s");
+    }
+    nlohmann::json report;
+    report["agent"] = me;
+    report["team"] = team;
+    report["senses"] = senses;
+    report["missions_said"] = said;
+    report["missions_over_budget"] = unsaid;
+    report["critical_cycles"] = critical_cycles;
+    report["solves"] = solve_status;
+    report["solve_iterations_median"] = median_of(solve_iterations);
+    report["think_ms"] = {{"median", median_of(think_ms)}, {"max", think_ms.empty() ? 0.0 : *std::max_element(think_ms.begin(), think_ms.end())}};
+    report["messages_decoded"] = station.beliefs().messages_decoded();
+    report["messages_dropped"] = station.beliefs().messages_dropped();
+    report["prediction"] = "none: the FANN predictor is issue 14";
+    if (!report_file.empty()) std::ofstream(report_file) << report.dump(2) << "\n";
+    std::cout << "station: " << senses << " senses, " << said << " missions said, " << unsaid << " over the budget; predicts nothing (issue 14)"
+              << std::endl;
+    return 0;
+  });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return station_main(argc, argv); }

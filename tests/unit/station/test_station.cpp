@@ -1,0 +1,159 @@
+// The station's cycle (fais/station/station.hpp) on the street of street_map.hpp, brigades 500
+// at road 100 and 501 at road 104, the station 900:
+//
+//   200 201 202 203 204
+//   100-101-102-103-104
+//   500             501
+#include <catch2/catch.hpp>
+
+#include "fais/brigade/brigade.hpp"
+#include "fais/station/station.hpp"
+#include "street_map.hpp"
+
+namespace {
+
+using fais::EntityId;
+using fais::agent::Activity;
+using fais::agent::AgentReport;
+using fais::agent::FireReport;
+using fais::agent::Mission;
+using fais::agent::Record;
+using fais::agent::RoadReport;
+using fais::agent::RoadState;
+using fais::agent::Sense;
+using fais::station::Station;
+using fais::station::StationConfig;
+
+constexpr EntityId kStation = 900;
+
+fais::World street_with_brigades() {
+  fais::World w = fais_test::street::street_world();
+  w.scenario.agents.push_back({kStation, fais::AgentKind::kFireStation, 202});
+  w.scenario.agents.push_back({500, fais::AgentKind::kFireBrigade, 100});
+  w.scenario.agents.push_back({501, fais::AgentKind::kFireBrigade, 104});
+  return w;
+}
+
+/// A cycle's sense for the station: what the brigades said (their state, and `more`).
+Sense station_hears(int cycle, const std::vector<Record>& more, EntityId at_500 = 100, EntityId at_501 = 104) {
+  Sense s;
+  s.cycle = cycle;
+  s.self.id = kStation;
+  s.self.kind = fais::AgentKind::kFireStation;
+  s.self.position = 202;
+  std::vector<Record> said = more;
+  said.emplace_back(AgentReport{500, at_500, 15000, 10000, 0, Activity::kIdle, fais::kNoEntity, cycle});
+  said.emplace_back(AgentReport{501, at_501, 15000, 10000, 0, Activity::kIdle, fais::kNoEntity, cycle});
+  s.heard.push_back({500, 1, fais::agent::encode(said)});
+  return s;
+}
+
+std::map<EntityId, EntityId> targets(const std::vector<Mission>& missions) {
+  std::map<EntityId, EntityId> out;
+  for (const Mission& m : missions) out[m.brigade] = m.target;
+  return out;
+}
+
+StationConfig config(int critical_cycles, int mission_cycles) {
+  StationConfig c;
+  c.critical_cycles = critical_cycles;
+  c.mission_cycles = mission_cycles;
+  c.need_area_m2 = 1000;  // every street building needs one brigade
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("agent domains: a building behind a road the station knows closed is offered only to brigades that can reach it",
+          "[station][domain]") {
+  const fais::World world = street_with_brigades();
+  const fais::RoadGraph graph(world.map);
+  StationConfig c = config(0, 10);
+  c.need_area_m2 = 50;  // 100 m^2: 203 needs two brigades
+  SECTION("all roads open: both brigades go to 203") {
+    Station station(world, graph, kStation, c);
+    const auto missions = station.think(station_hears(5, {FireReport{203, 1, 200, 5}}));
+    CHECK(targets(missions) == std::map<EntityId, EntityId>{{500, 203}, {501, 203}});
+  }
+  SECTION("road 102 closed: 500, at 100, cannot reach 203's door on 103; only 501 goes") {
+    Station station(world, graph, kStation, c);
+    const auto missions = station.think(station_hears(5, {FireReport{203, 1, 200, 5}, RoadReport{102, RoadState::kClosed, 5}}));
+    CHECK(targets(missions) == std::map<EntityId, EntityId>{{501, 203}});
+    CHECK(station.last_cycle().candidates == 1);
+  }
+}
+
+TEST_CASE("mission time-out frees the brigade on both sides: the station counts it free, the brigade stops obeying",
+          "[station][mission]") {
+  const fais::World world = street_with_brigades();
+  const fais::RoadGraph graph(world.map);
+  Station station(world, graph, kStation, config(0, 10));
+  const std::vector<Record> fires = {FireReport{201, 1, 200, 5}, FireReport{203, 1, 200, 5}};
+  auto missions = station.think(station_hears(5, fires));
+  // Each to its nearer fire (500: 20 m to 201, 501: 20 m to 203), until cycle 15.
+  REQUIRE(targets(missions) == std::map<EntityId, EntityId>{{500, 201}, {501, 203}});
+  CHECK(missions.front().until_cycle == 15);
+  for (int cycle = 6; cycle <= 15; ++cycle) {
+    CHECK(station.think(station_hears(cycle, {})).empty());
+    CHECK(station.free_brigades().empty());
+  }
+  missions = station.think(station_hears(16, {}));
+  CHECK(station.missions().size() == 2);  // free at 16, and sent again at once: the fires still burn
+  CHECK(targets(missions) == std::map<EntityId, EntityId>{{500, 201}, {501, 203}});
+  CHECK(missions.front().until_cycle == 26);
+
+  // The brigade's side: it obeys the mission up to its last cycle, then chooses for itself.
+  fais::brigade::BrigadeConfig bc;
+  bc.extinguish_range_mm = 15'000;
+  fais::brigade::Brigade brigade(world, graph, 500, bc);
+  auto brigade_sense = [&](int cycle, const std::vector<Record>& heard) {
+    Sense s;
+    s.cycle = cycle;
+    s.self.id = 500;
+    s.self.position = 100;
+    s.self.location = world.map.area(100)->centroid;
+    s.self.water_l = 15000;
+    if (!heard.empty()) s.heard.push_back({kStation, 1, fais::agent::encode(heard)});
+    return s;
+  };
+  // The station sends it to 203 (not its nearest) until cycle 15; it knows both fires.
+  auto d = brigade.think(brigade_sense(5, {FireReport{201, 1, 200, 5}, FireReport{203, 1, 200, 5}, Mission{500, 203, fais::kNoEntity, 15}}));
+  CHECK(d.plan == fais::brigade::Plan::kMission);
+  CHECK(d.target == 203);
+  CHECK(brigade.think(brigade_sense(15, {})).plan == fais::brigade::Plan::kMission);
+  d = brigade.think(brigade_sense(16, {}));
+  CHECK(d.plan == fais::brigade::Plan::kOwnFire);
+  CHECK(d.target == 201);  // its own choice: the nearest
+}
+
+TEST_CASE("the critical section sends every free brigade to the best building, then the assignment spreads them", "[station][critical]") {
+  const fais::World world = street_with_brigades();
+  const fais::RoadGraph graph(world.map);
+  Station station(world, graph, kStation, config(3, 2));
+  const std::vector<Record> fires = {FireReport{201, 1, 200, 5}, FireReport{203, 1, 200, 5}};
+  // 201 and 203 are worth the same (3 unburnt neighbours each, HV 150 m, 60 m from the two
+  // brigades in all): the lower id is the best. Both brigades go there, beyond its need of one.
+  auto missions = station.think(station_hears(5, fires));
+  CHECK(station.last_cycle().critical);
+  CHECK(targets(missions) == std::map<EntityId, EntityId>{{500, 201}, {501, 201}});
+  CHECK(station.think(station_hears(6, {})).empty());  // busy until 7
+  CHECK(station.think(station_hears(7, {})).empty());
+  // Cycle 8 is past the critical section (5, 6, 7): one each, the nearer.
+  missions = station.think(station_hears(8, {}));
+  CHECK_FALSE(station.last_cycle().critical);
+  CHECK(targets(missions) == std::map<EntityId, EntityId>{{500, 201}, {501, 203}});
+  CHECK(station.last_cycle().assignment.status == "solved");
+}
+
+TEST_CASE("B2 Sample-Station: each reported fire, by id, to the nearest free brigade, one brigade per building", "[station][b2]") {
+  const fais::World world = street_with_brigades();
+  const fais::RoadGraph graph(world.map);
+  StationConfig c = config(3, 10);
+  c.team = fais::station::StationTeam::kSampleStation;
+  Station station(world, graph, kStation, c);
+  // 202 is reported first by id but both are 30 m from it: the lower id, 500, takes it; 203 then
+  // goes to 501, the only one left; 204 finds nobody free.
+  const auto missions = station.think(station_hears(5, {FireReport{202, 1, 200, 5}, FireReport{203, 1, 200, 5}, FireReport{204, 1, 200, 5}}));
+  CHECK(targets(missions) == std::map<EntityId, EntityId>{{500, 202}, {501, 203}});
+  CHECK_FALSE(station.last_cycle().critical);
+}
