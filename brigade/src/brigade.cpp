@@ -14,6 +14,8 @@ BrigadeConfig BrigadeConfig::from(const Config& config) {
   c.extinguish_range_mm = config.get_int("fire.extinguish.max-distance", c.extinguish_range_mm);
   c.tank_max_l = config.get_int("fire.tank.maximum", c.tank_max_l);
   c.urges.useful_shot_l = std::max(1, c.extinguish_max_l / 3);
+  c.local_station = station::StationConfig::from(config, Config{});
+  c.local_station.exact_only = true;
   return c;
 }
 
@@ -53,6 +55,14 @@ Brigade::Brigade(const World& world, const RoadGraph& graph, EntityId me, Brigad
     const auto rank = std::find(brigades.begin(), brigades.end(), me) - brigades.begin();
     my_sector_ = sectors.count > 0 ? static_cast<int>(rank % sectors.count) : 0;
   }
+  if (config_.team == Team::kFais && config_.local_assignment) local_ = std::make_unique<station::Station>(world, graph, me, config_.local_station);
+}
+
+std::optional<agent::Mission> Brigade::mission() const {
+  if (!station_absent_ || !local_) return beliefs_.mission();
+  const auto it = local_->missions().find(me_);
+  if (it == local_->missions().end()) return std::nullopt;
+  return it->second;
 }
 
 Decision Brigade::think(const agent::Sense& sense) {
@@ -66,6 +76,20 @@ Decision Brigade::think(const agent::Sense& sense) {
     }
   }
   visited_[beliefs_.self().position] = cycle;
+  if (local_) {
+    // The station is absent when the scenario has none, or nothing from it decoded lately.
+    const bool has_station = world_.scenario.count(AgentKind::kFireStation) > 0;
+    const int heard = beliefs_.station_heard_cycle();
+    station_absent_ = !has_station || (heard < 0 ? cycle > config_.station_silence_cycles : cycle - heard > config_.station_silence_cycles);
+    const auto mine = local_->missions().find(me_);
+    const bool busy = mine != local_->missions().end() && cycle <= mine->second.until_cycle;
+    // Its own assignment only when it may need a mission: the rest of the time it just listens.
+    if (station_absent_ && !busy) {
+      local_->think(sense);
+    } else {
+      local_->observe(sense);
+    }
+  }
   if (config_.team != Team::kFais) {
     Decision decision = config_.team == Team::kNull ? Decision{} : decide_sample_nearest();
     last_path_ = decision.path;
@@ -195,7 +219,7 @@ Decision Brigade::decide() {
   }
 
   // Decision layer: the station's advice while it lasts, else its own choice.
-  const auto& mission = beliefs_.mission();
+  const auto mission = this->mission();
   std::optional<EntityId> target;
   Plan plan = Plan::kOwnFire;
   EntityId stand = kNoEntity;
@@ -332,7 +356,7 @@ Decision Brigade::decide_sample_nearest() {
   return d;
 }
 
-void Brigade::drop_mission() { dropped_ = beliefs_.mission(); }
+void Brigade::drop_mission() { dropped_ = mission(); }
 
 std::vector<agent::Record> Brigade::feedback(const Decision& decision) const {
   std::vector<agent::Record> out = beliefs_.news();

@@ -4,9 +4,15 @@
 #include <chrono>
 #include <cmath>
 
+#include "fais/core/geometry.hpp"
 #include "fais/station/hull.hpp"
 
 namespace fais::station {
+
+namespace {
+/// A station whose first sense came after this cycle is a restart: no critical section.
+constexpr int kLateJoinCycle = 5;
+}  // namespace
 
 StationConfig StationConfig::from(const Config& map_config, const Config& station_config) {
   StationConfig c;
@@ -20,6 +26,10 @@ StationConfig StationConfig::from(const Config& map_config, const Config& statio
   const int max_sum = static_cast<int>(map_config.get_int("fire.extinguish.max-sum", 1000));
   c.useful_shot_l = std::max(1, max_sum / 3);  // as the brigades' water urge (urges.hpp)
   c.tank_max_l = static_cast<int>(map_config.get_int("fire.tank.maximum", c.tank_max_l));
+  c.extinguish_range_mm = static_cast<int>(map_config.get_int("fire.extinguish.max-distance", c.extinguish_range_mm));
+  c.traffic = station_config.get_bool("station.traffic", c.traffic);
+  c.jam_cycles = static_cast<int>(station_config.get_int("station.traffic.jam-cycles", c.jam_cycles));
+  c.traffic_near_m = station_config.get_double("station.traffic.near", c.traffic_near_m);
   return c;
 }
 
@@ -48,7 +58,14 @@ std::map<EntityId, Station::BrigadeView> Station::brigades() const {
     v.position = start_of_.at(id);
     v.water_l = config_.tank_max_l;
     const auto it = beliefs_.agents().find(id);
-    if (it != beliefs_.agents().end()) {
+    if (id == me_) {
+      // A brigade assigning itself (the station-less mode) knows its own state first hand.
+      const agent::BodyState& self = beliefs_.self();
+      v.position = self.position;
+      v.water_l = self.water_l;
+      v.damage = self.damage;
+      v.heard_cycle = beliefs_.cycle();
+    } else if (it != beliefs_.agents().end()) {
       const agent::AgentReport& r = it->second;
       v.position = r.position;
       v.water_l = r.water_l;
@@ -126,10 +143,9 @@ agent::Mission Station::mission_for(EntityId brigade, EntityId building, int unt
   return m;
 }
 
-std::vector<agent::Mission> Station::think(const agent::Sense& sense) {
-  const auto t0 = std::chrono::steady_clock::now();
+void Station::observe(const agent::Sense& sense) {
+  if (!first_sense_cycle_) first_sense_cycle_ = sense.cycle;
   beliefs_.update(sense);
-  const int cycle = sense.cycle;
   for (const auto& [road, belief] : beliefs_.roads()) {
     if (belief.state == agent::RoadState::kClosed) {
       roads_.mark_closed(road, belief.seen_cycle);
@@ -138,6 +154,59 @@ std::vector<agent::Mission> Station::think(const agent::Sense& sense) {
     }
   }
   end_missions();
+  for (const auto& [id, v] : brigades()) {
+    auto& t = tracks_[id];
+    if (t.position != v.position) t = Track{v.position, beliefs_.cycle()};
+  }
+}
+
+std::vector<agent::Mission> Station::control_traffic() {
+  std::vector<agent::Mission> out;
+  if (!config_.traffic) return out;
+  const int cycle = beliefs_.cycle();
+  const auto views = brigades();
+  std::set<EntityId> stands;
+  for (const auto& [id, m] : missions_) {
+    if (m.stand != kNoEntity) stands.insert(m.stand);
+  }
+  for (auto& [id, m] : missions_) {
+    if (m.stand != kNoEntity) continue;  // advised already, or told where to stand
+    const BrigadeView& v = views.at(id);
+    if (v.activity != agent::Activity::kMoving && v.activity != agent::Activity::kTrapped) continue;
+    if (cycle - tracks_[id].since_cycle < config_.jam_cycles) continue;
+    const Area* here = world_.map.area(v.position);
+    const Building* target = world_.map.building(m.target);
+    if (here == nullptr || target == nullptr) continue;
+    const double to_target_mm = distance_mm(here->centroid, target->centroid);
+    if (to_target_mm <= config_.extinguish_range_mm || to_target_mm > config_.traffic_near_m * 1000) continue;
+    // Jammed near its target: the nearest unburnt building beside the target, in range of it,
+    // that it can reach and nobody else was sent to stand in.
+    const auto reach = roads_.reach_from(v.position, cycle);
+    std::optional<EntityId> best;
+    double best_m = 0;
+    for (const int j : near_.of(static_cast<int>(target - world_.map.buildings.data()))) {
+      const Building& b = world_.map.buildings[static_cast<std::size_t>(j)];
+      if (!believed_unburnt(beliefs_, b.id) || stands.contains(b.id)) continue;
+      if (distance_mm(b.centroid, target->centroid) > config_.extinguish_range_mm) continue;
+      const auto node = graph_.node_of(b.id);
+      if (!node || reach.hops[*node] < 0) continue;
+      if (!best || reach.metres[*node] < best_m) {
+        best = b.id;
+        best_m = reach.metres[*node];
+      }
+    }
+    if (!best) continue;
+    m.stand = *best;
+    stands.insert(*best);
+    out.push_back(m);
+  }
+  return out;
+}
+
+std::vector<agent::Mission> Station::think(const agent::Sense& sense) {
+  const auto t0 = std::chrono::steady_clock::now();
+  observe(sense);
+  const int cycle = sense.cycle;
   last_ = StationCycle{};
   last_.cycle = cycle;
   last_.fires = static_cast<int>(beliefs_.fires().size());
@@ -146,6 +215,11 @@ std::vector<agent::Mission> Station::think(const agent::Sense& sense) {
   std::vector<agent::Mission> out;
   if (!free.empty() && last_.fires > 0) {
     out = config_.team == StationTeam::kSampleStation ? assign_sample(free) : assign_fais(free);
+  }
+  if (config_.team == StationTeam::kFais) {
+    const auto advice = control_traffic();
+    last_.advised = static_cast<int>(advice.size());
+    out.insert(out.end(), advice.begin(), advice.end());
   }
   last_.missions = static_cast<int>(out.size());
   last_.think_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -193,7 +267,8 @@ std::vector<agent::Mission> Station::assign_fais(const std::vector<EntityId>& fr
 
   // The critical section: the first critical_cycles cycles with a fire known (the paper's
   // start-up, when the first minutes decide whether a fire can still be held).
-  if (!first_fire_cycle_) first_fire_cycle_ = cycle;
+  // A station that joined late (restarted after a crash) skips it: the start is long past.
+  if (!first_fire_cycle_) first_fire_cycle_ = *first_sense_cycle_ <= kLateJoinCycle ? cycle : -config_.critical_cycles;
   std::vector<agent::Mission> out;
   if (cycle < *first_fire_cycle_ + config_.critical_cycles) {
     last_.critical = true;
@@ -221,7 +296,7 @@ std::vector<agent::Mission> Station::assign_fais(const std::vector<EntityId>& fr
       problem.pairs.push_back({static_cast<int>(i), static_cast<int>(j), reach[i].metres[node]});
     }
   }
-  last_.assignment = lp_.solve(problem);
+  last_.assignment = config_.exact_only ? exact_assignment(problem) : lp_.solve(problem);
   // Most valuable first: the order the budget cuts.
   for (std::size_t j = 0; j < candidates.size(); ++j) {
     for (std::size_t i = 0; i < free.size(); ++i) {

@@ -89,4 +89,13 @@ fais_add_unit_test(NAME fais_brigade_e2e_tests
   LABELS e2e SERIAL)
 target_include_directories(fais_brigade_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(fais_brigade_e2e_tests PRIVATE FAIS_RUN_EXE="$<TARGET_FILE:fais_run>")
-add_dependencies(fais_brigade_e2e_tests fais_run brigade)
+add_dependencies(fais_brigade_e2e_tests fais_run brigade station)
+
+# The FAIS station with its brigades, killed and restarted (issue 13).
+fais_add_unit_test(NAME fais_station_e2e_tests
+  SOURCES test_station_team.cpp
+  LIBS fais::launch fais::kernel_record fais::gis_core nlohmann_json::nlohmann_json
+  LABELS e2e SERIAL)
+target_include_directories(fais_station_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(fais_station_e2e_tests PRIVATE FAIS_RUN_EXE="$<TARGET_FILE:fais_run>")
+add_dependencies(fais_station_e2e_tests fais_run brigade station)

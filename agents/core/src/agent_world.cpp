@@ -2,7 +2,12 @@
 
 namespace fais::agent {
 
-AgentWorld::AgentWorld(const World& world, EntityId me) : world_(world), me_(me) { self_.id = me; }
+AgentWorld::AgentWorld(const World& world, EntityId me) : world_(world), me_(me) {
+  self_.id = me;
+  for (const AgentStart& a : world.scenario.agents) {
+    if (a.kind == AgentKind::kFireStation) stations_.insert(a.id);
+  }
+}
 
 const BuildingBelief* AgentWorld::building(EntityId id) const {
   const auto it = buildings_.find(id);
@@ -50,6 +55,7 @@ void AgentWorld::update(const Sense& sense) {
       continue;
     }
     ++decoded_;
+    if (stations_.contains(h.from)) station_heard_cycle_ = sense.cycle;
     for (const Record& r : d.records) apply(r, h.from);
   }
 }

@@ -29,6 +29,8 @@ fais::World grid_world() {
   w.map = fais_test::grid::grid_map();
   w.scenario.refuges.push_back(fais::Refuge{200});
   w.scenario.hydrants.push_back(108);
+  w.scenario.agents.push_back({kStation, fais::AgentKind::kFireStation, 200});  // a station it hears
+  w.scenario.agents.push_back({kMe, fais::AgentKind::kFireBrigade, 100});
   return w;
 }
 

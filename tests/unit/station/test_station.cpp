@@ -105,6 +105,7 @@ TEST_CASE("mission time-out frees the brigade on both sides: the station counts 
   // The brigade's side: it obeys the mission up to its last cycle, then chooses for itself.
   fais::brigade::BrigadeConfig bc;
   bc.extinguish_range_mm = 15'000;
+  bc.local_assignment = false;  // the station is silent after cycle 5: here it stays in charge
   fais::brigade::Brigade brigade(world, graph, 500, bc);
   auto brigade_sense = [&](int cycle, const std::vector<Record>& heard) {
     Sense s;
@@ -156,4 +157,92 @@ TEST_CASE("B2 Sample-Station: each reported fire, by id, to the nearest free bri
   const auto missions = station.think(station_hears(5, {FireReport{202, 1, 200, 5}, FireReport{203, 1, 200, 5}, FireReport{204, 1, 200, 5}}));
   CHECK(targets(missions) == std::map<EntityId, EntityId>{{500, 202}, {501, 203}});
   CHECK_FALSE(station.last_cycle().critical);
+}
+
+TEST_CASE("without a station each brigade runs the station's assignment on what it knows, and brigades that know the same agree",
+          "[station][stationless]") {
+  fais::World world = street_with_brigades();
+  world.scenario.agents.erase(world.scenario.agents.begin());  // no fire station in this scenario
+  const fais::RoadGraph graph(world.map);
+  fais::brigade::BrigadeConfig bc;
+  bc.extinguish_range_mm = 5'000;  // from a road it reaches only the building above it
+  bc.local_station.critical_cycles = 0;
+  bc.local_station.exact_only = true;
+  fais::brigade::Brigade west(world, graph, 500, bc);
+  fais::brigade::Brigade east(world, graph, 501, bc);
+  // Both hear the same: the two fires, and each other's state.
+  const std::vector<Record> said = {FireReport{201, 1, 200, 3}, FireReport{203, 1, 200, 3},
+                                    AgentReport{500, 100, 15000, 10000, 0, Activity::kIdle, fais::kNoEntity, 3},
+                                    AgentReport{501, 104, 15000, 10000, 0, Activity::kIdle, fais::kNoEntity, 3}};
+  auto sense = [&](EntityId me, EntityId at) {
+    Sense s;
+    s.cycle = 3;
+    s.self.id = me;
+    s.self.position = at;
+    s.self.location = world.map.area(at)->centroid;
+    s.self.water_l = 15000;
+    s.heard.push_back({me == 500 ? 501 : 500, 1, fais::agent::encode(said)});
+    return s;
+  };
+  const auto w = west.think(sense(500, 100));
+  const auto e = east.think(sense(501, 104));
+  CHECK(west.station_absent());
+  CHECK(w.plan == fais::brigade::Plan::kMission);
+  CHECK(e.plan == fais::brigade::Plan::kMission);
+  // The assignment each ran: 500 -> 201, 501 -> 203 (20 m each); each knows the other's mission.
+  REQUIRE(west.mission().has_value());
+  REQUIRE(east.mission().has_value());
+  CHECK(west.mission()->target == 201);
+  CHECK(east.mission()->target == 203);
+  CHECK(w.target == 201);
+  CHECK(e.target == 203);
+}
+
+TEST_CASE("traffic control: a brigade stuck on its way near its target is told to stand in a building beside it", "[station][traffic]") {
+  const fais::World world = street_with_brigades();
+  const fais::RoadGraph graph(world.map);
+  StationConfig c = config(0, 10);
+  c.extinguish_range_mm = 20'000;  // from road 101 (31.6 m from 204) it cannot reach 204
+  auto hears = [](int cycle, const std::vector<Record>& more) {
+    Sense s;
+    s.cycle = cycle;
+    s.self.id = kStation;
+    s.self.kind = fais::AgentKind::kFireStation;
+    s.self.position = 202;
+    std::vector<Record> said = more;
+    // 500 is on its way (moving) but stays on 101; 501 has no water: not free.
+    said.emplace_back(AgentReport{500, 101, 15000, 10000, 0, Activity::kMoving, 204, cycle});
+    said.emplace_back(AgentReport{501, 104, 0, 10000, 0, Activity::kRefilling, fais::kNoEntity, cycle});
+    s.heard.push_back({500, 1, fais::agent::encode(said)});
+    return s;
+  };
+  for (const bool traffic : {true, false}) {
+    c.traffic = traffic;
+    Station station(world, graph, kStation, c);
+    REQUIRE(targets(station.think(hears(5, {FireReport{204, 1, 200, 5}}))) == std::map<EntityId, EntityId>{{500, 204}});
+    CHECK(station.think(hears(6, {})).empty());
+    CHECK(station.think(hears(7, {})).empty());
+    const auto advice = station.think(hears(8, {}));  // on 101 since cycle 5: three cycles
+    if (!traffic) {
+      CHECK(advice.empty());
+      continue;
+    }
+    // Beside 204 within 20 m: 203 (10 m) and 202 (20 m); 500 reaches 202 in 20 m, 203 in 30 m.
+    REQUIRE(advice.size() == 1);
+    CHECK(advice[0].brigade == 500);
+    CHECK(advice[0].target == 204);
+    CHECK(advice[0].stand == 202);
+    CHECK(advice[0].until_cycle == 15);  // the mission's time is unchanged
+    CHECK(station.last_cycle().advised == 1);
+    CHECK(station.think(hears(9, {})).empty());  // advised once
+  }
+}
+
+TEST_CASE("a station that joins late (restarted) skips the critical section", "[station][critical]") {
+  const fais::World world = street_with_brigades();
+  const fais::RoadGraph graph(world.map);
+  Station station(world, graph, kStation, config(3, 2));
+  const auto missions = station.think(station_hears(50, {FireReport{201, 1, 200, 50}, FireReport{203, 1, 200, 50}}));
+  CHECK_FALSE(station.last_cycle().critical);
+  CHECK(targets(missions) == std::map<EntityId, EntityId>{{500, 201}, {501, 203}});
 }

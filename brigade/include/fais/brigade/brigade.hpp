@@ -10,6 +10,7 @@
 // building believed burning and within range.
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +21,7 @@
 #include "fais/brigade/urges.hpp"
 #include "fais/core/config.hpp"
 #include "fais/core/road_graph.hpp"
+#include "fais/station/station.hpp"
 
 namespace fais::brigade {
 
@@ -38,6 +40,13 @@ struct BrigadeConfig {
   int tank_max_l = 15000;           ///< fire.tank.maximum
   UrgeConfig urges;
   CollisionConfig collision;
+  /// Without a station (none in the scenario, killed, or out of earshot: no radio), each FAIS
+  /// brigade runs the station's valuation and assignment on its own world model and obeys its own
+  /// answer (issue 13, item 8). Deterministic: brigades that know the same agree.
+  bool local_assignment = true;
+  /// The station counts absent when nothing from it decoded for this many cycles.
+  int station_silence_cycles = 10;
+  station::StationConfig local_station;
   /// From the map's config (resq-fire keys, rcrs-model.md 1.9); the rest keep their defaults.
   static BrigadeConfig from(const Config& config);
 };
@@ -80,6 +89,10 @@ public:
   void forget_blocked_edges() { roads_.forget_blocked_edges(); }
   /// Ignores the current mission from now on (the target-out rule); a new mission is obeyed.
   void drop_mission();
+  /// The mission it follows: the station's, or its own assignment's when the station is absent.
+  std::optional<agent::Mission> mission() const;
+  /// It assigns itself this cycle (no station heard lately).
+  bool station_absent() const { return station_absent_; }
 
 private:
   Decision go_to(Plan plan, EntityId goal, EntityId target);
@@ -107,6 +120,8 @@ private:
   std::vector<int> sector_of_building_;      ///< B0: K-means sector per building (map order)
   int my_sector_ = 0;                        ///< B0: this brigade's sector
   bool refilling_ = false;                   ///< B0: refilling until the tank is full
+  std::unique_ptr<station::Station> local_;  ///< FAIS: the station it runs itself when there is none
+  bool station_absent_ = false;
 };
 
 }  // namespace fais::brigade

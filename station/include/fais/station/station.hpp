@@ -7,7 +7,11 @@
 //   2. Free brigades: heard from lately, not refilling nor hurt, water for a useful shot, no mission.
 //   3. Domains: one BFS per free brigade over the roads the station believes open (agent domain).
 //   4. Value: V(b) of every building believed burning (valuation.hpp, hull.hpp).
-//   5. Critical section (the first critical_cycles): every free brigade to the best building it
+//   5. Traffic control (the paper's figure 5): a brigade on a mission that has not moved for
+//      jam_cycles while on its way, within traffic_near_m of its target, is jammed: the station
+//      advises it to stand in an unburnt building next to the target, within range, that it can
+//      reach, instead of the road.
+//   6. Critical section (the first critical_cycles): every free brigade to the best building it
 //      can reach. After it: the candidates (the most valuable buildings) go to the free brigades
 //      as the Ipopt assignment (assignment.hpp), each building at most its need.
 // B2 Sample-Station (strategies.md 1.1, 1.7) is the same station with step 4-5 replaced: each
@@ -44,7 +48,14 @@ struct StationConfig {
   int need_max = 4;
   int useful_shot_l = 333;     ///< less water than this: the brigade is refilling, not free
   int tank_max_l = 15000;      ///< B2: free again after a full refill
+  int extinguish_range_mm = 50000;  ///< fire.extinguish.max-distance: where a stand must be
+  bool traffic = true;         ///< traffic control on
+  int jam_cycles = 3;          ///< cycles without moving that make a jam
+  double traffic_near_m = 100; ///< how near its target a jam must be to be the target's traffic
   LpOptions lp;
+  /// Solve the assignment with the exact min-cost flow alone (the same optimum, ~20x faster):
+  /// what each brigade runs when it assigns itself without a station.
+  bool exact_only = false;
   /// From the map's config (fire keys) and the station's config file (`station.*` keys).
   static StationConfig from(const Config& map_config, const Config& station_config);
 };
@@ -56,6 +67,7 @@ struct StationCycle {
   int free = 0;          ///< free brigades
   int candidates = 0;
   int missions = 0;      ///< new missions
+  int advised = 0;       ///< of them, traffic control's new standing places
   bool critical = false;
   Assignment assignment;  ///< the last solve (after the critical section)
   double think_ms = 0;
@@ -68,6 +80,8 @@ public:
 
   /// One cycle: the new missions, most valuable first.
   std::vector<agent::Mission> think(const agent::Sense& sense);
+  /// Only what think() learns: the sense folded in, ended missions ended; nothing assigned.
+  void observe(const agent::Sense& sense);
   /// Missions that could not be said this cycle (over the budget): their brigades stay free.
   void unsent(const std::vector<agent::Mission>& missions);
 
@@ -92,6 +106,7 @@ private:
   };
   std::map<EntityId, BrigadeView> brigades() const;
   void end_missions();
+  std::vector<agent::Mission> control_traffic();
   std::vector<agent::Mission> assign_fais(const std::vector<EntityId>& free);
   std::vector<agent::Mission> assign_sample(const std::vector<EntityId>& free);
   agent::Mission mission_for(EntityId brigade, EntityId building, int until_cycle);
@@ -109,6 +124,12 @@ private:
   std::map<EntityId, EntityId> start_of_;  ///< brigade -> where the scenario put it
   std::vector<EntityId> brigade_ids_;
   std::optional<int> first_fire_cycle_;  ///< the critical section counts from it
+  std::optional<int> first_sense_cycle_;
+  struct Track {
+    EntityId position = kNoEntity;
+    int since_cycle = 0;  ///< there since
+  };
+  std::map<EntityId, Track> tracks_;  ///< brigades' last positions, for traffic control
   StationCycle last_;
 };
 

@@ -16,8 +16,8 @@ struct StationCommand {
   std::vector<agent::Mission> unsent;  ///< missions that did not fit the budget
 };
 
-/// The station's command in `cycle`: `missions` said most valuable first; `subscribe` asks for the
-/// radio channel.
+/// The station's command in `cycle`: `missions` said most valuable first, then the station's own
+/// state (so brigades know it is there); `subscribe` asks for the radio channel.
 StationCommand to_command(EntityId me, int cycle, const std::vector<agent::Mission>& missions, const agent::Channels& channels,
                           bool subscribe);
 

@@ -99,6 +99,10 @@ public:
   /// whose fieryness changed, roads whose state changed.
   const std::vector<Record>& news() const { return news_; }
 
+  /// The last cycle a message from one of the scenario's fire stations decoded; -1: never. A
+  /// brigade that has not heard its station lately assigns itself (the station-less mode).
+  int station_heard_cycle() const { return station_heard_cycle_; }
+
   std::size_t messages_decoded() const { return decoded_; }
   std::size_t messages_dropped() const { return dropped_; }
 
@@ -114,6 +118,8 @@ private:
   std::vector<Record> news_;
   std::size_t decoded_ = 0;
   std::size_t dropped_ = 0;
+  std::set<EntityId> stations_;
+  int station_heard_cycle_ = -1;
 };
 
 }  // namespace fais::agent

@@ -1,0 +1,95 @@
+// The FAIS station with its brigades as a team of processes (issue 13): 48 brigades and the
+// station on sakae in lockstep. The station is killed at cycle 40 and restarted: the brigades go
+// on extinguishing throughout (they assign themselves while it is silent), the restarted station
+// rebuilds its model from their feedback and sends missions again, and the run completes.
+#include <catch2/catch.hpp>
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "e2e.hpp"
+#include "fais/gis/map_loader.hpp"
+#include "fais/kernel/run_record.hpp"
+#include "run_to_end.hpp"
+
+namespace {
+
+using fais::kernel::RunRecord;
+using nlohmann::json;
+
+/// The cycles of the station's log lines that said missions ("station: cycle N: ... M missions said").
+std::vector<int> mission_cycles(const std::string& log) {
+  std::vector<int> out;
+  const std::regex line(R"(station: cycle (\d+): .* (\d+) missions said)");
+  for (auto it = std::sregex_iterator(log.begin(), log.end(), line); it != std::sregex_iterator(); ++it) {
+    if (std::stoi((*it)[2].str()) > 0) out.push_back(std::stoi((*it)[1].str()));
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("the station killed at cycle 40 and restarted: brigades keep extinguishing, the station sends missions again",
+          "[e2e][station]") {
+  const fais_test::ScratchDir dir("station_team");
+  constexpr int kBrigades = 48;
+  constexpr int kCycles = 120;
+  const auto sakae = fais_test::bundled_map("sakae");
+  const fais::World world = fais::gis::load_map_folder(sakae);
+  fais::EntityId station = fais::kNoEntity;
+  for (const auto& a : world.scenario.agents) {
+    if (a.kind == fais::AgentKind::kFireStation) station = a.id;
+  }
+  REQUIRE(station != fais::kNoEntity);
+  const std::string name = "agent_" + std::to_string(station);
+  // Killed as cycle 40 begins; the kernel waits for it until its lease ends (4 s), then goes on
+  // without it; it is back 5 s after the kill, some cycles later.
+  const auto folder = fais_test::fais_run_to_end(
+      dir, "fais",
+      {"--map", sakae.string(), "--agents", std::to_string(kBrigades), "--cycles", std::to_string(kCycles), "--seed", "1", "--domain",
+       std::to_string(fais_test::private_domain()), "--kill", name + "@40+5s"});
+  const json run = json::parse(fais_test::read_file(folder / "run.json"));
+  CHECK(run["status"] == "complete");
+  const json& events = run["faults"]["events"];
+  REQUIRE(events.size() >= 2);
+
+  const auto record = folder / "run.sqlite";
+  REQUIRE(RunRecord::read_cycles(record).size() == static_cast<std::size_t>(kCycles));
+  // Accepted extinguish commands in every 20 cycles from the first fire fought: throughout.
+  std::map<int, int> sprayed_by_window;
+  int first = kCycles;
+  for (const auto& c : RunRecord::read_commands(record)) {
+    if (c.row.kind != "extinguish" || !c.row.accepted) continue;
+    ++sprayed_by_window[c.cycle / 20];
+    first = std::min(first, c.cycle);
+  }
+  INFO("first accepted extinguish in cycle " << first);
+  REQUIRE(first < 40);
+  for (int w = first / 20; w < kCycles / 20; ++w) {
+    INFO("cycles " << 20 * w << "-" << 20 * w + 19);
+    CHECK(sprayed_by_window[w] > 0);
+  }
+
+  // The station said missions before the kill, and its restarted process said them again.
+  const std::string log = fais_test::read_file(folder / (name + ".log"));
+  const auto said = mission_cycles(log);
+  INFO("station log:\n" << log.substr(0, 4000));
+  REQUIRE_FALSE(said.empty());
+  CHECK(said.front() < 40);
+  CHECK(said.back() > 45);
+  CHECK(std::count(log.begin(), log.end(), '\n') > 0);
+  CHECK(log.find("controls agent " + std::to_string(station)) != log.rfind("controls agent " + std::to_string(station)));  // joined twice
+
+  // The brigades obeyed: some of their cycles followed a mission (the station's, or their own
+  // while it was silent).
+  int mission_cycles_total = 0;
+  for (const int id : run["options"]["agents"].get<std::vector<int>>()) {
+    const auto file = folder / ("agent_" + std::to_string(id) + ".json");
+    if (!std::filesystem::exists(file)) continue;
+    const json report = json::parse(fais_test::read_file(file));
+    if (!report.contains("plans")) continue;  // the station's own report
+    mission_cycles_total += report["plans"].value("mission", 0);
+  }
+  CHECK(mission_cycles_total > 100);
+}
