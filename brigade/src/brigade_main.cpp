@@ -66,6 +66,9 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
                  "fais (the paper's layers), b0 (Sample-Nearest), b2 (Sample-Nearest obeying the B2 station) or null (never extinguishes)")
       ->check(CLI::IsMember({"fais", "b0", "b2", "null"}));
   bool with_station = false;
+  std::vector<std::string> without;
+  app.add_option("--without", without, "switch a module of its own assignment off (when there is no station): traffic, critical")
+      ->check(CLI::IsMember({"traffic", "critical"}));
   app.add_flag("--with-station", with_station, "a FAIS station runs: it keeps its share of the radio (fais.station.radio-share)");
   app.add_option("--want", wanted, "agent id to ask for (default: any free fire brigade)");
   app.add_option("--map", map_dir, "the run's map folder: its config (extinguishing, tank, comms)")->required();
@@ -91,6 +94,7 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
                           : strategy == "b2"   ? fais::brigade::Team::kSampleStation
                           : strategy == "null" ? fais::brigade::Team::kNull
                                                : fais::brigade::Team::kFais;
+    fais::station::switch_off(brigade_config.local_station, without);
     fais::brigade::Brigade brigade(world, graph, me, brigade_config);
     const fais::brigade::Channels channels =
         fais::agent::channels_from(config, fais::agent::radio_share(config, world, with_station, false));

@@ -38,10 +38,10 @@ RunContext make_run_context(const World& world, const RunSettings& settings) {
     if ((settings.station || runs_station(settings)) && a.kind == AgentKind::kFireStation) run.stations.insert(a.id);
   }
   for (const std::string& module : settings.without) {
-    if (module != "station") throw InputError("--without: '" + module + "' is not a module that can be switched off (station)");
-  }
-  if (settings.without.contains("station") && settings.team != "fais") {
-    throw InputError("--without station: only team fais has a station to leave out (this run's team is " + settings.team + ")");
+    if (module != "station" && module != "traffic" && module != "critical") {
+      throw InputError("--without: '" + module + "' is not a module that can be switched off (station, traffic, critical)");
+    }
+    if (settings.team != "fais") throw InputError("--without " + module + ": only team fais has it (this run's team is " + settings.team + ")");
   }
   run.without = settings.without;
   if (!settings.station_config.empty()) run.station_config = std::filesystem::absolute(settings.station_config);
@@ -161,6 +161,9 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
     const std::string id = process.substr(6);
     add({"--team", run.team, "--want", id, "--map", run.map_dir.string(), "--seed", std::to_string(run.seed), "--report",
          (run.dir / (process + ".json")).string(), "--config", run.station_config.string(), "--timeout", "120"});
+    for (const std::string& module : run.without) {
+      if (module != "station") add({"--without", module});
+    }
     const FlowLimit flow = agent_flow_limit(*run.map_config, run.mode);
     add({"--flow-limit", std::to_string(flow.bytes) + "/" + std::to_string(flow.period_ms)});
   } else if (process.starts_with("agent_") && exe == "brigade") {
@@ -169,6 +172,9 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
          (run.dir / (process + ".json")).string(), "--timeout", "120"});
     if (std::any_of(run.stations.begin(), run.stations.end(), [&](EntityId s) { return agent_executable(run, s) == "station"; })) {
       add({"--with-station"});
+    }
+    for (const std::string& module : run.without) {
+      if (module != "station") add({"--without", module});
     }
     const FlowLimit flow = agent_flow_limit(*run.map_config, run.mode);
     add({"--flow-limit", std::to_string(flow.bytes) + "/" + std::to_string(flow.period_ms)});

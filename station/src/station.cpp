@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "fais/core/error.hpp"
 #include "fais/core/geometry.hpp"
 #include "fais/station/hull.hpp"
 
@@ -31,6 +32,18 @@ StationConfig StationConfig::from(const Config& map_config, const Config& statio
   c.jam_cycles = static_cast<int>(station_config.get_int("station.traffic.jam-cycles", c.jam_cycles));
   c.traffic_near_m = station_config.get_double("station.traffic.near", c.traffic_near_m);
   return c;
+}
+
+void switch_off(StationConfig& config, const std::vector<std::string>& modules) {
+  for (const std::string& m : modules) {
+    if (m == "traffic") {
+      config.traffic = false;
+    } else if (m == "critical") {
+      config.critical_cycles = 0;
+    } else {
+      throw InputError("--without: no station module '" + m + "' (traffic, critical)");
+    }
+  }
 }
 
 Station::Station(const World& world, const RoadGraph& graph, EntityId me, StationConfig config)

@@ -41,6 +41,9 @@ int station_main(int argc, char** argv) {
   std::filesystem::path report_file;
   int timeout_s = 120;
   std::string team = "fais";
+  std::vector<std::string> without;
+  app.add_option("--without", without, "switch a module off: traffic (traffic control), critical (the critical section)")
+      ->check(CLI::IsMember({"traffic", "critical"}));
   app.add_option("--team", team, "fais (value, domains, Ipopt assignment) or b2 (Sample-Station: nearest free brigade per fire)")
       ->check(CLI::IsMember({"fais", "b2"}));
   app.add_option("--want", wanted, "agent id to ask for (default: any free fire station)");
@@ -55,6 +58,7 @@ int station_main(int argc, char** argv) {
     const fais::Config station_config = fais::Config::load(station_config_file);
     fais::station::StationConfig settings = fais::station::StationConfig::from(config, station_config);
     settings.team = team == "b2" ? fais::station::StationTeam::kSampleStation : fais::station::StationTeam::kFais;
+    fais::station::switch_off(settings, without);
     fais::transport::Participant participant(flags.participant("station"));
     fais::agent::Session session(participant, "station", wanted);
     fais::gis::ReceiveHooks hooks;
@@ -64,7 +68,9 @@ int station_main(int argc, char** argv) {
     const fais::World world = fais::agent::obtain_world(participant, nullptr, start_deadline, hooks, say);
     const fais::RoadGraph graph(world.map);
     const fais::EntityId me = session.join(fais::msg::AGENT_KIND_FIRE_STATION, "fais", start_deadline, [&] { return stop.stopped(); }, say);
-    std::cout << "station: controls agent " << me << " as team " << team << std::endl;
+    std::cout << "station: controls agent " << me << " as team " << team << "; prediction: none (the FANN predictor is issue 14)";
+    for (const auto& module : without) std::cout << "; without " << module;
+    std::cout << std::endl;
 
     fais::station::Station station(world, graph, me, settings);
     const fais::agent::Channels channels = fais::agent::channels_from(config, fais::agent::radio_share(config, world, true, true));

@@ -59,8 +59,11 @@ inline void add_run_settings_flags(CLI::App& app, RunSettings& s, std::filesyste
                         "(Sample-Station: the B2 station and B0 brigades that obey it), null (brigades that never extinguish) or "
                         "scripted (random walkers that spray what they pass: the test team)")
       ->check(CLI::IsMember({"scripted", "fais", "b0", "b2", "null"}));
-  app.add_option("--without", s.without, node ? "the run's --without" : "switch a module of team fais off: station (FAIS brigades alone)")
-      ->check(CLI::IsMember({"station"}));
+  app.add_option("--without", s.without,
+                 node ? "the run's --without"
+                      : "switch a module of team fais off (repeatable): station (FAIS brigades alone, each assigning itself), traffic "
+                        "(traffic control), critical (the critical section)")
+      ->check(CLI::IsMember({"station", "traffic", "critical"}));
   app.add_option("--station-config", s.station_config, "the FAIS station's settings (default: station/station.cfg)")->check(CLI::ExistingFile);
   app.add_option("--start-timeout", s.start_timeout_s,
                  "seconds from now by which every process must have the map and have joined (one deadline for all; default 120)")

@@ -60,6 +60,10 @@ struct StationConfig {
   static StationConfig from(const Config& map_config, const Config& station_config);
 };
 
+/// Switches modules off by name (the --without options): "traffic", "critical". InputError for
+/// another name.
+void switch_off(StationConfig& config, const std::vector<std::string>& modules);
+
 /// What the station did in one cycle, for its log and report.
 struct StationCycle {
   int cycle = 0;
