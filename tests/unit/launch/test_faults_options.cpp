@@ -135,3 +135,59 @@ TEST_CASE("the run context takes the run's settings, and every process's flags f
   settings.mode = "fast";
   CHECK_THROWS_WITH(fais::launch::make_run_context(world, settings), Contains("--mode"));
 }
+
+TEST_CASE("teams: fais runs its station beside its brigades unless --without station; b2 its own; b0 none", "[launch][roles]") {
+  const fais::World world = fais::gis::load_map_folder(map("sakae"));
+  fais::EntityId station = fais::kNoEntity;
+  for (const auto& a : world.scenario.agents) {
+    if (a.kind == fais::AgentKind::kFireStation) station = a.id;
+  }
+  REQUIRE(station != fais::kNoEntity);
+  auto has = [](const std::vector<std::string>& a, const std::string& flag, const std::string& v = "") {
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (a[i] == flag && (v.empty() || (i + 1 < a.size() && a[i + 1] == v))) return true;
+    }
+    return false;
+  };
+  fais::launch::RunSettings settings;
+  settings.map_dir = map("sakae");
+  settings.agents = 3;
+  settings.station_config = "/opt/fais/station.cfg";
+  auto context = [&] {
+    auto run = fais::launch::make_run_context(world, settings);
+    run.dir = "/tmp/run";
+    run.bin_dir = "/opt/fais/bin";
+    return run;
+  };
+  const auto brigade = "agent_" + std::to_string(fais::launch::first_brigades(world, 1)[0]);
+  const auto station_process = "agent_" + std::to_string(station);
+
+  auto run = context();
+  CHECK(run.agents.size() == 4);  // 3 brigades and the station
+  auto argv = fais::launch::process_argv(run, station_process);
+  CHECK(argv[0] == "/opt/fais/bin/station");
+  CHECK(has(argv, "--team", "fais"));
+  CHECK(has(argv, "--config", "/opt/fais/station.cfg"));
+  CHECK(has(fais::launch::process_argv(run, brigade), "--with-station"));
+
+  settings.without = {"station", "traffic"};
+  run = context();
+  CHECK(run.agents.size() == 3);
+  argv = fais::launch::process_argv(run, brigade);
+  CHECK_FALSE(has(argv, "--with-station"));
+  CHECK(has(argv, "--without", "traffic"));  // its own assignment leaves traffic control out too
+
+  settings.without = {};
+  settings.team = "b2";
+  run = context();
+  CHECK(has(fais::launch::process_argv(run, station_process), "--team", "b2"));
+  CHECK(has(fais::launch::process_argv(run, brigade), "--strategy", "b2"));
+
+  settings.team = "b0";
+  CHECK(context().agents.size() == 3);  // no coordination: no station
+  settings.without = {"traffic"};
+  CHECK_THROWS_WITH(context(), Contains("only team fais has it"));
+  settings.team = "fais";
+  settings.without = {"prediction"};
+  CHECK_THROWS_WITH(context(), Contains("not a module that can be switched off"));
+}
