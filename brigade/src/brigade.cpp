@@ -14,6 +14,7 @@ BrigadeConfig BrigadeConfig::from(const Config& config) {
   c.extinguish_range_mm = config.get_int("fire.extinguish.max-distance", c.extinguish_range_mm);
   c.tank_max_l = config.get_int("fire.tank.maximum", c.tank_max_l);
   c.urges.useful_shot_l = std::max(1, c.extinguish_max_l / 3);
+  c.feedback_interval = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.feedback-interval", c.feedback_interval)));
   c.local_station = station::StationConfig::from(config, Config{});
   c.local_station.exact_only = true;
   return c;
@@ -358,7 +359,7 @@ Decision Brigade::decide_sample_nearest() {
 
 void Brigade::drop_mission() { dropped_ = mission(); }
 
-std::vector<agent::Record> Brigade::feedback(const Decision& decision) const {
+std::vector<agent::Record> Brigade::feedback(const Decision& decision) {
   std::vector<agent::Record> out = beliefs_.news();
   const agent::BodyState& self = beliefs_.self();
   agent::Activity activity = agent::Activity::kIdle;
@@ -367,6 +368,9 @@ std::vector<agent::Record> Brigade::feedback(const Decision& decision) const {
   else if (decision.plan == Plan::kRefuge) activity = agent::Activity::kToRefuge;
   else if (decision.action == Decision::Action::kMove) activity = agent::Activity::kMoving;
   if (decision.no_path) activity = agent::Activity::kTrapped;
+  const bool due = beliefs_.cycle() % config_.feedback_interval == 0 || activity != last_said_activity_;
+  if (!due) return out;  // news only
+  last_said_activity_ = activity;
   out.emplace_back(agent::AgentReport{me_, self.position, self.water_l, self.hp, self.damage, activity, decision.target, beliefs_.cycle()});
   // Fires it sees burning now, again: news is said once, and a brigade out of earshot then (or a
   // message lost to noise) would never learn of them.

@@ -194,3 +194,32 @@ TEST_CASE("a brigade that fails to leave its area twice plans around that edge, 
   CHECK(d.path == std::vector<EntityId>{100, 101, 102});
   CHECK_FALSE(f.brigade.roads().is_blocked(100, 101, 4));
 }
+
+TEST_CASE("feedback at set intervals: news at once, its state every interval or when what it does changes", "[brigade][feedback]") {
+  fais::World world = grid_world();
+  fais::RoadGraph graph{world.map};
+  BrigadeConfig c = config();
+  c.feedback_interval = 3;
+  Brigade brigade{world, graph, kMe, c};
+  auto sense = [&](int cycle) {
+    Sense s;
+    s.cycle = cycle;
+    s.self.id = kMe;
+    s.self.position = 102;
+    s.self.location = world.map.area(102)->centroid;
+    s.self.water_l = 15000;
+    s.buildings.push_back({200, 1, 250});
+    return s;
+  };
+  auto says_state = [](const std::vector<fais::agent::Record>& r) {
+    return std::any_of(r.begin(), r.end(), [](const auto& x) { return std::holds_alternative<fais::agent::AgentReport>(x); });
+  };
+  std::vector<int> state_cycles;
+  for (int cycle = 4; cycle <= 10; ++cycle) {
+    const auto said = brigade.feedback(brigade.think(sense(cycle)));
+    if (cycle == 4) CHECK(std::holds_alternative<FireReport>(said.front()));  // news: first seen burning
+    if (says_state(said)) state_cycles.push_back(cycle);
+  }
+  // Cycle 4: extinguishing is new; then every third cycle.
+  CHECK(state_cycles == std::vector<int>{4, 6, 9});
+}

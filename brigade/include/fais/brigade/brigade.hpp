@@ -44,6 +44,10 @@ struct BrigadeConfig {
   /// brigade runs the station's valuation and assignment on its own world model and obeys its own
   /// answer (issue 13, item 8). Deterministic: brigades that know the same agree.
   bool local_assignment = true;
+  /// Feedback at set intervals (paper, section 4.1): its own state and the fires it sees are said
+  /// every this many cycles, and at once when what it does changes; news (what changed) always
+  /// at once. `fais.brigade.feedback-interval` in the map's config; 1: every cycle.
+  int feedback_interval = 1;
   /// The station counts absent when nothing from it decoded for this many cycles.
   int station_silence_cycles = 10;
   station::StationConfig local_station;
@@ -77,7 +81,7 @@ public:
   const RoadKnowledge& roads() const { return roads_; }
   /// What the brigade should say this cycle, most useful first: what it saw that is news, then its
   /// own state (feedback to the station).
-  std::vector<agent::Record> feedback(const Decision& decision) const;
+  std::vector<agent::Record> feedback(const Decision& decision);
   /// How often each core rule fired, by name.
   const std::map<std::string, int>& rule_counts() const { return rule_counts_; }
 
@@ -122,6 +126,7 @@ private:
   bool refilling_ = false;                   ///< B0: refilling until the tank is full
   std::unique_ptr<station::Station> local_;  ///< FAIS: the station it runs itself when there is none
   bool station_absent_ = false;
+  std::optional<agent::Activity> last_said_activity_;  ///< feedback: what it said it did last
 };
 
 }  // namespace fais::brigade
