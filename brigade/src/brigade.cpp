@@ -4,6 +4,7 @@
 
 #include "fais/brigade/core_rules.hpp"
 #include "fais/brigade/sectors.hpp"
+#include "fais/core/error.hpp"
 #include "fais/core/geometry.hpp"
 
 namespace fais::brigade {
@@ -15,7 +16,15 @@ BrigadeConfig BrigadeConfig::from(const Config& config) {
   c.tank_max_l = config.get_int("fire.tank.maximum", c.tank_max_l);
   c.urges.useful_shot_l = std::max(1, c.extinguish_max_l / 3);
   c.feedback_interval = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.feedback-interval", c.feedback_interval)));
+  const std::string planner = config.get_string("fais.brigade.planner", "bfs");
+  if (planner != "bfs" && planner != "shortest") {
+    const auto where = config.origin("fais.brigade.planner");
+    throw InputError((where ? where->file + ":" + std::to_string(where->line) + ": " : std::string()) + "fais.brigade.planner: expected bfs or shortest, got '" + planner + "'");
+  }
+  c.planner = planner == "shortest" ? RoadKnowledge::Planner::kShortest : RoadKnowledge::Planner::kBfs;
+  c.infernos_last = config.get_bool("fais.brigade.infernos-last", c.infernos_last);
   c.local_station = station::StationConfig::from(config, Config{});
+  c.local_station.infernos_last = c.infernos_last;
   c.local_station.exact_only = true;
   return c;
 }
@@ -40,6 +49,7 @@ std::string_view to_string(Plan plan) {
 
 Brigade::Brigade(const World& world, const RoadGraph& graph, EntityId me, BrigadeConfig config)
     : world_(world), graph_(graph), me_(me), config_(config), beliefs_(world, me), roads_(graph), collisions_(config.collision) {
+  roads_.set_planner(config_.planner);
   for (const Refuge& r : world.scenario.refuges) refuges_.push_back(r.building);
   refill_points_ = refuges_;
   refill_points_.insert(refill_points_.end(), world.scenario.hydrants.begin(), world.scenario.hydrants.end());
@@ -166,7 +176,9 @@ std::optional<EntityId> Brigade::nearest_fire(const std::vector<int>& hops) cons
     const auto node = graph_.node_of(fire);
     if (!node || hops[*node] < 0) continue;
     // In range counts as zero hops: a brigade at one fire does not leave it for another.
-    const int h = in_range(fire) ? 0 : hops[*node];
+    // Infernos last: after every younger fire it can reach.
+    const bool inferno = config_.infernos_last && beliefs_.building(fire)->fieryness == 3;
+    const int h = (inferno ? 1'000'000 : 0) + (in_range(fire) ? 0 : hops[*node]);
     if (!best || h < best_hops) {  // fires() is by id: ties keep the lower id
       best = fire;
       best_hops = h;

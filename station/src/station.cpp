@@ -29,6 +29,7 @@ StationConfig StationConfig::from(const Config& map_config, const Config& statio
   c.tank_max_l = static_cast<int>(map_config.get_int("fire.tank.maximum", c.tank_max_l));
   c.extinguish_range_mm = static_cast<int>(map_config.get_int("fire.extinguish.max-distance", c.extinguish_range_mm));
   c.traffic = station_config.get_bool("station.traffic", c.traffic);
+  c.infernos_last = station_config.get_bool("station.infernos-last", c.infernos_last);
   c.jam_cycles = static_cast<int>(station_config.get_int("station.traffic.jam-cycles", c.jam_cycles));
   c.traffic_near_m = station_config.get_double("station.traffic.near", c.traffic_near_m);
   return c;
@@ -272,8 +273,13 @@ std::vector<agent::Mission> Station::assign_fais(const std::vector<EntityId>& fr
     if (!reachable) continue;  // offered to nobody: outside every domain
     candidates.push_back({fire, *node, value_of(fire, sum)});
   }
-  std::sort(candidates.begin(), candidates.end(),
-            [](const Candidate& a, const Candidate& b) { return a.value != b.value ? a.value > b.value : a.building < b.building; });
+  // Infernos last (ADF's rule, strategies.md 1.1): a fieryness-3 building takes far more water
+  // for what it saves; offered only after every younger fire.
+  auto inferno = [&](EntityId b) { return config_.infernos_last && beliefs_.building(b)->fieryness == 3; };
+  std::sort(candidates.begin(), candidates.end(), [&](const Candidate& a, const Candidate& b) {
+    if (inferno(a.building) != inferno(b.building)) return !inferno(a.building);
+    return a.value != b.value ? a.value > b.value : a.building < b.building;
+  });
   if (candidates.size() > static_cast<std::size_t>(config_.candidates)) candidates.resize(static_cast<std::size_t>(config_.candidates));
   last_.candidates = static_cast<int>(candidates.size());
   if (candidates.empty()) return {};

@@ -58,7 +58,8 @@ RoadGraph::ArcMask RoadKnowledge::mask(int cycle, std::span<const EntityId> exem
 
 std::optional<RoadGraph::Path> RoadKnowledge::plan(EntityId from, EntityId to, int cycle) const {
   const EntityId exempt[] = {from, to};
-  return graph_.bfs_path(from, to, mask(cycle, exempt));
+  const RoadGraph::ArcMask blocked = mask(cycle, exempt);
+  return planner_ == Planner::kShortest ? graph_.shortest_path(from, to, blocked) : graph_.bfs_path(from, to, blocked);
 }
 
 std::optional<RoadGraph::Path> RoadKnowledge::plan_to_nearest(EntityId from, std::span<const EntityId> goals, int cycle) const {
@@ -79,7 +80,7 @@ std::optional<RoadGraph::Path> RoadKnowledge::plan_to_nearest(EntityId from, std
     }
   }
   if (!best) return std::nullopt;
-  return graph_.bfs_path(from, *best, blocked);
+  return planner_ == Planner::kShortest ? graph_.shortest_path(from, *best, blocked) : graph_.bfs_path(from, *best, blocked);
 }
 
 std::vector<int> RoadKnowledge::hops_from(EntityId from, int cycle) const {

@@ -246,3 +246,33 @@ TEST_CASE("a station that joins late (restarted) skips the critical section", "[
   CHECK_FALSE(station.last_cycle().critical);
   CHECK(targets(missions) == std::map<EntityId, EntityId>{{500, 201}, {501, 203}});
 }
+
+TEST_CASE("infernos last (a switch, off by default): a fieryness-3 building only after every younger fire", "[station][brigade][inferno]") {
+  fais::World world = street_with_brigades();
+  const fais::RoadGraph graph(world.map);
+  for (const bool last : {false, true}) {
+    INFO("infernos last " << last);
+    fais::brigade::BrigadeConfig bc;
+    bc.extinguish_range_mm = 5'000;
+    bc.local_assignment = false;
+    bc.infernos_last = last;
+    fais::brigade::Brigade brigade(world, graph, 500, bc);
+    Sense s;
+    s.cycle = 5;
+    s.self.id = 500;
+    s.self.position = 100;
+    s.self.location = world.map.area(100)->centroid;
+    s.self.water_l = 15000;
+    // 201 an inferno 20 m away, 203 a young fire 40 m away.
+    s.heard.push_back({501, 1, fais::agent::encode(std::vector<Record>{FireReport{201, 3, 900, 5}, FireReport{203, 1, 200, 5}})});
+    CHECK(brigade.think(s).target == (last ? 203 : 201));
+
+    StationConfig c = config(0, 10);
+    c.infernos_last = last;
+    c.candidates = 1;  // only the first candidate is offered
+    Station station(world, graph, kStation, c);
+    const auto missions = station.think(station_hears(5, {FireReport{201, 3, 900, 5}, FireReport{203, 1, 200, 5}}));
+    REQUIRE_FALSE(missions.empty());
+    CHECK(missions.front().target == (last ? 203 : 201));
+  }
+}

@@ -48,6 +48,11 @@ struct BrigadeConfig {
   /// every this many cycles, and at once when what it does changes; news (what changed) always
   /// at once. `fais.brigade.feedback-interval` in the map's config; 1: every cycle.
   int feedback_interval = 1;
+  /// `fais.brigade.infernos-last`: its own choice (and its own assignment's) takes fieryness-3
+  /// buildings only after every younger fire (B0's rule).
+  bool infernos_last = false;
+  /// `fais.brigade.planner`: bfs (the paper: fewest hops) or shortest (by length).
+  RoadKnowledge::Planner planner = RoadKnowledge::Planner::kBfs;
   /// The station counts absent when nothing from it decoded for this many cycles.
   int station_silence_cycles = 10;
   station::StationConfig local_station;

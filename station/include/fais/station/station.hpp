@@ -50,6 +50,7 @@ struct StationConfig {
   int tank_max_l = 15000;      ///< B2: free again after a full refill
   int extinguish_range_mm = 50000;  ///< fire.extinguish.max-distance: where a stand must be
   bool traffic = true;         ///< traffic control on
+  bool infernos_last = false;  ///< candidates: fieryness 3 after every younger fire
   int jam_cycles = 3;          ///< cycles without moving that make a jam
   double traffic_near_m = 100; ///< how near its target a jam must be to be the target's traffic
   LpOptions lp;

@@ -21,6 +21,11 @@ public:
   /// cycles (traffic.hpp), and a brigade that avoids a road would otherwise never learn it opened.
   explicit RoadKnowledge(const RoadGraph& graph, int closed_memory = 20);
 
+  /// How a path to a chosen goal is found: fewest hops (BFS, the paper's heuristic layer) or
+  /// shortest length (Dijkstra over the same open roads). Goals are chosen by hops either way.
+  enum class Planner { kBfs, kShortest };
+  void set_planner(Planner planner) { planner_ = planner; }
+
   /// The area was seen impassable (a blockade across it) in `cycle`: no plan enters it.
   void mark_closed(EntityId area, int cycle);
   /// The area was seen passable again (a police force cleared it).
@@ -58,6 +63,7 @@ private:
 
   const RoadGraph& graph_;
   int closed_memory_;
+  Planner planner_ = Planner::kBfs;
   std::map<EntityId, int> closed_;                 ///< area -> cycle seen closed
   std::map<RoadGraph::ArcIndex, int> blocked_until_;  ///< arc -> first cycle it is back
 };
