@@ -23,6 +23,9 @@ BrigadeConfig BrigadeConfig::from(const Config& config) {
   }
   c.planner = planner == "shortest" ? RoadKnowledge::Planner::kShortest : RoadKnowledge::Planner::kBfs;
   c.infernos_last = config.get_bool("fais.brigade.infernos-last", c.infernos_last);
+  c.collision_detection = config.get_bool("fais.brigade.collision-detection", c.collision_detection);
+  c.collision.strikes = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.collision.strikes", c.collision.strikes)));
+  c.collision.block_cycles = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.collision.block-cycles", c.collision.block_cycles)));
   c.local_station = station::StationConfig::from(config, Config{});
   c.local_station.infernos_last = c.infernos_last;
   c.local_station.exact_only = true;
@@ -106,7 +109,9 @@ Decision Brigade::think(const agent::Sense& sense) {
     last_path_ = decision.path;
     return decision;
   }
-  if (const auto hit = collisions_.observe(last_path_, beliefs_.self().position, cycle)) roads_.block_edge(hit->from, hit->to, hit->until);
+  if (config_.collision_detection) {
+    if (const auto hit = collisions_.observe(last_path_, beliefs_.self().position, cycle)) roads_.block_edge(hit->from, hit->to, hit->until);
+  }
 
   Decision decision = decide();
   CoreRuleContext context{*this, decision};

@@ -39,6 +39,9 @@ struct BrigadeConfig {
   int extinguish_range_mm = 50000;  ///< fire.extinguish.max-distance
   int tank_max_l = 15000;           ///< fire.tank.maximum
   UrgeConfig urges;
+  /// `fais.brigade.collision-detection` (on: the paper's heuristic layer), `.collision.strikes`,
+  /// `.collision.block-cycles`.
+  bool collision_detection = true;
   CollisionConfig collision;
   /// Without a station (none in the scenario, killed, or out of earshot: no radio), each FAIS
   /// brigade runs the station's valuation and assignment on its own world model and obeys its own
