@@ -37,6 +37,7 @@ fais::World grid_world() {
 BrigadeConfig config() {
   BrigadeConfig c;
   c.extinguish_range_mm = 20'000;
+  c.collision = {2, 10};  // the cases below count two strikes and ten cycles
   return c;
 }
 

@@ -14,8 +14,11 @@
 namespace fais::brigade {
 
 struct CollisionConfig {
-  int strikes = 2;        ///< cycles without progress on one edge before it is removed
-  int block_cycles = 10;  ///< how long a removed edge stays out of the graph
+  /// Measured on seeds 6-10 (README, "The FAIS station"): 4 cycles without progress, out for 3,
+  /// against 2 and 10 first tried (sakae 0.758 against 0.667, kobe 0.962 against 0.992; off:
+  /// 0.756 and 0.901). A jam on our kernel's roads clears if one waits; a detour often meets another.
+  int strikes = 4;        ///< cycles without progress on one edge before it is removed
+  int block_cycles = 3;   ///< how long a removed edge stays out of the graph
 };
 
 /// A directed edge to remove, and the first cycle it is back.
