@@ -80,6 +80,7 @@ int station_main(int argc, char** argv) {
     int said = 0;
     int unsaid = 0;
     int critical_cycles = 0;
+    int advised = 0;
     std::vector<double> think_ms;
     std::vector<double> solve_iterations;
     std::map<std::string, int> solve_status;
@@ -102,10 +103,12 @@ int station_main(int argc, char** argv) {
           ++solve_status[c.assignment.status];
           solve_iterations.push_back(c.assignment.iterations);
         }
+        advised += c.advised;
         if (!missions.empty() || c.critical) {
           std::cout << "station: cycle " << c.cycle << ": " << c.fires << " fires known, " << c.free << " free brigades, " << c.candidates
                     << " candidates, " << missions.size() - command.unsent.size() << " missions said";
           if (!command.unsent.empty()) std::cout << " (" << command.unsent.size() << " over the budget)";
+          if (c.advised > 0) std::cout << ", " << c.advised << " told where to stand (traffic)";
           if (c.critical) std::cout << ", critical section";
           if (!c.assignment.status.empty()) {
             std::cout << ", ipopt " << c.assignment.status << " in " << c.assignment.iterations << " iterations, " << c.assignment.pairs_solved
@@ -123,6 +126,7 @@ int station_main(int argc, char** argv) {
     report["missions_said"] = said;
     report["missions_over_budget"] = unsaid;
     report["critical_cycles"] = critical_cycles;
+    report["traffic_advice"] = advised;
     report["solves"] = solve_status;
     report["solve_iterations_median"] = median_of(solve_iterations);
     report["think_ms"] = {{"median", median_of(think_ms)}, {"max", think_ms.empty() ? 0.0 : *std::max_element(think_ms.begin(), think_ms.end())}};
