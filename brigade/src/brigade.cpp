@@ -23,6 +23,7 @@ BrigadeConfig BrigadeConfig::from(const Config& config) {
   }
   c.planner = planner == "shortest" ? RoadKnowledge::Planner::kShortest : RoadKnowledge::Planner::kBfs;
   c.infernos_last = config.get_bool("fais.brigade.infernos-last", c.infernos_last);
+  c.sight_range_mm = static_cast<int>(config.get_int("perception.los.max-distance", c.sight_range_mm));
   c.collision_detection = config.get_bool("fais.brigade.collision-detection", c.collision_detection);
   c.collision.strikes = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.collision.strikes", c.collision.strikes)));
   c.collision.block_cycles = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.collision.block-cycles", c.collision.block_cycles)));
@@ -164,14 +165,24 @@ Decision Brigade::go_to_nearest(Plan plan, const std::vector<EntityId>& goals) {
   return d;
 }
 
-std::vector<EntityId> Brigade::roads_in_range(EntityId building) const {
+std::vector<EntityId> Brigade::roads_in_range(EntityId building) const { return roads_within(building, config_.extinguish_range_mm); }
+
+std::vector<EntityId> Brigade::roads_within(EntityId building, int mm) const {
   std::vector<EntityId> out;
   const Building* b = world_.map.building(building);
   if (b == nullptr) return out;
   for (const Road& r : world_.map.roads) {
-    if (distance_mm(r.centroid, b->centroid) <= config_.extinguish_range_mm) out.push_back(r.id);
+    if (distance_mm(r.centroid, b->centroid) <= mm) out.push_back(r.id);
   }
   return out;
+}
+
+Decision Brigade::look_closer(const Decision& decision) {
+  std::vector<EntityId> near = roads_within(decision.target, config_.sight_range_mm);
+  std::erase(near, beliefs_.self().position);
+  Decision d = go_to_nearest(decision.plan, near);
+  d.target = decision.target;
+  return d;
 }
 
 std::optional<EntityId> Brigade::nearest_fire(const std::vector<int>& hops) const {

@@ -7,7 +7,10 @@
 namespace fais::brigade {
 namespace {
 
-const std::array<CoreRule, 2> kRules = {{
+/// A report this old, of a building the brigade cannot see itself, no longer justifies water.
+constexpr int kStaleShotCycles = 2;
+
+const std::array<CoreRule, 3> kRules = {{
     {"trapped",
      "no path to anything it wants: every way out is closed or was removed by collision detection",
      [](const CoreRuleContext& c) { return c.decision.no_path; },
@@ -32,6 +35,21 @@ const std::array<CoreRule, 2> kRules = {{
        Decision again = c.brigade.decide();
        again.rules = c.decision.rules;
        c.decision = again;
+     }},
+    {"no-visible-fire",
+     "about to spray a building it cannot see burning: its news is someone else's, older than 2 cycles (it is in range, "
+     "out of sight: extinguishing reaches farther than line of sight), so the fire may be out",
+     [](const CoreRuleContext& c) {
+       if (c.decision.action != Decision::Action::kExtinguish) return false;
+       const agent::BuildingBelief* b = c.brigade.beliefs().building(c.decision.target);
+       return b != nullptr && !b->seen_by_me && c.brigade.beliefs().cycle() - b->seen_cycle > kStaleShotCycles;
+     },
+     [](CoreRuleContext& c) {
+       // Go and look instead of wasting a shot; if it cannot get closer, spray on the report.
+       Decision closer = c.brigade.look_closer(c.decision);
+       if (closer.action != Decision::Action::kMove) return;
+       closer.rules = c.decision.rules;
+       c.decision = closer;
      }},
 }};
 

@@ -224,3 +224,31 @@ TEST_CASE("feedback at set intervals: news at once, its state every interval or 
   // Cycle 4: extinguishing is new; then every third cycle.
   CHECK(state_cycles == std::vector<int>{4, 6, 9});
 }
+
+TEST_CASE("no-visible-fire: in range of a building it cannot see, on someone else's old news, it goes to look instead of spraying",
+          "[brigade][core]") {
+  fais::World world = grid_world();
+  fais::RoadGraph graph{world.map};
+  BrigadeConfig c = config();
+  c.extinguish_range_mm = 30'000;  // from 101 (25.5 m from 200's centre) it may spray
+  c.sight_range_mm = 20'000;       // but sees 200 only from 102 or 105 (15.8 m)
+  Brigade brigade{world, graph, kMe, c};
+  Fixture f;
+  Sense s = f.at(4, 101);
+  s.heard.push_back(from_station({FireReport{200, 1, 250, 4}}));  // fresh news from the station
+  Decision d = brigade.think(s);
+  CHECK(d.action == Action::kExtinguish);  // news of this cycle: it sprays
+  CHECK(d.rules.empty());
+  d = brigade.think(f.at(7, 101));  // three cycles later, nothing new, 200 out of its sight
+  CHECK(d.rules == std::vector<std::string>{"no-visible-fire"});
+  CHECK(d.action == Action::kMove);
+  CHECK(d.path == std::vector<EntityId>{101, 102});  // where it can see 200
+  CHECK(d.target == 200);
+  // There it sees 200 burning itself: it sprays.
+  Sense there = f.at(8, 102);
+  there.buildings.push_back({200, 1, 300});
+  d = brigade.think(there);
+  CHECK(d.action == Action::kExtinguish);
+  CHECK(d.rules.empty());
+  CHECK(brigade.rule_counts().at("no-visible-fire") == 1);
+}

@@ -38,6 +38,7 @@ struct BrigadeConfig {
   int extinguish_max_l = 1000;      ///< fire.extinguish.max-sum: water per brigade per cycle
   int extinguish_range_mm = 50000;  ///< fire.extinguish.max-distance
   int tank_max_l = 15000;           ///< fire.tank.maximum
+  int sight_range_mm = 30000;       ///< perception.los.max-distance: what it sees of a building
   UrgeConfig urges;
   /// `fais.brigade.collision-detection` (on: the paper's heuristic layer), `.collision.strikes`,
   /// `.collision.block-cycles`.
@@ -99,6 +100,9 @@ public:
   bool in_range(EntityId building) const;
   /// Puts back every edge collision detection removed (they are guesses about jams).
   void forget_blocked_edges() { roads_.forget_blocked_edges(); }
+  /// Instead of `decision` (a shot at a building it cannot see): toward the nearest road from
+  /// which it would see the target; a rest (no_path) when none can be reached.
+  Decision look_closer(const Decision& decision);
   /// Ignores the current mission from now on (the target-out rule); a new mission is obeyed.
   void drop_mission();
   /// The mission it follows: the station's, or its own assignment's when the station is absent.
@@ -115,6 +119,7 @@ private:
   Decision decide_sample_nearest();
   /// Roads whose centre is within extinguishing range of the building: where to stand.
   std::vector<EntityId> roads_in_range(EntityId building) const;
+  std::vector<EntityId> roads_within(EntityId building, int mm) const;
 
   const World& world_;
   const RoadGraph& graph_;
