@@ -32,7 +32,7 @@ int bench_assign() {
               kInstances, kInstances);
   std::printf("%-8s %7s %6s | %9s %9s %6s | %9s %9s %6s | %9s %9s | %s\n", "size", "pairs", "kept", "cold_med", "cold_p95", "iters",
               "warm_med", "warm_p95", "iters", "exact_med", "exact_p95", "wrong");
-  for (const auto [brigades, buildings] : {std::pair{10, 20}, std::pair{30, 60}, std::pair{60, 100}}) {
+  for (const auto& [brigades, buildings] : {std::pair{10, 20}, std::pair{30, 60}, std::pair{60, 100}}) {
     std::vector<double> cold_ms, warm_ms, exact_ms, pairs, kept, cold_iters, warm_iters;
     int wrong = 0;
     for (int k = 1; k <= kInstances; ++k) {
