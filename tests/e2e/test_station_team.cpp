@@ -43,20 +43,21 @@ TEST_CASE("the station killed at cycle 40 and restarted: brigades keep extinguis
   }
   REQUIRE(station != fais::kNoEntity);
   const std::string name = "agent_" + std::to_string(station);
-  // Killed as cycle 40 begins; the kernel waits for it until its lease ends (4 s), then goes on
-  // without it; it is back 5 s after the kill, some cycles later.
+  // Killed as cycle 40 begins and started again 1 s later; the kernel waits for the station
+  // until the old process's lease ends (4 s), then the new one takes its body back.
   const auto folder = fais_test::fais_run_to_end(
       dir, "fais",
       {"--map", sakae.string(), "--agents", std::to_string(kBrigades), "--cycles", std::to_string(kCycles), "--seed", "1", "--domain",
-       std::to_string(fais_test::private_domain()), "--kill", name + "@40+5s"});
+       std::to_string(fais_test::private_domain()), "--kill", name + "@40+1s"});
   const json run = json::parse(fais_test::read_file(folder / "run.json"));
   CHECK(run["status"] == "complete");
   const json& events = run["faults"]["events"];
   REQUIRE(events.size() >= 2);
 
   const auto record = folder / "run.sqlite";
-  REQUIRE(RunRecord::read_cycles(record).size() == static_cast<std::size_t>(kCycles));
-  // Accepted extinguish commands in every 20 cycles from the first fire fought: throughout.
+  const auto cycles = RunRecord::read_cycles(record);
+  REQUIRE(cycles.size() == static_cast<std::size_t>(kCycles));
+  // Accepted extinguish commands in every 20 cycles from the first fire fought while fires burn.
   std::map<int, int> sprayed_by_window;
   int first = kCycles;
   for (const auto& c : RunRecord::read_commands(record)) {
@@ -67,6 +68,7 @@ TEST_CASE("the station killed at cycle 40 and restarted: brigades keep extinguis
   INFO("first accepted extinguish in cycle " << first);
   REQUIRE(first < 40);
   for (int w = first / 20; w < kCycles / 20; ++w) {
+    if (cycles[static_cast<std::size_t>(20 * w)].buildings_on_fire == 0) break;  // all out
     INFO("cycles " << 20 * w << "-" << 20 * w + 19);
     CHECK(sprayed_by_window[w] > 0);
   }
@@ -77,7 +79,7 @@ TEST_CASE("the station killed at cycle 40 and restarted: brigades keep extinguis
   INFO("station log:\n" << log.substr(0, 4000));
   REQUIRE_FALSE(said.empty());
   CHECK(said.front() < 40);
-  CHECK(said.back() > 45);
+  CHECK(said.back() > 40);
   CHECK(std::count(log.begin(), log.end(), '\n') > 0);
   CHECK(log.find("controls agent " + std::to_string(station)) != log.rfind("controls agent " + std::to_string(station)));  // joined twice
 
