@@ -66,6 +66,10 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
                  "fais (the paper's layers), b0 (Sample-Nearest), b2 (Sample-Nearest obeying the B2 station) or null (never extinguishes)")
       ->check(CLI::IsMember({"fais", "b0", "b2", "null"}));
   bool with_station = false;
+  std::filesystem::path station_config_file;
+  app.add_option("--station-config", station_config_file,
+                 "the station's settings (station/station.cfg), for its own assignment when there is no station")
+      ->check(CLI::ExistingFile);
   std::vector<std::string> without;
   app.add_option("--without", without, "switch a module of its own assignment off (when there is no station): traffic, critical")
       ->check(CLI::IsMember({"traffic", "critical"}));
@@ -94,6 +98,14 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
                           : strategy == "b2"   ? fais::brigade::Team::kSampleStation
                           : strategy == "null" ? fais::brigade::Team::kNull
                                                : fais::brigade::Team::kFais;
+    if (!station_config_file.empty()) {
+      // The same valuation and assignment as the station's: brigades that take over agree with it.
+      const bool exact_only = brigade_config.local_station.exact_only;
+      const bool infernos_last = brigade_config.local_station.infernos_last;
+      brigade_config.local_station = fais::station::StationConfig::from(config, fais::Config::load(station_config_file));
+      brigade_config.local_station.exact_only = exact_only;
+      brigade_config.local_station.infernos_last = infernos_last || brigade_config.local_station.infernos_last;
+    }
     fais::station::switch_off(brigade_config.local_station, without);
     fais::brigade::Brigade brigade(world, graph, me, brigade_config);
     const fais::brigade::Channels channels =

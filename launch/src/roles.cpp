@@ -176,6 +176,7 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
     for (const std::string& module : run.without) {
       if (module != "station") add({"--without", module});
     }
+    if (run.team == "fais" && !run.station_config.empty()) add({"--station-config", run.station_config.string()});
     const FlowLimit flow = agent_flow_limit(*run.map_config, run.mode);
     add({"--flow-limit", std::to_string(flow.bytes) + "/" + std::to_string(flow.period_ms)});
   } else if (process.starts_with("agent_")) {

@@ -169,6 +169,7 @@ TEST_CASE("teams: fais runs its station beside its brigades unless --without sta
   CHECK(has(argv, "--team", "fais"));
   CHECK(has(argv, "--config", "/opt/fais/station.cfg"));
   CHECK(has(fais::launch::process_argv(run, brigade), "--with-station"));
+  CHECK(has(fais::launch::process_argv(run, brigade), "--station-config", "/opt/fais/station.cfg"));  // its own assignment's
 
   settings.without = {"station", "traffic"};
   run = context();
