@@ -9,7 +9,7 @@
 
 namespace fais::brigade {
 
-BrigadeConfig BrigadeConfig::from(const Config& config) {
+BrigadeConfig BrigadeConfig::from(const Config& config, const Config& station_config) {
   BrigadeConfig c;
   c.extinguish_max_l = config.get_int("fire.extinguish.max-sum", c.extinguish_max_l);
   c.extinguish_range_mm = config.get_int("fire.extinguish.max-distance", c.extinguish_range_mm);
@@ -27,8 +27,9 @@ BrigadeConfig BrigadeConfig::from(const Config& config) {
   c.collision_detection = config.get_bool("fais.brigade.collision-detection", c.collision_detection);
   c.collision.strikes = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.collision.strikes", c.collision.strikes)));
   c.collision.block_cycles = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.collision.block-cycles", c.collision.block_cycles)));
-  c.local_station = station::StationConfig::from(config, Config{});
-  c.local_station.infernos_last = c.infernos_last;
+  // The same valuation and assignment as the station's: brigades that take over agree with it.
+  c.local_station = station::StationConfig::from(config, station_config);
+  c.local_station.infernos_last = c.infernos_last || c.local_station.infernos_last;
   c.local_station.exact_only = true;
   return c;
 }

@@ -84,28 +84,19 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
     const fais::Config config = fais::gis::load_map_config(map_dir, seed);
     fais::transport::Participant participant(flags.participant("brigade"));
     fais::agent::Session session(participant, "brigade", wanted);
-    fais::gis::ReceiveHooks hooks;
-    hooks.keep_going = [&] { return !stop.stopped(); };
-    const auto start_deadline = flags.start_deadline(60s);
-    auto say = [](const std::string& what) { std::cout << "brigade: " << what << std::endl; };
-    const fais::World world = fais::agent::obtain_world(participant, preloaded, start_deadline, hooks, say);
+    const fais::agent::Joined joined = fais::agent::start_agent(participant, session, preloaded, fais::msg::AGENT_KIND_FIRE_BRIGADE, "brigade",
+                                                                flags.start_deadline(60s), [&] { return stop.stopped(); });
+    const fais::World& world = joined.world;
+    const fais::EntityId me = joined.me;
     const fais::RoadGraph graph(world.map);
-    const fais::EntityId me = session.join(fais::msg::AGENT_KIND_FIRE_BRIGADE, "fais", start_deadline, [&] { return stop.stopped(); }, say);
     std::cout << "brigade: controls agent " << me << std::endl;
 
-    fais::brigade::BrigadeConfig brigade_config = fais::brigade::BrigadeConfig::from(config);
+    const fais::Config station_config = station_config_file.empty() ? fais::Config{} : fais::Config::load(station_config_file);
+    fais::brigade::BrigadeConfig brigade_config = fais::brigade::BrigadeConfig::from(config, station_config);
     brigade_config.team = strategy == "b0"     ? fais::brigade::Team::kSampleNearest
                           : strategy == "b2"   ? fais::brigade::Team::kSampleStation
                           : strategy == "null" ? fais::brigade::Team::kNull
                                                : fais::brigade::Team::kFais;
-    if (!station_config_file.empty()) {
-      // The same valuation and assignment as the station's: brigades that take over agree with it.
-      const bool exact_only = brigade_config.local_station.exact_only;
-      const bool infernos_last = brigade_config.local_station.infernos_last;
-      brigade_config.local_station = fais::station::StationConfig::from(config, fais::Config::load(station_config_file));
-      brigade_config.local_station.exact_only = exact_only;
-      brigade_config.local_station.infernos_last = infernos_last || brigade_config.local_station.infernos_last;
-    }
     fais::station::switch_off(brigade_config.local_station, without);
     fais::brigade::Brigade brigade(world, graph, me, brigade_config);
     const fais::brigade::Channels channels =
@@ -114,10 +105,7 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
     int senses = 0;
     ThinkTimes think_wall;
     ThinkTimes think_cpu;
-    auto last_sense = Clock::now();
-    while (!stop.stopped() && !session.kernel_gone()) {
-      for (const auto& wire : session.senses(Clock::now() + 200ms)) {
-        last_sense = Clock::now();
+    session.each_sense([&] { return stop.stopped(); }, std::chrono::seconds(timeout_s), [&](const fais::msg::AgentSense& wire) {
         ++senses;
         const auto t0 = Clock::now();
         const double cpu0 = thread_cpu_ms();
@@ -130,9 +118,7 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
         session.send(command);
         ++plans[std::string(fais::brigade::to_string(decision.plan))];
         for (const auto& rule : decision.rules) std::cout << "brigade: cycle " << sense.cycle << ": core rule " << rule << std::endl;
-      }
-      if (Clock::now() - last_sense > std::chrono::seconds(timeout_s)) throw fais::Error("no sense for " + std::to_string(timeout_s) + " s");
-    }
+    });
     nlohmann::json report;
     report["agent"] = me;
     report["strategy"] = strategy;

@@ -90,6 +90,8 @@ bool runs_station(const RunSettings& settings) {
   return (settings.team == "fais" && !settings.without.contains("station")) || settings.team == "b2";
 }
 
+bool has_team_station(const RunContext& run) { return !run.stations.empty() && (run.team == "fais" || run.team == "b2"); }
+
 std::vector<EntityId> team_agents(const World& world, const RunSettings& settings) {
   std::vector<EntityId> out = first_brigades(world, settings.agents);
   if (settings.station || runs_station(settings)) {
@@ -126,7 +128,7 @@ std::string brigade_executable(const RunContext& run) { return run.team != "scri
 
 std::string agent_executable(const RunContext& run, EntityId agent) {
   if (!run.stations.contains(agent)) return brigade_executable(run);
-  return run.team == "fais" || run.team == "b2" ? "station" : "scripted_agent";
+  return has_team_station(run) ? "station" : "scripted_agent";
 }
 
 std::vector<std::string> fork_server_argv(const RunContext& run) {
@@ -170,9 +172,7 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
     const std::string id = process.substr(6);
     add({"--strategy", run.team, "--want", id, "--map", run.map_dir.string(), "--seed", std::to_string(run.seed), "--report",
          (run.dir / (process + ".json")).string(), "--timeout", "120"});
-    if (std::any_of(run.stations.begin(), run.stations.end(), [&](EntityId s) { return agent_executable(run, s) == "station"; })) {
-      add({"--with-station"});
-    }
+    if (has_team_station(run)) add({"--with-station"});
     for (const std::string& module : run.without) {
       if (module != "station") add({"--without", module});
     }

@@ -141,9 +141,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
   if (options.scenario) r["options"]["scenario"] = run.scenario->string();
   if (options.cycles) r["options"]["cycles"] = *options.cycles;
   if (!run.without.empty()) r["options"]["without"] = run.without;
-  if (!run.stations.empty() && agent_executable(run, *run.stations.begin()) == "station") {
-    r["options"]["station_config"] = run.station_config.string();
-  }
+  if (has_team_station(run)) r["options"]["station_config"] = run.station_config.string();
   r["faults"] = {{"noise", options.noise}, {"drop", run.drop_data}, {"kill", options.kills}, {"events", json::array()}};
   r["started"] = local_time("%Y-%m-%dT%H:%M:%S%z");
   r["status"] = "running";

@@ -10,6 +10,7 @@
 #include <numeric>
 #include <queue>
 #include <random>
+#include <sstream>
 
 namespace fais::station {
 
@@ -174,9 +175,8 @@ using Ipopt::Number;
 /// building that has a pair. Linear: constant Jacobian, zero Hessian.
 class AssignmentLp : public Ipopt::TNLP {
 public:
-  AssignmentLp(const AssignmentProblem& problem, const std::vector<std::size_t>& pairs, const std::vector<double>* x0,
-               const std::vector<double>* z0, const std::vector<double>* lambda0)
-      : problem_(problem), pairs_(pairs), x0_(x0), z0_(z0), lambda0_(lambda0), reward_(problem.reward_or_default()) {
+  AssignmentLp(const AssignmentProblem& problem, const std::vector<std::size_t>& pairs)
+      : problem_(problem), pairs_(pairs), reward_(problem.reward_or_default()) {
     row_of_brigade_.assign(static_cast<std::size_t>(problem.brigades), -1);
     row_of_building_.assign(problem.need.size(), -1);
     for (const std::size_t k : pairs_) {
@@ -196,6 +196,12 @@ public:
     bool brigade;
     int index;
   };
+  /// A warm start: x and its bound multipliers per pair, the constraint multipliers per row.
+  void start_from(std::vector<double> x, std::vector<double> z, std::vector<double> lambda) {
+    x0_ = std::move(x);
+    z0_ = std::move(z);
+    lambda0_ = std::move(lambda);
+  }
   const std::vector<Row>& rows() const { return rows_; }
   const std::vector<double>& x() const { return x_; }
   const std::vector<double>& z() const { return z_; }
@@ -226,14 +232,14 @@ public:
   bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_l, Number* z_u, Index m, bool init_lambda,
                           Number* lambda) override {
     for (Index k = 0; k < n; ++k) {
-      if (init_x) x[k] = x0_ != nullptr ? (*x0_)[static_cast<std::size_t>(k)] : 0.0;
+      if (init_x) x[k] = x0_.empty() ? 0.0 : x0_[static_cast<std::size_t>(k)];
       if (init_z) {
-        z_l[k] = z0_ != nullptr ? (*z0_)[static_cast<std::size_t>(k)] : 1.0;
+        z_l[k] = z0_.empty() ? 1.0 : z0_[static_cast<std::size_t>(k)];
         z_u[k] = 0;
       }
     }
     if (init_lambda) {
-      for (Index r = 0; r < m; ++r) lambda[r] = lambda0_ != nullptr ? (*lambda0_)[static_cast<std::size_t>(r)] : 0.0;
+      for (Index r = 0; r < m; ++r) lambda[r] = lambda0_.empty() ? 0.0 : lambda0_[static_cast<std::size_t>(r)];
     }
     return true;
   }
@@ -283,9 +289,7 @@ private:
 
   const AssignmentProblem& problem_;
   const std::vector<std::size_t>& pairs_;
-  const std::vector<double>* x0_;
-  const std::vector<double>* z0_;
-  const std::vector<double>* lambda0_;
+  std::vector<double> x0_, z0_, lambda0_;  // empty: a cold start
   double reward_;
   std::vector<Row> rows_;
   std::vector<int> row_of_brigade_;
@@ -317,17 +321,12 @@ struct LpAssigner::Application {
   Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
   bool ready = false;
   Application() {
-    for (const auto& [name, value] : ipopt_options()) {
-      if (name == "print_level" || name == "mumps_pivot_order") {
-        app->Options()->SetIntegerValue(name, std::stoi(value));
-      } else if (name == "tol" || name == "compl_inf_tol" || name.find("push") != std::string::npos || name == "bound_frac") {
-        app->Options()->SetNumericValue(name, std::stod(value));
-      } else {
-        app->Options()->SetStringValue(name, value);
-      }
-    }
+    // Read as an options file is, so each value takes the type Ipopt registered for its name.
+    std::stringstream options;
+    for (const auto& [name, value] : ipopt_options()) options << name << " " << value << "\n";
+    const bool read = app->Options()->ReadFromStream(*app->Jnlst(), options);
     // No options file: a stray ipopt.opt in the working directory must not change the answer.
-    ready = app->Initialize("") == Ipopt::Solve_Succeeded;
+    ready = read && app->Initialize("") == Ipopt::Solve_Succeeded;
   }
 };
 
@@ -363,16 +362,16 @@ Assignment LpAssigner::solve(const AssignmentProblem& problem) {
     }
   }
   warm = warm && known > 0;
-  auto lp_rows = AssignmentLp(problem, pairs, nullptr, nullptr, nullptr).rows();
-  std::vector<double> lambda0(lp_rows.size(), 0.0);
-  for (std::size_t r = 0; r < lp_rows.size(); ++r) {
-    const auto& row = lp_rows[r];
+  Ipopt::SmartPtr<AssignmentLp> lp = new AssignmentLp(problem, pairs);
+  std::vector<double> lambda0(lp->rows().size(), 0.0);
+  for (std::size_t r = 0; r < lp->rows().size(); ++r) {
+    const auto& row = lp->rows()[r];
     const auto& starts = row.brigade ? brigade_start_ : building_start_;
     const auto it = starts.find(key_of(row.brigade ? problem.brigade_keys : problem.building_keys, row.index));
     if (it != starts.end()) lambda0[r] = it->second;
   }
+  if (warm) lp->start_from(std::move(x0), std::move(z0), std::move(lambda0));
 
-  Ipopt::SmartPtr<AssignmentLp> lp = new AssignmentLp(problem, pairs, warm ? &x0 : nullptr, warm ? &z0 : nullptr, warm ? &lambda0 : nullptr);
   Ipopt::IpoptApplication& app = *application_->app;
   if (!application_->ready) {
     none.status = "ipopt did not initialise";

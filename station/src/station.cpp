@@ -64,8 +64,7 @@ Station::Station(const World& world, const RoadGraph& graph, EntityId me, Statio
   std::sort(brigade_ids_.begin(), brigade_ids_.end());
 }
 
-std::map<EntityId, Station::BrigadeView> Station::brigades() const {
-  // What the station knows of each brigade: its feedback, else where the scenario put it.
+std::map<EntityId, Station::BrigadeView> Station::know_brigades() const {
   std::map<EntityId, BrigadeView> out;
   for (const EntityId id : brigade_ids_) {
     BrigadeView v;
@@ -95,7 +94,7 @@ std::map<EntityId, Station::BrigadeView> Station::brigades() const {
 std::vector<EntityId> Station::free_brigades() const {
   std::vector<EntityId> free;
   const int cycle = beliefs_.cycle();
-  for (const auto& [id, v] : brigades()) {
+  for (const auto& [id, v] : brigades_) {
     if (missions_.contains(id)) continue;
     // Unheard brigades count free only at the start, before anyone could speak (radio from
     // kernel.agents.ignoreuntil): afterwards silence means it is out of reach or gone.
@@ -121,6 +120,12 @@ int Station::need_of(EntityId building) const {
 }
 
 double Station::value_of(EntityId building, double distance_sum_m) const {
+  std::vector<Point> burning;
+  for (const EntityId f : beliefs_.fires()) burning.push_back(world_.map.building(f)->centroid);
+  return value_of(building, distance_sum_m, burning);
+}
+
+double Station::value_of(EntityId building, double distance_sum_m, const std::vector<Point>& burning) const {
   const Building* b = world_.map.building(building);
   if (b == nullptr) return 0;
   const int index = static_cast<int>(b - world_.map.buildings.data());
@@ -129,8 +134,6 @@ double Station::value_of(EntityId building, double distance_sum_m) const {
     const Building& n = world_.map.buildings[static_cast<std::size_t>(j)];
     if (believed_burning(beliefs_, n.id)) neighbours_burning.push_back(n.centroid);
   }
-  std::vector<Point> burning;
-  for (const EntityId f : beliefs_.fires()) burning.push_back(world_.map.building(f)->centroid);
   const double hv = hull_value(b->centroid, neighbours_burning, burning, config_.value);
   return building_value(config_.value, unburnt_neighbours(world_.map, near_, beliefs_, index), hv, distance_sum_m);
 }
@@ -144,7 +147,7 @@ void Station::end_missions() {
   });
   if (config_.team == StationTeam::kSampleStation) {
     // B2: a brigade that went to refill is free again only once full.
-    for (const auto& [id, v] : brigades()) {
+    for (const auto& [id, v] : brigades_) {
       if (v.water_l < config_.useful_shot_l || v.activity == agent::Activity::kRefilling) refilling_.insert(id);
       if (v.water_l >= config_.tank_max_l) refilling_.erase(id);
     }
@@ -167,8 +170,9 @@ void Station::observe(const agent::Sense& sense) {
       roads_.mark_open(road);
     }
   }
+  brigades_ = know_brigades();
   end_missions();
-  for (const auto& [id, v] : brigades()) {
+  for (const auto& [id, v] : brigades_) {
     auto& t = tracks_[id];
     if (t.position != v.position) t = Track{v.position, beliefs_.cycle()};
   }
@@ -178,7 +182,7 @@ std::vector<agent::Mission> Station::control_traffic() {
   std::vector<agent::Mission> out;
   if (!config_.traffic) return out;
   const int cycle = beliefs_.cycle();
-  const auto views = brigades();
+  const auto& views = brigades_;
   std::set<EntityId> stands;
   for (const auto& [id, m] : missions_) {
     if (m.stand != kNoEntity) stands.insert(m.stand);
@@ -249,7 +253,7 @@ void Station::unsent(const std::vector<agent::Mission>& missions) {
 
 std::vector<agent::Mission> Station::assign_fais(const std::vector<EntityId>& free) {
   const int cycle = beliefs_.cycle();
-  const auto views = brigades();
+  const auto& views = brigades_;
   // Domains: what each free brigade can reach, and how far, over the roads believed open.
   std::vector<RoadGraph::Reach> reach;
   for (const EntityId id : free) reach.push_back(roads_.reach_from(views.at(id).position, cycle));
@@ -260,6 +264,8 @@ std::vector<agent::Mission> Station::assign_fais(const std::vector<EntityId>& fr
     double value;
   };
   std::vector<Candidate> candidates;
+  std::vector<Point> burning;
+  for (const EntityId f : beliefs_.fires()) burning.push_back(world_.map.building(f)->centroid);
   for (const EntityId fire : beliefs_.fires()) {
     const auto node = graph_.node_of(fire);
     if (!node) continue;
@@ -271,7 +277,7 @@ std::vector<agent::Mission> Station::assign_fais(const std::vector<EntityId>& fr
       reachable = true;
     }
     if (!reachable) continue;  // offered to nobody: outside every domain
-    candidates.push_back({fire, *node, value_of(fire, sum)});
+    candidates.push_back({fire, *node, value_of(fire, sum, burning)});
   }
   // Infernos last (ADF's rule, strategies.md 1.1): a fieryness-3 building takes far more water
   // for what it saves; offered only after every younger fire.
@@ -331,7 +337,7 @@ std::vector<agent::Mission> Station::assign_sample(const std::vector<EntityId>& 
   // strategies.md 1.1 (ADF's SampleFireTargetAllocator): each reported fire, one brigade per
   // building, to the nearest free brigade; the mission lasts until the building is out.
   const int cycle = beliefs_.cycle();
-  const auto views = brigades();
+  const auto& views = brigades_;
   std::vector<RoadGraph::Reach> reach;
   for (const EntityId id : free) reach.push_back(roads_.reach_from(views.at(id).position, cycle));
   std::vector<bool> taken(free.size(), false);

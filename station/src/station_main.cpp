@@ -61,13 +61,11 @@ int station_main(int argc, char** argv) {
     fais::station::switch_off(settings, without);
     fais::transport::Participant participant(flags.participant("station"));
     fais::agent::Session session(participant, "station", wanted);
-    fais::gis::ReceiveHooks hooks;
-    hooks.keep_going = [&] { return !stop.stopped(); };
-    const auto start_deadline = flags.start_deadline(60s);
-    auto say = [](const std::string& what) { std::cout << "station: " << what << std::endl; };
-    const fais::World world = fais::agent::obtain_world(participant, nullptr, start_deadline, hooks, say);
+    const fais::agent::Joined joined = fais::agent::start_agent(participant, session, nullptr, fais::msg::AGENT_KIND_FIRE_STATION, "station",
+                                                                flags.start_deadline(60s), [&] { return stop.stopped(); });
+    const fais::World& world = joined.world;
+    const fais::EntityId me = joined.me;
     const fais::RoadGraph graph(world.map);
-    const fais::EntityId me = session.join(fais::msg::AGENT_KIND_FIRE_STATION, "fais", start_deadline, [&] { return stop.stopped(); }, say);
     std::cout << "station: controls agent " << me << " as team " << team << "; prediction: none (the FANN predictor is issue 14)";
     for (const auto& module : without) std::cout << "; without " << module;
     std::cout << std::endl;
@@ -84,10 +82,7 @@ int station_main(int argc, char** argv) {
     std::vector<double> think_ms;
     std::vector<double> solve_iterations;
     std::map<std::string, int> solve_status;
-    auto last_sense = Clock::now();
-    while (!stop.stopped() && !session.kernel_gone()) {
-      for (const auto& wire : session.senses(Clock::now() + 200ms)) {
-        last_sense = Clock::now();
+    session.each_sense([&] { return stop.stopped(); }, std::chrono::seconds(timeout_s), [&](const fais::msg::AgentSense& wire) {
         ++senses;
         const fais::agent::Sense sense = fais::agent::from_wire(wire);
         const auto missions = station.think(sense);
@@ -116,9 +111,7 @@ int station_main(int argc, char** argv) {
           }
           std::cout << ", " << c.think_ms << " ms" << std::endl;
         }
-      }
-      if (Clock::now() - last_sense > std::chrono::seconds(timeout_s)) throw fais::Error("no sense for " + std::to_string(timeout_s) + " s");
-    }
+    });
     nlohmann::json report;
     report["agent"] = me;
     report["team"] = team;

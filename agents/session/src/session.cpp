@@ -142,6 +142,29 @@ EntityId Session::join(msg::AgentKind kind, const std::string& team, transport::
   return me_;
 }
 
+Joined start_agent(transport::Participant& participant, Session& session, Preloaded* preloaded, msg::AgentKind kind,
+                   const std::string& program, transport::Deadline deadline, const std::function<bool()>& stopped) {
+  auto say = [&program](const std::string& what) { std::cout << program << ": " << what << std::endl; };
+  gis::ReceiveHooks hooks;
+  hooks.keep_going = [&stopped] { return !stopped(); };
+  Joined joined;
+  joined.world = obtain_world(participant, preloaded, deadline, hooks, say);
+  joined.me = session.join(kind, "fais", deadline, stopped, say);
+  return joined;
+}
+
+void Session::each_sense(const std::function<bool()>& stopped, std::chrono::seconds timeout,
+                         const std::function<void(const msg::AgentSense&)>& on_sense) {
+  auto last_sense = Clock::now();
+  while (!stopped() && !kernel_gone()) {
+    for (const auto& sense : senses(Clock::now() + 200ms)) {
+      last_sense = Clock::now();
+      on_sense(sense);
+    }
+    if (Clock::now() - last_sense > timeout) throw Error("no sense for " + std::to_string(timeout.count()) + " s");
+  }
+}
+
 std::vector<msg::AgentSense> Session::senses(transport::Deadline deadline) {
   std::vector<msg::AgentSense> out;
   senses_->wait(deadline);

@@ -34,18 +34,23 @@ fais::World street_with_brigades() {
   return w;
 }
 
-/// A cycle's sense for the station: what the brigades said (their state, and `more`).
-Sense station_hears(int cycle, const std::vector<Record>& more, EntityId at_500 = 100, EntityId at_501 = 104) {
+/// A cycle's sense for the station: what the brigades said (`more`, then each one's state).
+Sense station_hears(int cycle, const std::vector<Record>& more, const std::vector<AgentReport>& states) {
   Sense s;
   s.cycle = cycle;
   s.self.id = kStation;
   s.self.kind = fais::AgentKind::kFireStation;
   s.self.position = 202;
   std::vector<Record> said = more;
-  said.emplace_back(AgentReport{500, at_500, 15000, 10000, 0, Activity::kIdle, fais::kNoEntity, cycle});
-  said.emplace_back(AgentReport{501, at_501, 15000, 10000, 0, Activity::kIdle, fais::kNoEntity, cycle});
+  said.insert(said.end(), states.begin(), states.end());
   s.heard.push_back({500, 1, fais::agent::encode(said)});
   return s;
+}
+
+/// The same, both brigades idle where the scenario put them, tanks full.
+Sense station_hears(int cycle, const std::vector<Record>& more) {
+  return station_hears(cycle, more, {AgentReport{500, 100, 15000, 10000, 0, Activity::kIdle, fais::kNoEntity, cycle},
+                                     AgentReport{501, 104, 15000, 10000, 0, Activity::kIdle, fais::kNoEntity, cycle}});
 }
 
 std::map<EntityId, EntityId> targets(const std::vector<Mission>& missions) {
@@ -204,17 +209,9 @@ TEST_CASE("traffic control: a brigade stuck on its way near its target is told t
   StationConfig c = config(0, 10);
   c.extinguish_range_mm = 20'000;  // from road 101 (31.6 m from 204) it cannot reach 204
   auto hears = [](int cycle, const std::vector<Record>& more) {
-    Sense s;
-    s.cycle = cycle;
-    s.self.id = kStation;
-    s.self.kind = fais::AgentKind::kFireStation;
-    s.self.position = 202;
-    std::vector<Record> said = more;
     // 500 is on its way (moving) but stays on 101; 501 has no water: not free.
-    said.emplace_back(AgentReport{500, 101, 15000, 10000, 0, Activity::kMoving, 204, cycle});
-    said.emplace_back(AgentReport{501, 104, 0, 10000, 0, Activity::kRefilling, fais::kNoEntity, cycle});
-    s.heard.push_back({500, 1, fais::agent::encode(said)});
-    return s;
+    return station_hears(cycle, more, {AgentReport{500, 101, 15000, 10000, 0, Activity::kMoving, 204, cycle},
+                                       AgentReport{501, 104, 0, 10000, 0, Activity::kRefilling, fais::kNoEntity, cycle}});
   };
   for (const bool traffic : {true, false}) {
     c.traffic = traffic;

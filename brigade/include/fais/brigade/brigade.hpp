@@ -61,7 +61,9 @@ struct BrigadeConfig {
   int station_silence_cycles = 10;
   station::StationConfig local_station;
   /// From the map's config (resq-fire keys, rcrs-model.md 1.9); the rest keep their defaults.
-  static BrigadeConfig from(const Config& config);
+  /// `station_config`: the station's settings file (station/station.cfg), for the brigade's own
+  /// assignment when there is no station; empty: the station's built-in defaults.
+  static BrigadeConfig from(const Config& config, const Config& station_config = Config{});
 };
 
 /// Which plan the decision follows, for logs and tests.

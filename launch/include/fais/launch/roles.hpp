@@ -96,6 +96,8 @@ struct RunContext {
 
 /// The team's own station runs: teams fais (unless --without station) and b2, with brigades.
 bool runs_station(const RunSettings& settings);
+/// The run has a station process of its team (the `station` executable, not a scripted one).
+bool has_team_station(const RunContext& run);
 
 /// The context of a run on `world` from `settings` (dir left empty: each host's own folder;
 /// bin_dir the running executable's folder, build/bin).

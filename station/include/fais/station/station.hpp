@@ -109,7 +109,11 @@ private:
     agent::Activity activity = agent::Activity::kIdle;
     int heard_cycle = -1;
   };
-  std::map<EntityId, BrigadeView> brigades() const;
+  /// What the station knows of each brigade now: its feedback, else where the scenario put it.
+  /// Computed once per cycle (observe), used by every step after.
+  std::map<EntityId, BrigadeView> know_brigades() const;
+  /// V(b) with the centroids of every building believed burning given (computed once per cycle).
+  double value_of(EntityId building, double distance_sum_m, const std::vector<Point>& burning) const;
   void end_missions();
   std::vector<agent::Mission> control_traffic();
   std::vector<agent::Mission> assign_fais(const std::vector<EntityId>& free);
@@ -135,6 +139,7 @@ private:
     int since_cycle = 0;  ///< there since
   };
   std::map<EntityId, Track> tracks_;  ///< brigades' last positions, for traffic control
+  std::map<EntityId, BrigadeView> brigades_;  ///< know_brigades() of the current cycle
   StationCycle last_;
 };
 

@@ -36,6 +36,20 @@ int serve_agent_forks(int argc, char** argv, const std::string& program,
 World obtain_world(transport::Participant& participant, Preloaded* preloaded, transport::Deadline deadline,
                    const gis::ReceiveHooks& hooks, const std::function<void(const std::string&)>& said);
 
+class Session;
+
+/// What an agent process has once it started: the world (checked against the gis's) and the
+/// agent it controls.
+struct Joined {
+  World world;
+  EntityId me = kNoEntity;
+};
+/// The start of every FAIS agent process: the map (obtain_world, from `preloaded` when forked),
+/// then the join as `kind` (Session::join), each step a line "PROGRAM: ..." on stdout. One
+/// deadline for both: the launcher's start-up deadline.
+Joined start_agent(transport::Participant& participant, Session& session, Preloaded* preloaded, msg::AgentKind kind,
+                   const std::string& program, transport::Deadline deadline, const std::function<bool()>& stopped);
+
 class Session {
 public:
   /// Readers and writers on `participant`; with `wanted` the sense reader is made at once, so the
@@ -51,6 +65,10 @@ public:
 
   /// Waits until `deadline` for senses; returns this agent's own (a foreign one is counted).
   std::vector<msg::AgentSense> senses(transport::Deadline deadline);
+  /// Hands each of its senses to `on_sense`, in order, until `stopped` or the kernel has gone.
+  /// Throws fais::Error when no sense came for `timeout`.
+  void each_sense(const std::function<bool()>& stopped, std::chrono::seconds timeout,
+                  const std::function<void(const msg::AgentSense&)>& on_sense);
   /// The kernel that sent this agent's senses has left the domain.
   bool kernel_gone() const { return kernel_->gone; }
   int foreign_senses() const { return foreign_senses_; }
