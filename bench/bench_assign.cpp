@@ -26,6 +26,7 @@ station::AssignmentProblem next_cycle(const station::AssignmentProblem& p, std::
 }  // namespace
 
 int bench_assign() {
+  station::keep_solver_memory();  // as the station does
   constexpr int kInstances = 50;
   std::printf("assign: %d random instances per size (station::random_assignment_problem, seeds 1-%d), 2 cores; ms per solve, "
               "TNLP set-up and the exact step on the support included\n",
@@ -64,7 +65,7 @@ int bench_assign() {
                 median(warm_iters), median(exact_ms), percentile(exact_ms, 0.95), wrong);
     std::fflush(stdout);
   }
-  std::printf("ipopt options:");
+  std::printf("allocator: station::keep_solver_memory() (mmap threshold 256 MB, trim threshold 1 GB)\nipopt options:");
   for (const auto& [name, value] : station::LpAssigner::ipopt_options()) std::printf(" %s=%s", name.c_str(), value.c_str());
   std::printf("\ncolumns: pairs the domains allow (median); kept after exact pruning; cold a first solve, warm the next cycle's "
               "instance (distances moved up to 40 m) from the last solve; exact the min-cost flow on every pair; wrong: solves whose "

@@ -1,5 +1,7 @@
 #include "fais/station/assignment.hpp"
 
+#include <malloc.h>
+
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
 #include <IpTNLP.hpp>
@@ -307,6 +309,12 @@ std::int64_t key_of(const std::vector<std::int64_t>& keys, int index) {
 std::vector<std::pair<std::string, std::string>> LpAssigner::ipopt_options() {
   // toolchain.md 16a: an LP wants Mehrotra's predictor-corrector; compl_inf_tol (absolute, in
   // metres of dual) is what binds, and the support step below makes a loose tolerance safe.
+  // The last four measured with `./fais bench assign` (30x60 cold median, same hour, issue 13's
+  // note): MUMPS's default mem_percent 1000 allocates ten times its estimated workspace on every
+  // factorization, and each fresh page is a fault this machine makes dear (about a third of a
+  // solve); its scaling and Ipopt's second-order corrections do nothing for a 0/1 LP; a smaller
+  // first barrier parameter suits bounds pushed to 0.1. Ipopt raises mem_percent itself and
+  // factorizes again if MUMPS runs short.
   return {{"print_level", "0"},          {"sb", "yes"},
           {"mehrotra_algorithm", "yes"}, {"fast_step_computation", "yes"},
           {"mumps_pivot_order", "6"},    {"bound_push", "0.1"},
@@ -314,7 +322,9 @@ std::vector<std::pair<std::string, std::string>> LpAssigner::ipopt_options() {
           {"tol", "1e-3"},               {"compl_inf_tol", "10"},
           {"jac_c_constant", "yes"},     {"jac_d_constant", "yes"},
           {"hessian_constant", "yes"},   {"warm_start_bound_push", "0.1"},
-          {"warm_start_mult_bound_push", "0.1"}};
+          {"warm_start_mult_bound_push", "0.1"},
+          {"mumps_mem_percent", "5"},    {"mumps_scaling", "0"},
+          {"max_soc", "0"},              {"mu_init", "0.01"}};
 }
 
 struct LpAssigner::Application {
@@ -329,6 +339,14 @@ struct LpAssigner::Application {
     ready = read && app->Initialize("") == Ipopt::Solve_Succeeded;
   }
 };
+
+void keep_solver_memory() {
+  // MUMPS allocates and frees its work arrays in every factorization; above glibc's mmap
+  // threshold each is a fresh mapping whose every page faults again. Kept in the heap (never
+  // trimmed below 1 GB), a cycle's solve reuses pages the last one touched.
+  ::mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  ::mallopt(M_TRIM_THRESHOLD, 1 << 30);
+}
 
 LpAssigner::LpAssigner(LpOptions options) : options_(options), application_(std::make_unique<Application>()) {}
 LpAssigner::~LpAssigner() = default;

@@ -30,6 +30,7 @@ double median_of(std::vector<double> v) {
 }
 
 int station_main(int argc, char** argv) {
+  fais::station::keep_solver_memory();
   fais::StopLatch stop;
   fais::StopSignal signals([&](int) { stop.stop(); });
   CLI::App app{"station: the FAIS fire station (valuation, domains, Ipopt mission assignment)", "station"};

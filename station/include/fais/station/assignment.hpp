@@ -71,6 +71,11 @@ struct LpOptions {
   bool prune = true;
 };
 
+/// Tunes this process's allocator for repeated solves (LpAssigner's MUMPS work arrays): large
+/// blocks stay in the heap instead of being mapped and unmapped each factorization. A process
+/// that solves every cycle (the station, the bench) calls it once at start.
+void keep_solver_memory();
+
 /// The relaxed LP solved with Ipopt, warm-started from the previous solve's primal and dual
 /// values of the pairs, brigades and buildings that are still there (by key).
 class LpAssigner {
