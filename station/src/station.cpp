@@ -24,6 +24,7 @@ StationConfig StationConfig::from(const Config& map_config, const Config& statio
   c.report_max_age = static_cast<int>(station_config.get_int("station.report-max-age", c.report_max_age));
   c.need_area_m2 = station_config.get_double("station.need.area-per-brigade", c.need_area_m2);
   c.need_max = static_cast<int>(station_config.get_int("station.need.max", c.need_max));
+  c.need_counts_missions = station_config.get_bool("station.need.count-missions", c.need_counts_missions);
   const int max_sum = static_cast<int>(map_config.get_int("fire.extinguish.max-sum", 1000));
   c.useful_shot_l = std::max(1, max_sum / 3);  // as the brigades' water urge (urges.hpp)
   c.tank_max_l = static_cast<int>(map_config.get_int("fire.tank.maximum", c.tank_max_l));
@@ -84,6 +85,7 @@ std::map<EntityId, Station::BrigadeView> Station::know_brigades() const {
       v.water_l = r.water_l;
       v.damage = r.damage;
       v.activity = r.activity;
+      v.target = r.target;
       v.heard_cycle = r.cycle;
     }
     out[id] = v;
@@ -173,8 +175,18 @@ void Station::observe(const agent::Sense& sense) {
   brigades_ = know_brigades();
   end_missions();
   for (const auto& [id, v] : brigades_) {
+    // A jam is time spent trying to move without getting anywhere: a brigade that moved, or
+    // reported doing anything else (spraying, refilling, or nothing while frozen at the start),
+    // starts its count again.
+    // Counted in the brigade's own reports (a report not heard again is no evidence of a jam).
     auto& t = tracks_[id];
-    if (t.position != v.position) t = Track{v.position, beliefs_.cycle()};
+    if (v.heard_cycle <= t.heard_cycle) continue;
+    const bool trying = v.activity == agent::Activity::kMoving || v.activity == agent::Activity::kTrapped;
+    if (t.position != v.position || !trying) {
+      t.position = v.position;
+      t.since_cycle = v.heard_cycle;
+    }
+    t.heard_cycle = v.heard_cycle;
   }
 }
 
@@ -182,30 +194,39 @@ std::vector<agent::Mission> Station::control_traffic() {
   std::vector<agent::Mission> out;
   if (!config_.traffic) return out;
   const int cycle = beliefs_.cycle();
-  const auto& views = brigades_;
   std::set<EntityId> stands;
   for (const auto& [id, m] : missions_) {
     if (m.stand != kNoEntity) stands.insert(m.stand);
   }
-  for (auto& [id, m] : missions_) {
-    if (m.stand != kNoEntity) continue;  // advised already, or told where to stand
-    const BrigadeView& v = views.at(id);
+  for (const auto& [id, v] : brigades_) {
+    // Where it is going: the mission's building, else the one it last said it works on (news of
+    // this cycle or the last: an older word may be a plan it has dropped).
+    const auto mission = missions_.find(id);
+    EntityId target = kNoEntity;
+    if (mission != missions_.end()) {
+      if (mission->second.stand != kNoEntity) continue;  // advised already, or told where to stand
+      target = mission->second.target;
+    } else if (v.target != kNoEntity && cycle - v.heard_cycle <= 1 && believed_burning(beliefs_, v.target)) {
+      target = v.target;
+    }
+    if (target == kNoEntity) continue;
     if (v.activity != agent::Activity::kMoving && v.activity != agent::Activity::kTrapped) continue;
-    if (cycle - tracks_[id].since_cycle < config_.jam_cycles) continue;
+    const Track& track = tracks_[id];
+    if (cycle - track.heard_cycle > 1 || track.heard_cycle - track.since_cycle < config_.jam_cycles) continue;
     const Area* here = world_.map.area(v.position);
-    const Building* target = world_.map.building(m.target);
-    if (here == nullptr || target == nullptr) continue;
-    const double to_target_mm = distance_mm(here->centroid, target->centroid);
+    const Building* building = world_.map.building(target);
+    if (here == nullptr || building == nullptr) continue;
+    const double to_target_mm = distance_mm(here->centroid, building->centroid);
     if (to_target_mm <= config_.extinguish_range_mm || to_target_mm > config_.traffic_near_m * 1000) continue;
     // Jammed near its target: the nearest unburnt building beside the target, in range of it,
     // that it can reach and nobody else was sent to stand in.
     const auto reach = roads_.reach_from(v.position, cycle);
     std::optional<EntityId> best;
     double best_m = 0;
-    for (const int j : near_.of(static_cast<int>(target - world_.map.buildings.data()))) {
+    for (const int j : near_.of(static_cast<int>(building - world_.map.buildings.data()))) {
       const Building& b = world_.map.buildings[static_cast<std::size_t>(j)];
       if (!believed_unburnt(beliefs_, b.id) || stands.contains(b.id)) continue;
-      if (distance_mm(b.centroid, target->centroid) > config_.extinguish_range_mm) continue;
+      if (distance_mm(b.centroid, building->centroid) > config_.extinguish_range_mm) continue;
       const auto node = graph_.node_of(b.id);
       if (!node || reach.hops[*node] < 0) continue;
       if (!best || reach.metres[*node] < best_m) {
@@ -214,9 +235,11 @@ std::vector<agent::Mission> Station::control_traffic() {
       }
     }
     if (!best) continue;
-    m.stand = *best;
+    agent::Mission advice = mission != missions_.end() ? mission->second : agent::Mission{id, target, kNoEntity, cycle + config_.mission_cycles};
+    advice.stand = *best;
+    missions_[id] = advice;
     stands.insert(*best);
-    out.push_back(m);
+    out.push_back(advice);
   }
   return out;
 }
@@ -310,14 +333,20 @@ std::vector<agent::Mission> Station::assign_fais(const std::vector<EntityId>& fr
   AssignmentProblem problem;
   problem.brigades = static_cast<int>(free.size());
   for (const EntityId id : free) problem.brigade_keys.push_back(id);
+  // A building's need, less the brigades already on a mission to it (a switch, measured in the
+  // README: without it every cycle's free brigades fill each need again).
+  std::map<EntityId, int> holders;
+  if (config_.need_counts_missions) {
+    for (const auto& [id, m] : missions_) ++holders[m.target];
+  }
   for (const Candidate& c : candidates) {
-    problem.need.push_back(need_of(c.building));
+    problem.need.push_back(std::max(0, need_of(c.building) - holders[c.building]));
     problem.building_keys.push_back(c.building);
   }
   for (std::size_t i = 0; i < free.size(); ++i) {
     for (std::size_t j = 0; j < candidates.size(); ++j) {
       const auto node = candidates[j].node;
-      if (reach[i].hops[node] < 0) continue;
+      if (reach[i].hops[node] < 0 || problem.need[j] == 0) continue;
       problem.pairs.push_back({static_cast<int>(i), static_cast<int>(j), reach[i].metres[node]});
     }
   }

@@ -112,6 +112,11 @@ int station_main(int argc, char** argv) {
           }
           std::cout << ", " << c.think_ms << " ms" << std::endl;
         }
+        for (const auto& m : missions) {
+          if (m.stand == fais::kNoEntity) continue;
+          std::cout << "station: cycle " << c.cycle << ": brigade " << m.brigade << " jammed near building " << m.target << ": stand in "
+                    << m.stand << " until cycle " << m.until_cycle << std::endl;
+        }
     });
     nlohmann::json report;
     report["agent"] = me;

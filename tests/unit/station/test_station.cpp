@@ -235,6 +235,50 @@ TEST_CASE("traffic control: a brigade stuck on its way near its target is told t
   }
 }
 
+TEST_CASE("traffic control: a free brigade jammed near the fire it chose is advised too, on fresh reports of it trying to move only",
+          "[station][traffic]") {
+  const fais::World world = street_with_brigades();
+  const fais::RoadGraph graph(world.map);
+  StationConfig c = config(0, 10);
+  c.extinguish_range_mm = 20'000;
+  c.need_counts_missions = true;
+  // 501 (on 104, beside 204) holds 204's one place; 500 heads for 204 on its own and stays on 101.
+  const AgentReport east{501, 104, 15000, 10000, 0, Activity::kExtinguishing, 204, 0};
+  auto report = [](EntityId at, Activity activity, int cycle) { return AgentReport{500, at, 15000, 10000, 0, activity, 204, cycle}; };
+  auto with_cycle = [](AgentReport r, int cycle) {
+    r.cycle = cycle;
+    return r;
+  };
+
+  SECTION("stuck for three reports: a mission to stand in a building beside 204, for a mission's time") {
+    Station station(world, graph, kStation, c);
+    REQUIRE(targets(station.think(station_hears(5, {FireReport{204, 1, 200, 5}}, {with_cycle(east, 5), report(101, Activity::kMoving, 5)}))) ==
+            std::map<EntityId, EntityId>{{501, 204}});
+    for (int cycle = 6; cycle <= 7; ++cycle) {
+      CHECK(station.think(station_hears(cycle, {}, {with_cycle(east, cycle), report(101, Activity::kMoving, cycle)})).empty());
+    }
+    const auto advice = station.think(station_hears(8, {}, {with_cycle(east, 8), report(101, Activity::kMoving, 8)}));
+    REQUIRE(advice.size() == 1);
+    CHECK(advice[0] == Mission{500, 204, 202, 18});
+  }
+  SECTION("one report, never heard again: no evidence of a jam") {
+    Station station(world, graph, kStation, c);
+    station.think(station_hears(5, {FireReport{204, 1, 200, 5}}, {with_cycle(east, 5), report(101, Activity::kMoving, 5)}));
+    for (int cycle = 6; cycle <= 10; ++cycle) {
+      station.think(station_hears(cycle, {}, {with_cycle(east, cycle)}));
+      CHECK(station.last_cycle().advised == 0);
+    }
+  }
+  SECTION("spraying where it stands is no jam") {
+    Station station(world, graph, kStation, c);
+    station.think(station_hears(5, {FireReport{204, 1, 200, 5}}, {with_cycle(east, 5), report(101, Activity::kExtinguishing, 5)}));
+    for (int cycle = 6; cycle <= 10; ++cycle) {
+      station.think(station_hears(cycle, {}, {with_cycle(east, cycle), report(101, Activity::kExtinguishing, cycle)}));
+      CHECK(station.last_cycle().advised == 0);
+    }
+  }
+}
+
 TEST_CASE("a station that joins late (restarted) skips the critical section", "[station][critical]") {
   const fais::World world = street_with_brigades();
   const fais::RoadGraph graph(world.map);

@@ -7,10 +7,12 @@
 //   2. Free brigades: heard from lately, not refilling nor hurt, water for a useful shot, no mission.
 //   3. Domains: one BFS per free brigade over the roads the station believes open (agent domain).
 //   4. Value: V(b) of every building believed burning (valuation.hpp, hull.hpp).
-//   5. Traffic control (the paper's figure 5): a brigade on a mission that has not moved for
-//      jam_cycles while on its way, within traffic_near_m of its target, is jammed: the station
-//      advises it to stand in an unburnt building next to the target, within range, that it can
-//      reach, instead of the road.
+//   5. Traffic control (the paper's figure 5): a brigade on its way to a fire (its mission's, or
+//      the target it reported: free brigades with no building left to assign go to fires of their
+//      own choosing and jam there as much) that has not moved for jam_cycles within
+//      traffic_near_m of it is jammed: the station advises it to stand in an unburnt building
+//      next to the target, within range, that it can reach, instead of the road; the advice is a
+//      mission.
 //   6. Critical section (the first critical_cycles): every free brigade to the best building it
 //      can reach. After it: the candidates (the most valuable buildings) go to the free brigades
 //      as the Ipopt assignment (assignment.hpp), each building at most its need.
@@ -46,6 +48,7 @@ struct StationConfig {
   /// fieryness 1, 2, 3, between 1 and need_max (the prediction issue replaces it with water need).
   double need_area_m2 = 1000;
   int need_max = 4;
+  bool need_counts_missions = false;  ///< a building's need less the brigades on missions to it
   int useful_shot_l = 333;     ///< less water than this: the brigade is refilling, not free
   int tank_max_l = 15000;      ///< B2: free again after a full refill
   int extinguish_range_mm = 50000;  ///< fire.extinguish.max-distance: where a stand must be
@@ -107,6 +110,7 @@ private:
     int water_l = 0;
     int damage = 0;
     agent::Activity activity = agent::Activity::kIdle;
+    EntityId target = kNoEntity;  ///< the building it said it works on
     int heard_cycle = -1;
   };
   /// What the station knows of each brigade now: its feedback, else where the scenario put it.
@@ -136,7 +140,8 @@ private:
   std::optional<int> first_sense_cycle_;
   struct Track {
     EntityId position = kNoEntity;
-    int since_cycle = 0;  ///< there since
+    int since_cycle = 0;   ///< the first report of it there, trying to move
+    int heard_cycle = -1;  ///< its last report
   };
   std::map<EntityId, Track> tracks_;  ///< brigades' last positions, for traffic control
   std::map<EntityId, BrigadeView> brigades_;  ///< know_brigades() of the current cycle
