@@ -53,3 +53,8 @@ find_library(GLPK_LIBRARY glpk REQUIRED)  # Debian's glpk ships no .pc file
 fais_add_unit_test(NAME fais_station_unit_tests
   SOURCES station/test_assignment.cpp station/test_valuation.cpp station/test_station.cpp
   LIBS fais::station_core fais::brigade_core ${GLPK_LIBRARY})
+
+# fais::predict: features, the dataset and its split, the FANN networks, the metrics (issue 14).
+fais_add_unit_test(NAME fais_predict_unit_tests
+  SOURCES predict/test_predict.cpp
+  LIBS fais::predict_core)

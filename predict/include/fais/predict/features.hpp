@@ -1,0 +1,70 @@
+#pragma once
+// What the station can know of a building and its neighbours, as the prediction network's inputs
+// (issue 14; the paper's section 5: the station's "compact set of previously known scenarios").
+// Only knowledge: each building's last report (fieryness, temperature, when), and the map's fixed
+// facts (material, floors, area, outline distances). Never ground truth. DDS-free.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "fais/core/world.hpp"
+
+namespace fais::predict {
+
+/// The last report of a building the station has (a brigade's fire report or its own sight).
+struct Seen {
+  int cycle = -1;  ///< -1: never heard of
+  int fieryness = 0;
+  int temperature_c = 0;
+  int previous_cycle = -1;  ///< the report before it (-1: none): how fast it heats
+  int previous_temperature_c = 0;
+  /// The next report: the last one becomes the previous.
+  Seen then(int at_cycle, int new_fieryness, int new_temperature_c) const {
+    return Seen{at_cycle, new_fieryness, new_temperature_c, cycle, temperature_c};
+  }
+};
+/// Indexed like map.buildings.
+using Knowledge = std::vector<Seen>;
+
+/// Distance bands between outlines (m): a shared wall is 0. The server's fire model spreads by
+/// radiation along view factors that fall off with distance (rcrs-model.md 1.7) and by the air
+/// grid's 5 m cells, so the bands separate touching, near and farther buildings.
+inline constexpr std::array<double, 3> kBandEdges_m{5.0, 15.0, 40.0};
+
+/// The map's fixed neighbourhoods: for each building, every other within the last band's edge,
+/// with the distance between their outlines, nearest first.
+class Layout {
+public:
+  explicit Layout(const Map& map);
+  struct Near {
+    int building;  ///< map index
+    double distance_m;
+  };
+  const Map& map() const { return *map_; }
+  const std::vector<Near>& near(int building_index) const { return near_[static_cast<std::size_t>(building_index)]; }
+
+private:
+  const Map* map_;
+  std::vector<std::vector<Near>> near_;
+};
+
+/// The smallest distance between two outlines (m; 0 where they touch or overlap at a vertex).
+double outline_distance_m(const Area& a, const Area& b);
+
+inline constexpr int kOwnFeatures = 13;
+inline constexpr int kBandFeatures = 5;
+inline constexpr int kFeatures = kOwnFeatures + kBandFeatures * static_cast<int>(kBandEdges_m.size()) + 1;
+using Features = std::array<float, kFeatures>;
+
+/// Info older than this counts as this old (cycles): ages are inputs scaled by it.
+inline constexpr int kAgeCap = 20;
+
+/// The inputs for building `b` (map index) at cycle `now`, every one scaled to about 0..1.
+Features features(const Layout& layout, const Knowledge& knowledge, int b, int now);
+/// Their names, for the dataset's header and the network file's check.
+std::vector<std::string> feature_names();
+
+/// Believed burning: last report fieryness 1-3.
+inline bool known_burning(const Seen& s) { return s.cycle >= 0 && s.fieryness >= 1 && s.fieryness <= 3; }
+
+}  // namespace fais::predict

@@ -1,0 +1,120 @@
+// `./fais dataset` and `./fais train` (issue 14): examples from the standalone fire model, and the
+// FANN networks trained on them with the held-out table beside the baselines.
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <set>
+
+#include "fais/core/error.hpp"
+#include "fais/predict/dataset.hpp"
+#include "fais/predict/evaluation.hpp"
+#include "fais/predict/network.hpp"
+
+namespace {
+
+using namespace fais::predict;
+
+/// One progress line, rewritten on a terminal: scenarios done of the total and the time left.
+std::function<void(int, int)> progress_line() {
+  const auto t0 = std::chrono::steady_clock::now();
+  return [t0](int done, int total) {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double left = done > 0 ? s / done * (total - done) : 0;
+    std::fprintf(stderr, "\rdataset: %d/%d scenarios, %.0f s, about %.0f s left   %s", done, total, s, left, done == total ? "\n" : "");
+    std::fflush(stderr);
+  };
+}
+
+std::set<std::string> map_names(const std::vector<Example>& rows) {
+  std::set<std::string> out;
+  for (const Example& e : rows) out.insert(e.map);
+  return out;
+}
+
+int run(int argc, char** argv) {
+  CLI::App app{"fais dataset | train: the station's fire-spread prediction (FANN)", "fais"};
+  app.require_subcommand(1);
+  DatasetOptions d;
+  std::filesystem::path out_csv = "runs/dataset.csv";
+  auto* dataset = app.add_subcommand("dataset", "examples from the standalone fire model over random scenarios");
+  dataset->add_option("--maps", d.maps, "map folders")->required()->check(CLI::ExistingDirectory);
+  dataset->add_option("--scenarios", d.scenarios_per_map, "scenarios per map");
+  dataset->add_option("--cycles", d.cycles, "cycles per scenario");
+  dataset->add_option("--seed", d.seed, "seed of the scenarios");
+  dataset->add_option("--cache", d.cache_dir, "view-factor cache folder");
+  dataset->add_option("--out", out_csv, "CSV file to write");
+
+  std::filesystem::path data_csv = "runs/dataset.csv";
+  std::filesystem::path net_dir = "runs/networks";
+  std::vector<std::string> holdout;
+  std::filesystem::path evaluate;
+  TrainOptions t;
+  auto* train = app.add_subcommand("train", "train the networks on a dataset and print the held-out table");
+  train->add_option("--data", data_csv, "dataset CSV (from ./fais dataset)");
+  train->add_option("--holdout-map", holdout, "map names held out whole (default: none; scenarios 5, 10, ... of every map are held out)");
+  train->add_option("--out", net_dir, "folder for ignition.net and water.net");
+  train->add_option("--epochs", t.epochs, "RPROP epochs");
+  train->add_option("--hidden", t.hidden, "hidden units");
+  train->add_option("--seed", t.seed, "seed of the initial weights");
+  train->add_option("--evaluate", evaluate, "a folder with saved ignition.net and water.net: evaluate it on --data instead of training");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  if (*dataset) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto examples = generate_dataset(d, progress_line());
+    if (out_csv.has_parent_path()) std::filesystem::create_directories(out_csv.parent_path());
+    std::ofstream out(out_csv);
+    write_csv(out, examples);
+    if (!out.flush()) throw fais::Error(out_csv.string() + ": cannot write");
+    int ignite = 0;
+    for (const Example& e : examples) ignite += e.kind == Example::Kind::kIgnite;
+    std::printf("dataset: %zu examples (%d ignition, %zu water) from %zu maps x %d scenarios in %.1f s -> %s\n", examples.size(), ignite,
+                examples.size() - static_cast<std::size_t>(ignite), d.maps.size(), d.scenarios_per_map,
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), out_csv.c_str());
+    return 0;
+  }
+  const auto rows = read_csv(data_csv);
+  const auto maps = map_names(rows);
+  std::set<std::string> held(holdout.begin(), holdout.end());
+  std::vector<Example> train_rows, test_rows;
+  for (const Example& e : rows) (held_out(e, held) ? test_rows : train_rows).push_back(e);
+  std::printf("train: %zu rows; held out: %zu (maps held out whole:", rows.size(), test_rows.size());
+  for (const auto& m : held) std::printf(" %s", m.c_str());
+  std::printf("; and scenarios 5, 10, ... of the others)\n");
+  if (!evaluate.empty()) {
+    const Network ignition = Network::load(evaluate / "ignition.net", 3);
+    const Network water = Network::load(evaluate / "water.net", 1);
+    std::array<double, 3> thresholds{0.5, 0.5, 0.5};
+    if (std::ifstream th(evaluate / "thresholds.txt"); th) th >> thresholds[0] >> thresholds[1] >> thresholds[2];
+    print_table(std::cout, rows, ignition, water, thresholds, rows);
+    return 0;
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  Trained trained = train_networks(train_rows, t);
+  std::filesystem::create_directories(net_dir);
+  trained.ignition.save(net_dir / "ignition.net");
+  trained.water.save(net_dir / "water.net");
+  std::ofstream(net_dir / "thresholds.txt") << trained.thresholds[0] << " " << trained.thresholds[1] << " " << trained.thresholds[2] << "\n";
+  std::printf("train: %d epochs, %d hidden, seed %llu in %.1f s; thresholds %.2f %.2f %.2f (best F1 on the training side); saved in %s\n", t.epochs,
+              t.hidden, static_cast<unsigned long long>(t.seed), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+              trained.thresholds[0], trained.thresholds[1], trained.thresholds[2], net_dir.c_str());
+  print_table(std::cout, test_rows, trained.ignition, trained.water, trained.thresholds, train_rows);
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "fais: " << e.what() << std::endl;
+    return 2;
+  }
+}
