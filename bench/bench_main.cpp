@@ -11,6 +11,7 @@
 //          (bench_brigade.hpp; not part of all)
 //   assign the station's mission assignment: Ipopt cold and warm beside the exact min-cost flow
 //          (bench_assign.hpp; not part of all)
+//   predict the station's prediction per cycle for 1000 buildings (bench_predict.hpp; not part of all)
 //   scale  a full team: `fais run` on kobe with 10, 30, 60 scripted brigades and paris with 90
 //          (bench_scale.hpp; not part of all: a few minutes)
 #include <algorithm>
@@ -24,6 +25,7 @@
 #include <vector>
 
 #include "bench_assign.hpp"
+#include "bench_predict.hpp"
 #include "bench_kernel.hpp"
 #include "bench_brigade.hpp"
 #include "bench_faults.hpp"
@@ -86,7 +88,7 @@ int main(int argc, char** argv) {
   std::filesystem::path maps = std::filesystem::path(FAIS_SOURCE_DIR) / "maps";
   fais::bench::KernelBenchOptions kernel_options;
   bool ok = what == "all" || what == "map" || what == "graph" || what == "kernel" || what == "firesim" || what == "faults" || what == "scale" ||
-            what == "brigade" || what == "assign";
+            what == "brigade" || what == "assign" || what == "predict";
   for (int i = 2; i < argc && ok; ++i) {
     const std::string arg = argv[i];
     if (arg == "--keep") {
@@ -121,6 +123,7 @@ int main(int argc, char** argv) {
     return fais::bench::bench_scale(maps, scale_options);
   }
   if (what == "assign") return fais::bench::bench_assign();
+  if (what == "predict") return fais::bench::bench_predict();
   if (what == "brigade") return fais::bench::bench_brigade(maps, kernel_options.keep);
   if (what == "faults") {
     fais::bench::FaultBenchOptions fault_options;

@@ -72,7 +72,7 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
       ->check(CLI::ExistingFile);
   std::vector<std::string> without;
   app.add_option("--without", without, "switch a module of its own assignment off (when there is no station): traffic, critical")
-      ->check(CLI::IsMember({"traffic", "critical"}));
+      ->check(CLI::IsMember({"traffic", "critical", "prediction"}));
   app.add_flag("--with-station", with_station, "a FAIS station runs: it keeps its share of the radio (fais.station.radio-share)");
   app.add_option("--want", wanted, "agent id to ask for (default: any free fire brigade)");
   app.add_option("--map", map_dir, "the run's map folder: its config (extinguishing, tank, comms)")->required();

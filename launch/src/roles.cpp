@@ -38,8 +38,8 @@ RunContext make_run_context(const World& world, const RunSettings& settings) {
     if ((settings.station || runs_station(settings)) && a.kind == AgentKind::kFireStation) run.stations.insert(a.id);
   }
   for (const std::string& module : settings.without) {
-    if (module != "station" && module != "traffic" && module != "critical") {
-      throw InputError("--without: '" + module + "' is not a module that can be switched off (station, traffic, critical)");
+    if (module != "station" && module != "traffic" && module != "critical" && module != "prediction") {
+      throw InputError("--without: '" + module + "' is not a module that can be switched off (station, traffic, critical, prediction)");
     }
     if (settings.team != "fais") throw InputError("--without " + module + ": only team fais has it (this run's team is " + settings.team + ")");
   }

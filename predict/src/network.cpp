@@ -79,3 +79,34 @@ void Network::save(const std::filesystem::path& file) const {
 int Network::outputs() const { return static_cast<int>(fann_get_num_output(net_)); }
 
 }  // namespace fais::predict
+
+namespace fais::predict {
+
+Predictor::Predictor(Network ignition, Network water, std::array<double, 3> thresholds)
+    : ignition_(std::move(ignition)), water_(std::move(water)), thresholds_(thresholds) {}
+
+Predictor Predictor::load(const std::filesystem::path& dir) {
+  Network ignition = Network::load(dir / "ignition.net", 3);
+  Network water = Network::load(dir / "water.net", 1);
+  const auto file = dir / "thresholds.txt";
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": no thresholds file (./fais train writes it beside the networks)");
+  std::array<double, 3> t{};
+  if (!(in >> t[0] >> t[1] >> t[2]) || t[0] <= 0 || t[0] >= 1 || t[1] <= 0 || t[1] >= 1 || t[2] <= 0 || t[2] >= 1) {
+    throw InputError(file.string() + ": expected three thresholds between 0 and 1");
+  }
+  return Predictor(std::move(ignition), std::move(water), t);
+}
+
+Predictor::Forecast Predictor::forecast(const Features& x) const {
+  Forecast f;
+  const auto p = ignition_.run(x);
+  for (std::size_t h = 0; h < 3; ++h) {
+    f.ignites[h] = p[h];
+    f.likely[h] = p[h] >= thresholds_[h];
+  }
+  f.water_l = water_from_target(water_.run(x)[0]);
+  return f;
+}
+
+}  // namespace fais::predict

@@ -82,12 +82,8 @@ int run(int argc, char** argv) {
   const auto rows = read_csv(data_csv);
   const auto maps = map_names(rows);
   std::set<std::string> held(holdout.begin(), holdout.end());
-  std::vector<Example> train_rows, test_rows;
-  for (const Example& e : rows) (held_out(e, held) ? test_rows : train_rows).push_back(e);
-  std::printf("train: %zu rows; held out: %zu (maps held out whole:", rows.size(), test_rows.size());
-  for (const auto& m : held) std::printf(" %s", m.c_str());
-  std::printf("; and scenarios 5, 10, ... of the others)\n");
   if (!evaluate.empty()) {
+    std::printf("evaluate: %s on all %zu rows of %s\n", evaluate.c_str(), rows.size(), data_csv.c_str());
     const Network ignition = Network::load(evaluate / "ignition.net", 3);
     const Network water = Network::load(evaluate / "water.net", 1);
     std::array<double, 3> thresholds{0.5, 0.5, 0.5};
@@ -95,6 +91,11 @@ int run(int argc, char** argv) {
     print_table(std::cout, rows, ignition, water, thresholds, rows);
     return 0;
   }
+  std::vector<Example> train_rows, test_rows;
+  for (const Example& e : rows) (held_out(e, held) ? test_rows : train_rows).push_back(e);
+  std::printf("train: %zu rows; held out: %zu (maps held out whole:", rows.size(), test_rows.size());
+  for (const auto& m : held) std::printf(" %s", m.c_str());
+  std::printf("; and scenarios 5, 10, ... of every map)\n");
   const auto t0 = std::chrono::steady_clock::now();
   Trained trained = train_networks(train_rows, t);
   std::filesystem::create_directories(net_dir);

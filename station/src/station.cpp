@@ -1,5 +1,7 @@
 #include "fais/station/station.hpp"
 
+#include <cmath>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -33,6 +35,10 @@ StationConfig StationConfig::from(const Config& map_config, const Config& statio
   c.infernos_last = station_config.get_bool("station.infernos-last", c.infernos_last);
   c.jam_cycles = static_cast<int>(station_config.get_int("station.traffic.jam-cycles", c.jam_cycles));
   c.traffic_near_m = station_config.get_double("station.traffic.near", c.traffic_near_m);
+  c.prediction = station_config.get_bool("station.prediction", c.prediction);
+  c.prediction_networks = station_config.get_string("station.prediction.networks", c.prediction_networks);
+  c.prediction_water_need = station_config.get_bool("station.prediction.water-need", c.prediction_water_need);
+  c.prediction_spread_weight = station_config.get_double("station.prediction.spread-weight", c.prediction_spread_weight);
   return c;
 }
 
@@ -42,8 +48,10 @@ void switch_off(StationConfig& config, const std::vector<std::string>& modules) 
       config.traffic = false;
     } else if (m == "critical") {
       config.critical_cycles = 0;
+    } else if (m == "prediction") {
+      config.prediction = false;
     } else {
-      throw InputError("--without: no station module '" + m + "' (traffic, critical)");
+      throw InputError("--without: no station module '" + m + "' (traffic, critical, prediction)");
     }
   }
 }
@@ -111,7 +119,19 @@ std::vector<EntityId> Station::free_brigades() const {
   return free;
 }
 
+void Station::set_predictor(std::shared_ptr<const predict::Predictor> predictor) {
+  predictor_ = std::move(predictor);
+  if (predictor_ && !layout_) layout_.emplace(world_.map);
+  known_.assign(world_.map.buildings.size(), predict::Seen{});
+}
+
 int Station::need_of(EntityId building) const {
+  // With prediction: as many brigades as tanks the predicted water fills (a brigade on a mission
+  // sprays its tank out), between 1 and need_max.
+  if (const auto it = predicted_water_l_.find(building); config_.prediction_water_need && it != predicted_water_l_.end()) {
+    const int tanks = static_cast<int>(std::ceil(it->second / std::max(1, config_.tank_max_l)));
+    return std::clamp(tanks, 1, std::max(1, config_.need_max));
+  }
   const Building* b = world_.map.building(building);
   const agent::BuildingBelief* belief = beliefs_.building(building);
   if (b == nullptr) return 1;
@@ -162,6 +182,43 @@ agent::Mission Station::mission_for(EntityId brigade, EntityId building, int unt
   return m;
 }
 
+void Station::forecast() {
+  predicted_water_l_.clear();
+  threatened_.clear();
+  predicted_ignitions_ = -1;
+  if (!predictor_) return;
+  const int cycle = beliefs_.cycle();
+  for (const auto& [id, belief] : beliefs_.buildings()) {
+    const Building* building = world_.map.building(id);
+    if (building == nullptr) continue;
+    auto& known = known_[static_cast<std::size_t>(building - world_.map.buildings.data())];
+    if (belief.seen_cycle <= known.cycle) continue;
+    known = known.then(belief.seen_cycle, belief.fieryness, static_cast<int>(belief.temperature_c));
+  }
+  int likely = 0;
+  asked_.clear();
+  for (const EntityId fire : beliefs_.fires()) {
+    const Building* building = world_.map.building(fire);
+    if (building == nullptr) continue;
+    const int b = static_cast<int>(building - world_.map.buildings.data());
+    predicted_water_l_[fire] = predictor_->forecast(predict::features(*layout_, known_, b, cycle)).water_l;
+    std::map<int, bool> likely_of;  // neighbours asked before keep their answer
+    for (const predict::Layout::Near& n : layout_->near(b)) {
+      if (predict::known_burning(known_[static_cast<std::size_t>(n.building)])) continue;
+      auto [it, fresh] = likely_of.try_emplace(n.building, false);
+      if (asked_.contains(n.building)) {
+        it->second = asked_[n.building];
+      } else {
+        it->second = predictor_->forecast(predict::features(*layout_, known_, n.building, cycle)).likely[1];
+        asked_[n.building] = it->second;
+        if (it->second) ++likely;
+      }
+      if (it->second) ++threatened_[fire];
+    }
+  }
+  predicted_ignitions_ = likely;
+}
+
 void Station::observe(const agent::Sense& sense) {
   if (!first_sense_cycle_) first_sense_cycle_ = sense.cycle;
   beliefs_.update(sense);
@@ -174,6 +231,7 @@ void Station::observe(const agent::Sense& sense) {
   }
   brigades_ = know_brigades();
   end_missions();
+  forecast();
   for (const auto& [id, v] : brigades_) {
     // A jam is time spent trying to move without getting anywhere: a brigade that moved, or
     // reported doing anything else (spraying, refilling, or nothing while frozen at the start),
@@ -249,6 +307,7 @@ std::vector<agent::Mission> Station::think(const agent::Sense& sense) {
   observe(sense);
   const int cycle = sense.cycle;
   last_ = StationCycle{};
+  last_.predicted_ignitions = predicted_ignitions_;
   last_.cycle = cycle;
   last_.fires = static_cast<int>(beliefs_.fires().size());
   const std::vector<EntityId> free = free_brigades();
@@ -300,7 +359,9 @@ std::vector<agent::Mission> Station::assign_fais(const std::vector<EntityId>& fr
       reachable = true;
     }
     if (!reachable) continue;  // offered to nobody: outside every domain
-    candidates.push_back({fire, *node, value_of(fire, sum, burning)});
+    double value = value_of(fire, sum, burning);
+    if (const auto it = threatened_.find(fire); it != threatened_.end()) value += config_.prediction_spread_weight * it->second;
+    candidates.push_back({fire, *node, value});
   }
   // Infernos last (ADF's rule, strategies.md 1.1): a fieryness-3 building takes far more water
   // for what it saves; offered only after every younger fire.

@@ -44,7 +44,7 @@ int station_main(int argc, char** argv) {
   std::string team = "fais";
   std::vector<std::string> without;
   app.add_option("--without", without, "switch a module off: traffic (traffic control), critical (the critical section)")
-      ->check(CLI::IsMember({"traffic", "critical"}));
+      ->check(CLI::IsMember({"traffic", "critical", "prediction"}));
   app.add_option("--team", team, "fais (value, domains, Ipopt assignment) or b2 (Sample-Station: nearest free brigade per fire)")
       ->check(CLI::IsMember({"fais", "b2"}));
   app.add_option("--want", wanted, "agent id to ask for (default: any free fire station)");
@@ -67,11 +67,22 @@ int station_main(int argc, char** argv) {
     const fais::World& world = joined.world;
     const fais::EntityId me = joined.me;
     const fais::RoadGraph graph(world.map);
-    std::cout << "station: controls agent " << me << " as team " << team << "; prediction: none (the FANN predictor is issue 14)";
+    // The prediction module: loaded before the first cycle, so that a missing or mismatched
+    // network is an error at start that names the file, never a silent fallback.
+    std::shared_ptr<const fais::predict::Predictor> predictor;
+    std::filesystem::path networks;
+    if (settings.prediction && settings.team == fais::station::StationTeam::kFais) {
+      networks = settings.prediction_networks;
+      if (networks.is_relative()) networks = station_config_file.parent_path() / networks;
+      predictor = std::make_shared<const fais::predict::Predictor>(fais::predict::Predictor::load(networks));
+    }
+    std::cout << "station: controls agent " << me << " as team " << team << "; prediction: "
+              << (predictor ? "FANN networks from " + networks.lexically_normal().string() : std::string("off"));
     for (const auto& module : without) std::cout << "; without " << module;
     std::cout << std::endl;
 
     fais::station::Station station(world, graph, me, settings);
+    station.set_predictor(predictor);
     const fais::agent::Channels channels = fais::agent::channels_from(config, fais::agent::radio_share(config, world, true, true));
     std::cout << "station: radio budget " << channels.radio.budget.max_total_bytes << " bytes per cycle on channel " << channels.radio.channel
               << std::endl;
@@ -105,6 +116,7 @@ int station_main(int argc, char** argv) {
                     << " candidates, " << missions.size() - command.unsent.size() << " missions said";
           if (!command.unsent.empty()) std::cout << " (" << command.unsent.size() << " over the budget)";
           if (c.advised > 0) std::cout << ", " << c.advised << " told where to stand (traffic)";
+          if (c.predicted_ignitions >= 0) std::cout << ", " << c.predicted_ignitions << " predicted to ignite within 3 cycles";
           if (c.critical) std::cout << ", critical section";
           if (!c.assignment.status.empty()) {
             std::cout << ", ipopt " << c.assignment.status << " in " << c.assignment.iterations << " iterations, " << c.assignment.pairs_solved
@@ -131,9 +143,9 @@ int station_main(int argc, char** argv) {
     report["think_ms"] = {{"median", median_of(think_ms)}, {"max", think_ms.empty() ? 0.0 : *std::max_element(think_ms.begin(), think_ms.end())}};
     report["messages_decoded"] = station.beliefs().messages_decoded();
     report["messages_dropped"] = station.beliefs().messages_dropped();
-    report["prediction"] = "none: the FANN predictor is issue 14";
+    report["prediction"] = predictor ? networks.lexically_normal().string() : std::string("off");
     if (!report_file.empty()) std::ofstream(report_file) << report.dump(2) << "\n";
-    std::cout << "station: " << senses << " senses, " << said << " missions said, " << unsaid << " over the budget; predicts nothing (issue 14)"
+    std::cout << "station: " << senses << " senses, " << said << " missions said, " << unsaid << " over the budget; prediction " << (predictor ? "on" : "off")
               << std::endl;
     return 0;
   });

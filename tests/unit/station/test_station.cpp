@@ -8,6 +8,9 @@
 
 #include "fais/brigade/brigade.hpp"
 #include "fais/station/station.hpp"
+
+#include <filesystem>
+#include <memory>
 #include "street_map.hpp"
 
 namespace {
@@ -316,4 +319,21 @@ TEST_CASE("infernos last (a switch, off by default): a fieryness-3 building only
     REQUIRE_FALSE(missions.empty());
     CHECK(missions.front().target == (last ? 203 : 201));
   }
+}
+
+TEST_CASE("prediction: the shipped networks load and feed each cycle; a missing folder is refused at start by name", "[station][prediction]") {
+  const fais::World world = street_with_brigades();
+  const fais::RoadGraph graph(world.map);
+  auto predictor = std::make_shared<const fais::predict::Predictor>(
+      fais::predict::Predictor::load(std::filesystem::path(FAIS_SOURCE_DIR) / "predict/networks"));
+  Station station(world, graph, kStation, config(0, 10));
+  station.think(station_hears(5, {FireReport{202, 2, 300, 5}}));
+  CHECK(station.last_cycle().predicted_ignitions == -1);  // no predictor yet
+  station.set_predictor(predictor);
+  const auto missions = station.think(station_hears(6, {FireReport{202, 2, 320, 6}}));
+  // 201 and 203 touch the burning 202; whatever the forecast, it counts them among 2 candidates.
+  CHECK(station.last_cycle().predicted_ignitions >= 0);
+  CHECK(station.last_cycle().predicted_ignitions <= 4);
+  CHECK_FALSE(missions.empty());
+  CHECK_THROWS_WITH(fais::predict::Predictor::load("/nowhere/networks"), Catch::Contains("/nowhere/networks/ignition.net: no such network file"));
 }

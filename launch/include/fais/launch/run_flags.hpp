@@ -62,8 +62,8 @@ inline void add_run_settings_flags(CLI::App& app, RunSettings& s, std::filesyste
   app.add_option("--without", s.without,
                  node ? "the run's --without"
                       : "switch a module of team fais off (repeatable): station (FAIS brigades alone, each assigning itself), traffic "
-                        "(traffic control), critical (the critical section)")
-      ->check(CLI::IsMember({"station", "traffic", "critical"}));
+                        "(traffic control), critical (the critical section), prediction (the station's FANN forecast)")
+      ->check(CLI::IsMember({"station", "traffic", "critical", "prediction"}));
   app.add_option("--station-config", s.station_config, "the FAIS station's settings (default: station/station.cfg)")->check(CLI::ExistingFile);
   app.add_option("--start-timeout", s.start_timeout_s,
                  "seconds from now by which every process must have the map and have joined (one deadline for all; default 120)")

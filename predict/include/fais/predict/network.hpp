@@ -46,3 +46,27 @@ inline float water_target(double litres) { return static_cast<float>(std::log1p(
 inline double water_from_target(float t) { return std::expm1(std::clamp(static_cast<double>(t), 0.0, 1.6) * 10.0); }
 
 }  // namespace fais::predict
+
+namespace fais::predict {
+
+/// What the station asks each cycle: both networks and the F1 thresholds they were trained with,
+/// from a folder of ignition.net, water.net and thresholds.txt (./fais train --out).
+class Predictor {
+public:
+  /// InputError naming the file for anything missing or mismatched.
+  static Predictor load(const std::filesystem::path& dir);
+  struct Forecast {
+    std::array<float, 3> ignites{};  ///< scores per kHorizons
+    std::array<bool, 3> likely{};    ///< score >= its threshold
+    double water_l = 0;
+  };
+  Forecast forecast(const Features& x) const;
+
+private:
+  Predictor(Network ignition, Network water, std::array<double, 3> thresholds);
+  Network ignition_;
+  Network water_;
+  std::array<double, 3> thresholds_;
+};
+
+}  // namespace fais::predict

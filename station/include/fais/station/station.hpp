@@ -21,6 +21,7 @@
 // only after a full refill.
 
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -30,6 +31,8 @@
 #include "fais/agent/road_knowledge.hpp"
 #include "fais/core/config.hpp"
 #include "fais/core/road_graph.hpp"
+#include "fais/predict/features.hpp"
+#include "fais/predict/network.hpp"
 #include "fais/station/assignment.hpp"
 #include "fais/station/valuation.hpp"
 
@@ -48,7 +51,16 @@ struct StationConfig {
   /// fieryness 1, 2, 3, between 1 and need_max (the prediction issue replaces it with water need).
   double need_area_m2 = 1000;
   int need_max = 4;
-  bool need_counts_missions = false;  ///< a building's need less the brigades on missions to it
+  bool need_counts_missions = false;
+  bool prediction = false;  ///< station.prediction: the FANN forecast feeds the assignment
+  /// station.prediction.networks: ./fais train's folder, relative to the station's config file.
+  std::string prediction_networks = "../predict/networks";
+  /// station.prediction.water-need: a burning building's need in tanks of its predicted water
+  /// (else from its floor area and fieryness).
+  bool prediction_water_need = true;
+  /// station.prediction.spread-weight: V(b) gains this for each neighbour of b (within 40 m) the
+  /// network expects to ignite within 3 cycles: the fire front that is about to move.
+  double prediction_spread_weight = 0;  ///< a building's need less the brigades on missions to it
   int useful_shot_l = 333;     ///< less water than this: the brigade is refilling, not free
   int tank_max_l = 15000;      ///< B2: free again after a full refill
   int extinguish_range_mm = 50000;  ///< fire.extinguish.max-distance: where a stand must be
@@ -77,6 +89,7 @@ struct StationCycle {
   int missions = 0;      ///< new missions
   int advised = 0;       ///< of them, traffic control's new standing places
   bool critical = false;
+  int predicted_ignitions = -1;  ///< buildings near known fires the network expects to burn within 3 cycles; -1: no prediction
   Assignment assignment;  ///< the last solve (after the critical section)
   double think_ms = 0;
 };
@@ -85,6 +98,10 @@ class Station {
 public:
   /// `world` and `graph` (of world.map) must outlive the station.
   Station(const World& world, const RoadGraph& graph, EntityId me, StationConfig config = {});
+
+  /// The prediction module (issue 14): from now on each cycle's forecast feeds the assignment
+  /// (a burning building's need from its predicted water). Null: no prediction.
+  void set_predictor(std::shared_ptr<const predict::Predictor> predictor);
 
   /// One cycle: the new missions, most valuable first.
   std::vector<agent::Mission> think(const agent::Sense& sense);
@@ -119,6 +136,9 @@ private:
   /// V(b) with the centroids of every building believed burning given (computed once per cycle).
   double value_of(EntityId building, double distance_sum_m, const std::vector<Point>& burning) const;
   void end_missions();
+  /// The prediction step: knowledge from this cycle's beliefs, the water forecast of every
+  /// building believed burning, and the count of its neighbours about to ignite.
+  void forecast();
   std::vector<agent::Mission> control_traffic();
   std::vector<agent::Mission> assign_fais(const std::vector<EntityId>& free);
   std::vector<agent::Mission> assign_sample(const std::vector<EntityId>& free);
@@ -132,6 +152,13 @@ private:
   agent::RoadKnowledge roads_;
   Neighbourhood near_;
   LpAssigner lp_;
+  std::shared_ptr<const predict::Predictor> predictor_;
+  std::optional<predict::Layout> layout_;  ///< built with the predictor
+  predict::Knowledge known_;               ///< every building's last two reports, for its features
+  std::map<EntityId, double> predicted_water_l_;
+  int predicted_ignitions_ = -1;
+  std::map<EntityId, int> threatened_;  ///< per building believed burning: its neighbours likely to ignite
+  std::map<int, bool> asked_;          ///< this cycle's answers by building index  ///< this cycle's forecast for buildings believed burning
   std::map<EntityId, agent::Mission> missions_;
   std::set<EntityId> refilling_;  ///< B2: brigades free again only when full
   std::map<EntityId, EntityId> start_of_;  ///< brigade -> where the scenario put it
