@@ -99,6 +99,32 @@ void run_scenario(const World& city, const Layout& layout, const sim_fire::FireC
   const int last_horizon = kHorizons.back();
   for (int t = options.sample_every; t + last_horizon <= options.cycles; t += options.sample_every) {
     const Knowledge& k = known_at[static_cast<std::size_t>(t)];
+    // The fire-model baseline: a fresh city where every building the station has news of is as
+    // last reported (temperature, heating ones too; fuel from fieryness: 1-3 burn above 66%,
+    // 33%, 0% of it, 5-7 are burnt down to the same bands), everything else cold and whole, run
+    // forward.
+    World believed = city;
+    believed.scenario.fires.clear();
+    std::array<std::vector<char>, kHorizons.size()> model_burns;
+    {
+      sim_fire::FireModel forward(believed, fire_config, factors, seed ^ static_cast<std::uint64_t>(t));
+      static constexpr std::array<double, 9> kFuelShare{1.0, 0.83, 0.5, 0.17, 1.0, 0.83, 0.5, 0.17, 0.0};
+      for (std::size_t i = 0; i < n; ++i) {
+        if (k[i].cycle < 0 || (k[i].fieryness == 0 && k[i].temperature_c <= 0)) continue;
+        forward.assume(buildings[i].id, k[i].temperature_c, kFuelShare[static_cast<std::size_t>(std::clamp(k[i].fieryness, 0, 8))]);
+      }
+      std::vector<char> ever(n, 0);
+      for (int d = 1; d <= last_horizon; ++d) {
+        forward.step();
+        const auto states = forward.buildings();
+        for (std::size_t i = 0; i < n; ++i) {
+          if (burning(states[i].fieryness())) ever[i] = 1;
+        }
+        for (std::size_t h = 0; h < kHorizons.size(); ++h) {
+          if (kHorizons[h] == d) model_burns[h] = ever;
+        }
+      }
+    }
     for (std::size_t i = 0; i < n; ++i) {
       const sim_fire::Fieryness now = truth[static_cast<std::size_t>(t)][i];
       const bool can_ignite = now == sim_fire::Fieryness::kUnburnt || now == sim_fire::Fieryness::kWaterDamage;
@@ -118,6 +144,7 @@ void run_scenario(const World& city, const Layout& layout, const sim_fire::FireC
         }
         if (!near_known_fire || !model.buildings()[i].inflammable) continue;
         e.kind = Example::Kind::kIgnite;
+        for (std::size_t h = 0; h < kHorizons.size(); ++h) e.model_says[h] = model_burns[h][i];
         for (std::size_t h = 0; h < kHorizons.size(); ++h) {
           for (int d = 1; d <= kHorizons[h]; ++d) {
             if (burning(truth[static_cast<std::size_t>(t + d)][i])) e.ignites[h] = 1;
@@ -167,7 +194,7 @@ std::vector<Example> generate_dataset(const DatasetOptions& options, const std::
 void write_csv(std::ostream& out, const std::vector<Example>& examples) {
   out << "map,scenario,cycle,building,kind";
   for (const std::string& name : feature_names()) out << ',' << name;
-  out << ",ignites_1,ignites_3,ignites_5,water_l\n";
+  out << ",ignites_1,ignites_3,ignites_5,water_l,model_1,model_3,model_5\n";
   char number[32];
   for (const Example& e : examples) {
     out << e.map << ',' << e.scenario << ',' << e.cycle << ',' << e.building << ',' << (e.kind == Example::Kind::kIgnite ? "ignite" : "water");
@@ -176,7 +203,8 @@ void write_csv(std::ostream& out, const std::vector<Example>& examples) {
       out << number;
     }
     std::snprintf(number, sizeof number, ",%.1f", e.water_l);
-    out << ',' << e.ignites[0] << ',' << e.ignites[1] << ',' << e.ignites[2] << number << '\n';
+    out << ',' << e.ignites[0] << ',' << e.ignites[1] << ',' << e.ignites[2] << number << ',' << e.model_says[0] << ',' << e.model_says[1] << ','
+        << e.model_says[2] << '\n';
   }
 }
 
@@ -187,7 +215,7 @@ std::vector<Example> read_csv(const std::filesystem::path& file) {
   std::getline(in, line);
   std::string expected = "map,scenario,cycle,building,kind";
   for (const std::string& name : feature_names()) expected += "," + name;
-  expected += ",ignites_1,ignites_3,ignites_5,water_l";
+  expected += ",ignites_1,ignites_3,ignites_5,water_l,model_1,model_3,model_5";
   if (line != expected) throw InputError(file.string() + ":1: the header is not this version's features (" + std::to_string(kFeatures) + " of them); make the dataset again");
   std::vector<Example> out;
   int line_no = 1;
@@ -197,7 +225,7 @@ std::vector<Example> read_csv(const std::filesystem::path& file) {
     std::vector<std::string> cells;
     std::stringstream ss(line);
     for (std::string cell; std::getline(ss, cell, ',');) cells.push_back(cell);
-    const std::size_t want = 5 + kFeatures + 4;
+    const std::size_t want = 5 + kFeatures + 7;
     auto fault = [&](const std::string& what) { return InputError(file.string() + ":" + std::to_string(line_no) + ": " + what); };
     if (cells.size() != want) throw fault(std::to_string(cells.size()) + " cells, expected " + std::to_string(want));
     Example e;
@@ -210,7 +238,8 @@ std::vector<Example> read_csv(const std::filesystem::path& file) {
       e.kind = cells[4] == "ignite" ? Example::Kind::kIgnite : Example::Kind::kWater;
       for (int k = 0; k < kFeatures; ++k) e.x[static_cast<std::size_t>(k)] = std::stof(cells[static_cast<std::size_t>(5 + k)]);
       for (int h = 0; h < 3; ++h) e.ignites[static_cast<std::size_t>(h)] = std::stoi(cells[static_cast<std::size_t>(5 + kFeatures + h)]);
-      e.water_l = std::stod(cells.back());
+      e.water_l = std::stod(cells[static_cast<std::size_t>(5 + kFeatures + 3)]);
+      for (int h = 0; h < 3; ++h) e.model_says[static_cast<std::size_t>(h)] = std::stoi(cells[static_cast<std::size_t>(5 + kFeatures + 4 + h)]);
     } catch (const InputError&) {
       throw;
     } catch (const std::exception&) {

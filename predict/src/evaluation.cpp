@@ -124,18 +124,19 @@ void print_table(std::ostream& out, const std::vector<Example>& rows, const Netw
   out << line << "\n";
   for (std::size_t h = 0; h < kHorizons.size(); ++h) {
     std::vector<int> truth;
-    std::vector<double> net, rule, none;
+    std::vector<double> net, rule, none, model;
     for (const Example* e : ignite) {
       truth.push_back(e->ignites[h]);
       net.push_back(ignition.run(e->x)[h]);
       rule.push_back(neighbour_rule(*e));
       none.push_back(0.0);
+      model.push_back(e->model_says[h]);
     }
     const struct {
       const char* name;
       const std::vector<double>* scores;
       double threshold;
-    } predictors[] = {{"network", &net, thresholds[h]}, {"neighbour rule", &rule, 0.5}, {"persistence", &none, 0.5}};
+    } predictors[] = {{"network", &net, thresholds[h]}, {"neighbour rule", &rule, 0.5}, {"fire model", &model, 0.5}, {"persistence", &none, 0.5}};
     for (const auto& p : predictors) {
       const BinaryMetrics m = binary_metrics(*p.scores, truth, p.threshold);
       std::snprintf(line, sizeof line, "%-16s %6d c %6d %6d | %9.3f %7.3f %7.3f %7.3f", p.name, kHorizons[h], m.rows, m.positives, m.precision, m.recall,

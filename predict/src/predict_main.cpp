@@ -60,6 +60,8 @@ int run(int argc, char** argv) {
   train->add_option("--hidden", t.hidden, "hidden units");
   train->add_option("--seed", t.seed, "seed of the initial weights");
   train->add_option("--evaluate", evaluate, "a folder with saved ignition.net and water.net: evaluate it on --data instead of training");
+  bool held_out_only = false;
+  train->add_flag("--held-out", held_out_only, "with --evaluate: only the rows training holds out (the table training printed)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -83,12 +85,19 @@ int run(int argc, char** argv) {
   const auto maps = map_names(rows);
   std::set<std::string> held(holdout.begin(), holdout.end());
   if (!evaluate.empty()) {
-    std::printf("evaluate: %s on all %zu rows of %s\n", evaluate.c_str(), rows.size(), data_csv.c_str());
+    // The baseline's per-fieryness means come from the training side when there is one.
+    std::vector<Example> chosen, baseline_rows;
+    for (const Example& e : rows) {
+      const bool out = held_out(e, held);
+      if (!held_out_only || out) chosen.push_back(e);
+      if (!held_out_only || !out) baseline_rows.push_back(e);
+    }
+    std::printf("evaluate: %s on %s%zu rows of %s\n", evaluate.c_str(), held_out_only ? "the held-out " : "all ", chosen.size(), data_csv.c_str());
     const Network ignition = Network::load(evaluate / "ignition.net", 3);
     const Network water = Network::load(evaluate / "water.net", 1);
     std::array<double, 3> thresholds{0.5, 0.5, 0.5};
     if (std::ifstream th(evaluate / "thresholds.txt"); th) th >> thresholds[0] >> thresholds[1] >> thresholds[2];
-    print_table(std::cout, rows, ignition, water, thresholds, rows);
+    print_table(std::cout, chosen, ignition, water, thresholds, baseline_rows);
     return 0;
   }
   std::vector<Example> train_rows, test_rows;

@@ -439,6 +439,16 @@ bool FireModel::ignite(EntityId id) {
   return true;
 }
 
+bool FireModel::assume(EntityId id, double temperature_c, double fuel_share) {
+  const auto it = impl_->index.find(id);
+  if (it == impl_->index.end()) return false;
+  BuildingState& b = impl_->buildings[it->second];
+  if (!b.inflammable) return false;
+  b.energy = b.capacity * std::max(0.0, temperature_c);
+  b.fuel = b.init_fuel * std::clamp(fuel_share, 0.0, 1.0);
+  return true;
+}
+
 bool FireModel::set_brigade_position(EntityId brigade, EntityId area, Point position) {
   BrigadeTank* t = impl_->tank(brigade);
   if (!t) return false;

@@ -111,6 +111,7 @@ TEST_CASE("dataset: every scenario on one side of the split, and the CSV reads b
   for (std::size_t i = 0; i < rows.size(); ++i) {
     CHECK(back[i].group() == rows[i].group());
     CHECK(back[i].ignites == rows[i].ignites);
+    CHECK(back[i].model_says == rows[i].model_says);
     for (int k = 0; k < fais::predict::kFeatures; ++k) CHECK(back[i].x[static_cast<std::size_t>(k)] == Approx(rows[i].x[static_cast<std::size_t>(k)]).margin(1e-5));
   }
   std::ofstream(scratch("bad.csv")) << "map,scenario\nkobe,1\n";

@@ -31,6 +31,9 @@ struct Example {
   Kind kind = Kind::kIgnite;
   Features x{};
   std::array<int, 3> ignites{};
+  /// The fire-model baseline: the model run forward from the station's knowledge (its believed
+  /// fires ignited, everything else as the city starts) says it burns within kHorizons[h].
+  std::array<int, 3> model_says{};
   double water_l = 0;
   /// "map/scenario": the unit a split keeps on one side.
   std::string group() const { return map + "/" + std::to_string(scenario); }
@@ -48,7 +51,8 @@ struct DatasetOptions {
 /// progress(done, total) after each scenario.
 std::vector<Example> generate_dataset(const DatasetOptions& options, const std::function<void(int, int)>& progress);
 
-/// CSV: map,scenario,cycle,building,kind,<feature names>,ignites_1,ignites_3,ignites_5,water_l.
+/// CSV: map,scenario,cycle,building,kind,<feature names>,ignites_1,ignites_3,ignites_5,water_l,
+/// model_1,model_3,model_5.
 void write_csv(std::ostream& out, const std::vector<Example>& examples);
 /// Throws InputError "<file>:<line>: <fault>" for a header that does not match feature_names()
 /// or a malformed row.

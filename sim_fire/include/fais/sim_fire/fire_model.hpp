@@ -283,6 +283,10 @@ public:
   /// A run-time ignition (FireSimulatorWrapper.handleUpdate): sets T to 1.5 x ignition point if the
   /// building is inflammable and its fieryness is 0 or 4; returns whether it did.
   bool ignite(EntityId building);
+  /// What-if runs from partial knowledge (the prediction's fire-model baseline): sets a
+  /// building's temperature and the share of its fuel left, as someone believes them. Not part of
+  /// any run of the server's model; false for an unknown or non-inflammable building.
+  bool assume(EntityId building, double temperature_c, double fuel_share);
   /// Where a brigade stands before the next step (refills use it); false for an unknown brigade.
   bool set_brigade_position(EntityId brigade, EntityId area, Point position);
   /// Queues an extinguish request; it is validated and executed in the next step, in order.
