@@ -2,6 +2,9 @@
 // FANN networks trained on them with the held-out table beside the baselines.
 #include <CLI/CLI.hpp>
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -17,13 +20,18 @@ namespace {
 
 using namespace fais::predict;
 
-/// One progress line, rewritten on a terminal: scenarios done of the total and the time left.
+/// One progress line: scenarios done of the total and the time left, rewritten in place on a
+/// terminal, a line per tenth when piped (as ./fais's install and build lines).
 std::function<void(int, int)> progress_line() {
   const auto t0 = std::chrono::steady_clock::now();
-  return [t0](int done, int total) {
+  const bool terminal = ::isatty(STDERR_FILENO) != 0;
+  return [t0, terminal](int done, int total) {
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double left = done > 0 ? s / done * (total - done) : 0;
-    std::fprintf(stderr, "\rdataset: %d/%d scenarios, %.0f s, about %.0f s left   %s", done, total, s, left, done == total ? "\n" : "");
+    const int tenth = std::max(1, total / 10);
+    if (!terminal && done % tenth != 0 && done != total) return;
+    std::fprintf(stderr, "%sdataset: %d/%d scenarios, %.0f s, about %.0f s left%s", terminal ? "\r" : "", done, total, s, left,
+                 terminal && done != total ? "   " : "\n");
     std::fflush(stderr);
   };
 }
@@ -61,6 +69,15 @@ int run(int argc, char** argv) {
   train->add_option("--seed", t.seed, "seed of the initial weights");
   train->add_option("--evaluate", evaluate, "a folder with saved ignition.net and water.net: evaluate it on --data instead of training");
   bool held_out_only = false;
+  DatasetOptions fresh;
+  fresh.scenarios_per_map = 40;
+  fresh.cycles = 80;
+  fresh.seed = 1000;
+  train->add_option("--maps", fresh.maps, "with --evaluate: draw fresh scenarios on these map folders instead of reading --data")
+      ->check(CLI::ExistingDirectory);
+  train->add_option("--scenarios", fresh.scenarios_per_map, "with --maps: scenarios per map (default 40)");
+  train->add_option("--scenario-seed", fresh.seed, "with --maps: the scenarios' seed (default 1000, apart from the training seeds)");
+  train->add_option("--cache", fresh.cache_dir, "with --maps: view-factor cache folder");
   train->add_flag("--held-out", held_out_only, "with --evaluate: only the rows training holds out (the table training printed)");
   try {
     app.parse(argc, argv);
@@ -81,7 +98,8 @@ int run(int argc, char** argv) {
                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), out_csv.c_str());
     return 0;
   }
-  const auto rows = read_csv(data_csv);
+  if (!fresh.maps.empty() && evaluate.empty()) throw fais::InputError("--maps: only with --evaluate (training reads --data)");
+  const auto rows = fresh.maps.empty() ? read_csv(data_csv) : generate_dataset(fresh, progress_line());
   const auto maps = map_names(rows);
   std::set<std::string> held(holdout.begin(), holdout.end());
   if (!evaluate.empty()) {
@@ -92,7 +110,8 @@ int run(int argc, char** argv) {
       if (!held_out_only || out) chosen.push_back(e);
       if (!held_out_only || !out) baseline_rows.push_back(e);
     }
-    std::printf("evaluate: %s on %s%zu rows of %s\n", evaluate.c_str(), held_out_only ? "the held-out " : "all ", chosen.size(), data_csv.c_str());
+    std::printf("evaluate: %s on %s%zu rows of %s\n", evaluate.c_str(), held_out_only ? "the held-out " : "all ", chosen.size(),
+                fresh.maps.empty() ? data_csv.c_str() : "fresh scenarios");
     const Network ignition = Network::load(evaluate / "ignition.net", 3);
     const Network water = Network::load(evaluate / "water.net", 1);
     std::array<double, 3> thresholds{0.5, 0.5, 0.5};
