@@ -16,6 +16,7 @@ BrigadeConfig BrigadeConfig::from(const Config& config, const Config& station_co
   c.tank_max_l = config.get_int("fire.tank.maximum", c.tank_max_l);
   c.urges.useful_shot_l = std::max(1, c.extinguish_max_l / 3);
   c.feedback_interval = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.feedback-interval", c.feedback_interval)));
+  c.relay_fires_cycles = std::max<int>(0, static_cast<int>(config.get_int("fais.brigade.relay-fires", c.relay_fires_cycles)));
   const std::string planner = config.get_string("fais.brigade.planner", "bfs");
   if (planner != "bfs" && planner != "shortest") {
     const auto where = config.origin("fais.brigade.planner");
@@ -408,6 +409,20 @@ std::vector<agent::Record> Brigade::feedback(const Decision& decision) {
     if (!b->seen_by_me || b->seen_cycle != beliefs_.cycle()) continue;
     const agent::FireReport report{fire, b->fieryness, static_cast<int>(b->temperature_c + 0.5), b->seen_cycle};
     if (std::find(out.begin(), out.end(), agent::Record{report}) == out.end()) out.emplace_back(report);
+  }
+  if (config_.relay_fires_cycles > 0) {
+    std::vector<std::pair<int, EntityId>> relays;  // (seen cycle, building), freshest first
+    for (const EntityId fire : beliefs_.fires()) {
+      const agent::BuildingBelief* b = beliefs_.building(fire);
+      if (b->seen_by_me && b->seen_cycle == beliefs_.cycle()) continue;  // said above
+      if (beliefs_.cycle() - b->seen_cycle > config_.relay_fires_cycles) continue;
+      relays.emplace_back(b->seen_cycle, fire);
+    }
+    std::sort(relays.begin(), relays.end(), [](const auto& a, const auto& b) { return a.first != b.first ? a.first > b.first : a.second < b.second; });
+    for (const auto& [seen, fire] : relays) {
+      const agent::BuildingBelief* b = beliefs_.building(fire);
+      out.emplace_back(agent::FireReport{fire, b->fieryness, static_cast<int>(b->temperature_c + 0.5), seen});
+    }
   }
   return out;
 }

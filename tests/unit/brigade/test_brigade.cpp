@@ -252,3 +252,34 @@ TEST_CASE("no-visible-fire: in range of a building it cannot see, on someone els
   CHECK(d.rules.empty());
   CHECK(brigade.rule_counts().at("no-visible-fire") == 1);
 }
+
+TEST_CASE("relay-fires: fires it heard of lately and does not see are said after its own news, freshest first; off by default",
+          "[brigade][feedback]") {
+  fais::World world = grid_world();
+  fais::RoadGraph graph{world.map};
+  auto fires_said = [](const std::vector<fais::agent::Record>& r) {
+    std::vector<std::pair<EntityId, int>> out;  // (building, seen cycle)
+    for (const auto& x : r) {
+      if (const auto* f = std::get_if<FireReport>(&x)) out.emplace_back(f->building, f->seen_cycle);
+    }
+    return out;
+  };
+  for (const int relay : {0, 3}) {
+    BrigadeConfig c = config();
+    c.relay_fires_cycles = relay;
+    Brigade brigade{world, graph, kMe, c};
+    Fixture f;
+    // Cycle 10: the station says 200 burned at cycle 9; this brigade, on 100, cannot see it.
+    Sense s = f.at(10, 100);
+    s.heard.push_back(from_station({FireReport{200, 2, 400, 9}}));
+    brigade.think(s);
+    const auto said = fires_said(brigade.feedback(brigade.think(f.at(11, 100))));
+    if (relay == 0) {
+      CHECK(said.empty());
+    } else {
+      CHECK(said == std::vector<std::pair<EntityId, int>>{{200, 9}});  // 2 cycles old: repeated, with its seen cycle
+    }
+    // Cycle 14: the news is 5 cycles old, too old to repeat.
+    CHECK(fires_said(brigade.feedback(brigade.think(f.at(14, 100)))).empty());
+  }
+}

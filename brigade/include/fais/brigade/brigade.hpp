@@ -52,6 +52,12 @@ struct BrigadeConfig {
   /// every this many cycles, and at once when what it does changes; news (what changed) always
   /// at once. `fais.brigade.feedback-interval` in the map's config; 1: every cycle.
   int feedback_interval = 1;
+  /// `fais.brigade.relay-fires`: after its own news and state, the fires it believes burning on
+  /// news at most this many cycles old that it does not see itself, freshest first, in what is
+  /// left of its share (a brigade spraying from 30-50 m does not see its fire: line of sight is
+  /// 30 m, the hose 50 m, so nobody repeats it and the station forgets nothing but learns little).
+  /// 0: off.
+  int relay_fires_cycles = 0;
   /// `fais.brigade.infernos-last`: its own choice (and its own assignment's) takes fieryness-3
   /// buildings only after every younger fire (B0's rule).
   bool infernos_last = false;
