@@ -88,7 +88,9 @@ int agent_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
            std::to_string(cpu_ms) + " ms)";
   };
   return fais::transport::guarded_main(app, argc, argv, [&] {
-    fais::transport::Participant participant(flags.participant("scripted_agent"));
+    fais::transport::ParticipantOptions participant_options = flags.participant("scripted_agent");
+    participant_options.kernel_only = preloaded != nullptr && preloaded->kernel_checks;  // forked: the map is here already
+    fais::transport::Participant participant(participant_options);
     std::cout << "scripted_agent: participant up at " << since_start() << std::endl;
     fais::agent::Session session(participant, "scripted_agent", wanted);
 
@@ -97,11 +99,13 @@ int agent_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
     // One deadline for the whole start (--start-by from the launcher): the map, the kernel, the join.
     const auto start_deadline = flags.start_deadline(60s);
     auto say = [&](const std::string& what) { std::cout << "scripted_agent: " << what << " at " << since_start() << std::endl; };
+    const std::optional<std::uint64_t> digest =
+        preloaded != nullptr && preloaded->kernel_checks ? std::optional<std::uint64_t>(preloaded->digest) : std::nullopt;
     const fais::World world = fais::agent::obtain_world(participant, preloaded, start_deadline, hooks, say);
     const fais::RoadGraph graph(world.map);
     std::mt19937_64 rng(seed);
     const fais::EntityId me = session.join(kind == "station" ? msg::AGENT_KIND_FIRE_STATION : msg::AGENT_KIND_FIRE_BRIGADE, "tests",
-                                           start_deadline, [&] { return stop.stopped(); }, say);
+                                           start_deadline, [&] { return stop.stopped(); }, say, digest);
     std::cout << "scripted_agent: controls agent " << me << " at " << since_start() << std::endl;
 
     nlohmann::json report;

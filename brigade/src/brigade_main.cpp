@@ -82,7 +82,9 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
   fais::transport::add_node_flags(app, flags);
   return fais::transport::guarded_main(app, argc, argv, [&] {
     const fais::Config config = fais::gis::load_map_config(map_dir, seed);
-    fais::transport::Participant participant(flags.participant("brigade"));
+    fais::transport::ParticipantOptions participant_options = flags.participant("brigade");
+    participant_options.kernel_only = preloaded != nullptr && preloaded->kernel_checks;  // forked: the map is here already
+    fais::transport::Participant participant(participant_options);
     fais::agent::Session session(participant, "brigade", wanted);
     const fais::agent::Joined joined = fais::agent::start_agent(participant, session, preloaded, fais::msg::AGENT_KIND_FIRE_BRIGADE, "brigade",
                                                                 flags.start_deadline(60s), [&] { return stop.stopped(); });

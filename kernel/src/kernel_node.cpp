@@ -1,5 +1,7 @@
 #include "fais/kernel/kernel_node.hpp"
 
+#include "fais/transport/world_codec.hpp"
+
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -98,6 +100,7 @@ struct KernelNode::Impl {
   bool simulator_rejoined = false;                ///< one joined again since the last run_simulators
   std::vector<msg::SimUpdate> early_updates;      ///< updates for a cycle not yet waited for
   int invalid_samples = 0;
+  std::uint64_t world_digest = 0;  ///< of the world received from the gis, said in every connect reply
 };
 
 void KernelNode::Impl::handle_connections(Kernel& kernel) {
@@ -107,6 +110,7 @@ void KernelNode::Impl::handle_connections(Kernel& kernel) {
     msg::AgentConnectReply reply;
     reply.header(wire::header(kernel.cycle(), kSender));
     reply.request_id(request.request_id());
+    reply.world_digest(world_digest);
     reply.accepted(result.accepted);
     reply.reason(result.reason);
     if (result.accepted) {
@@ -320,6 +324,7 @@ int KernelNode::run() {
   gis::ReceiveHooks hooks;
   hooks.keep_going = [&] { return !n.stop.stopped(); };
   World world = gis::receive_world(n.participant, n.options.start_by.value_or(Clock::now() + 120s), hooks);
+  n.world_digest = transport::world_digest(world);
   const std::uint64_t seed = n.options.seed.value_or(world.seed);
 
   std::optional<RunRecord> record;

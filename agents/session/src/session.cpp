@@ -1,5 +1,7 @@
 #include "fais/agent/session.hpp"
 
+#include <sstream>
+
 #include <malloc.h>
 #include <unistd.h>
 
@@ -64,6 +66,10 @@ int serve_agent_forks(int argc, char** argv, const std::string& program, const s
 
 World obtain_world(transport::Participant& participant, Preloaded* preloaded, transport::Deadline deadline,
                    const gis::ReceiveHooks& hooks, const std::function<void(const std::string&)>& said) {
+  if (preloaded != nullptr && preloaded->kernel_checks) {
+    said("map preloaded (the kernel's connect reply checks it)");
+    return std::move(preloaded->world);
+  }
   if (preloaded != nullptr) {
     if (gis::gis_serves(participant, preloaded->digest, deadline, hooks)) {
       said("map confirmed");
@@ -98,7 +104,7 @@ void Session::read_senses_of(EntityId agent) {
 }
 
 EntityId Session::join(msg::AgentKind kind, const std::string& team, transport::Deadline deadline, const std::function<bool()>& stopped,
-                       const std::function<void(const std::string&)>& said) {
+                       const std::function<void(const std::string&)>& said, std::optional<std::uint64_t> world_digest) {
   std::uint32_t attempt = 0;
   msg::AgentConnect ask;
   ask.header().sender(sender_);
@@ -123,6 +129,12 @@ EntityId Session::join(msg::AgentKind kind, const std::string& team, transport::
     for (const auto& r : replies_.take()) {
       if (r.request_id() != ask.request_id()) continue;
       if (r.accepted()) {
+        if (world_digest && r.world_digest() != *world_digest) {
+          std::ostringstream why;
+          why << "the kernel runs another world (digest " << std::hex << r.world_digest() << ") than this agent was forked with (" << *world_digest
+              << "): the map folder changed while the run started; start it again";
+          throw Error(why.str());
+        }
         me_ = r.agent().id();
       } else if (r.reason().find("controlled by another process") != std::string::npos) {
         // Soon: a lockstep kernel runs on without this agent at ~100 cycles/s once it has seen
@@ -148,8 +160,10 @@ Joined start_agent(transport::Participant& participant, Session& session, Preloa
   gis::ReceiveHooks hooks;
   hooks.keep_going = [&stopped] { return !stopped(); };
   Joined joined;
+  const bool kernel_checks = preloaded != nullptr && preloaded->kernel_checks;
+  const std::uint64_t digest = preloaded != nullptr ? preloaded->digest : 0;
   joined.world = obtain_world(participant, preloaded, deadline, hooks, say);
-  joined.me = session.join(kind, "fais", deadline, stopped, say);
+  joined.me = session.join(kind, "fais", deadline, stopped, say, kernel_checks ? std::optional<std::uint64_t>(digest) : std::nullopt);
   return joined;
 }
 

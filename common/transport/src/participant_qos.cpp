@@ -260,6 +260,17 @@ dds::DomainParticipantQos participant_qos(const ParticipantOptions& options, std
     }
   }
 
+  if (options.kernel_only && options.discovery_server.empty()) {
+    // One initial peer with its port: the kernel's metatraffic unicast port (RTPS 9.6.1.1: PB +
+    // DG * domain + d1 + PG * participant id), no range.
+    const auto& port = qos.wire_protocol().port;
+    eprosima::fastrtps::rtps::Locator_t kernel;
+    eprosima::fastrtps::rtps::IPLocator::setIPv4(kernel, "127.0.0.1");
+    kernel.port = port.portBase + port.domainIDGain * static_cast<std::uint32_t>(options.domain) + port.offsetd1 +
+                  port.participantIDGain * static_cast<std::uint32_t>(seat_of("kernel").participant_id);
+    builtin.initialPeersList.clear();
+    builtin.initialPeersList.push_back(kernel);
+  }
   if (!options.serve_discovery.empty()) {
     // This participant is the run's discovery server (fais run --discovery hosted), with the
     // prefix clients expect of `fast-discovery-server -i 0`, listening where they are told.

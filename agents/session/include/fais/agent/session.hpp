@@ -1,4 +1,5 @@
 #pragma once
+#include <optional>
 // What every agent process does over DDS, whatever its strategy (scripted agents, FAIS brigades,
 // the station): start as a fork server's child or on its own, get and check the map, join the
 // kernel as an agent, read its own senses (kernel/sense in its partition), send its commands, and
@@ -22,6 +23,9 @@ namespace fais::agent {
 struct Preloaded {
   World world;
   std::uint64_t digest = 0;
+  /// The agent's participant announces to the kernel only (ParticipantOptions::kernel_only), so
+  /// the digest is checked against the kernel's connect reply, not the gis's status.
+  bool kernel_checks = true;
 };
 
 /// `PROGRAM --fork-server --map DIR [--seed S] [--scenario FILE]`: loads the map folder as the gis
@@ -60,8 +64,10 @@ public:
   /// Asks the kernel for `wanted` (or any free agent of `kind`) until it answers; a body still
   /// held by a killed predecessor is asked for again once the kernel has seen that process go.
   /// Throws fais::Error when refused or when no reply comes before the deadline.
+  /// `world_digest`: the digest of the world this agent holds when it did not check it with the
+  /// gis (a forked agent); an accepted reply with another digest throws Error naming both.
   EntityId join(msg::AgentKind kind, const std::string& team, transport::Deadline deadline, const std::function<bool()>& stopped,
-                const std::function<void(const std::string&)>& said);
+                const std::function<void(const std::string&)>& said, std::optional<std::uint64_t> world_digest = std::nullopt);
 
   /// Waits until `deadline` for senses; returns this agent's own (a foreign one is counted).
   std::vector<msg::AgentSense> senses(transport::Deadline deadline);

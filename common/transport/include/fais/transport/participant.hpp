@@ -78,6 +78,11 @@ struct ParticipantOptions {
   /// message budget of comms.cfg; this is the transport's bound (issue 5).
   std::int64_t flow_bytes = 0;
   std::int64_t flow_period_ms = 0;
+  /// An agent forked with the map (fork_server.hpp) announces itself to the kernel's id only: it
+  /// needs nothing from the gis (the kernel's connect reply carries the world's digest), and
+  /// every participant it discovers sends it discovery traffic for as long as others join
+  /// (kobe with 60: 11 000 of the gis's heartbeats at the start). Ignored with discovery_server.
+  bool kernel_only = false;
 };
 
 /// What the lossy test transport of a participant did (drop_data_percent > 0).
