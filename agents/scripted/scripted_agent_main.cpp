@@ -89,7 +89,7 @@ int agent_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
   };
   return fais::transport::guarded_main(app, argc, argv, [&] {
     fais::transport::ParticipantOptions participant_options = flags.participant("scripted_agent");
-    participant_options.kernel_only = preloaded != nullptr && preloaded->kernel_checks;  // forked: the map is here already
+    participant_options.kernel_only = preloaded != nullptr;  // forked: the map is here already
     fais::transport::Participant participant(participant_options);
     std::cout << "scripted_agent: participant up at " << since_start() << std::endl;
     fais::agent::Session session(participant, "scripted_agent", wanted);
@@ -99,8 +99,7 @@ int agent_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
     // One deadline for the whole start (--start-by from the launcher): the map, the kernel, the join.
     const auto start_deadline = flags.start_deadline(60s);
     auto say = [&](const std::string& what) { std::cout << "scripted_agent: " << what << " at " << since_start() << std::endl; };
-    const std::optional<std::uint64_t> digest =
-        preloaded != nullptr && preloaded->kernel_checks ? std::optional<std::uint64_t>(preloaded->digest) : std::nullopt;
+    const auto digest = fais::agent::digest_to_check(preloaded);  // before the world moves out of it
     const fais::World world = fais::agent::obtain_world(participant, preloaded, start_deadline, hooks, say);
     const fais::RoadGraph graph(world.map);
     std::mt19937_64 rng(seed);

@@ -411,18 +411,18 @@ std::vector<agent::Record> Brigade::feedback(const Decision& decision) {
     if (std::find(out.begin(), out.end(), agent::Record{report}) == out.end()) out.emplace_back(report);
   }
   if (config_.relay_fires_cycles > 0) {
-    std::vector<std::pair<int, EntityId>> relays;  // (seen cycle, building), freshest first
+    std::vector<agent::FireReport> relays;
     for (const EntityId fire : beliefs_.fires()) {
       const agent::BuildingBelief* b = beliefs_.building(fire);
       if (b->seen_by_me && b->seen_cycle == beliefs_.cycle()) continue;  // said above
       if (beliefs_.cycle() - b->seen_cycle > config_.relay_fires_cycles) continue;
-      relays.emplace_back(b->seen_cycle, fire);
+      relays.push_back({fire, b->fieryness, static_cast<int>(b->temperature_c + 0.5), b->seen_cycle});
     }
-    std::sort(relays.begin(), relays.end(), [](const auto& a, const auto& b) { return a.first != b.first ? a.first > b.first : a.second < b.second; });
-    for (const auto& [seen, fire] : relays) {
-      const agent::BuildingBelief* b = beliefs_.building(fire);
-      out.emplace_back(agent::FireReport{fire, b->fieryness, static_cast<int>(b->temperature_c + 0.5), seen});
-    }
+    // Freshest first (the packer drops the tail that does not fit), then by building.
+    std::sort(relays.begin(), relays.end(), [](const agent::FireReport& a, const agent::FireReport& b) {
+      return a.seen_cycle != b.seen_cycle ? a.seen_cycle > b.seen_cycle : a.building < b.building;
+    });
+    out.insert(out.end(), relays.begin(), relays.end());
   }
   return out;
 }

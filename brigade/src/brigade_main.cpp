@@ -83,7 +83,7 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
   return fais::transport::guarded_main(app, argc, argv, [&] {
     const fais::Config config = fais::gis::load_map_config(map_dir, seed);
     fais::transport::ParticipantOptions participant_options = flags.participant("brigade");
-    participant_options.kernel_only = preloaded != nullptr && preloaded->kernel_checks;  // forked: the map is here already
+    participant_options.kernel_only = preloaded != nullptr;  // forked: the map is here already
     fais::transport::Participant participant(participant_options);
     fais::agent::Session session(participant, "brigade", wanted);
     const fais::agent::Joined joined = fais::agent::start_agent(participant, session, preloaded, fais::msg::AGENT_KIND_FIRE_BRIGADE, "brigade",

@@ -43,18 +43,4 @@ World receive_world(transport::Participant& participant, transport::Deadline dea
   }
 }
 
-bool gis_serves(transport::Participant& participant, std::uint64_t digest, transport::Deadline deadline,
-                const ReceiveHooks& hooks) {
-  transport::Wakeup wakeup;
-  transport::Reader<msg::GisStatus> status(participant, [&] { wakeup.notify(); });
-  for (;;) {
-    for (const auto& s : status.take()) {
-      if (s.state() == msg::GIS_STATE_READY) return s.world_digest() == digest;
-    }
-    if (hooks.keep_going && !hooks.keep_going()) throw Error("cancelled while waiting for the gis's status");
-    if (transport::Clock::now() >= deadline) throw TransportError("no READY status from the gis before the deadline (gis not seen)");
-    wakeup.wait_until(std::min(deadline, transport::Clock::now() + std::chrono::milliseconds(100)));
-  }
-}
-
 }  // namespace fais::gis

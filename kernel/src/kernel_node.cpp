@@ -1,7 +1,5 @@
 #include "fais/kernel/kernel_node.hpp"
 
-#include "fais/transport/world_codec.hpp"
-
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
@@ -19,6 +17,7 @@
 #include "fais/kernel/kernel.hpp"
 #include "fais/kernel/run_record.hpp"
 #include "fais/transport/endpoint.hpp"
+#include "fais/transport/world_codec.hpp"
 #include "wire.hpp"
 
 namespace fais::kernel {

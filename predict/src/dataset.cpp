@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <random>
 #include <sstream>
 
@@ -47,7 +48,7 @@ void run_scenario(const World& city, const Layout& layout, const sim_fire::FireC
   const std::size_t n = buildings.size();
   std::vector<std::vector<sim_fire::Fieryness>> truth;  // truth[cycle][building], cycle 0 = after ignition
   std::vector<std::vector<double>> water_need;
-  std::vector<Knowledge> known_at;
+  std::map<int, Knowledge> known_at;  // by cycle, at the sampled cycles only
   Knowledge knowledge(n);
   auto observe = [&](int cycle) {
     std::vector<sim_fire::Fieryness> f(n);
@@ -73,7 +74,7 @@ void run_scenario(const World& city, const Layout& layout, const sim_fire::FireC
     }
     truth.push_back(std::move(f));
     water_need.push_back(std::move(w));
-    known_at.push_back(knowledge);
+    if (cycle % options.sample_every == 0) known_at[cycle] = knowledge;  // what examples are taken from
   };
   observe(0);
   for (int cycle = 1; cycle <= options.cycles; ++cycle) {
@@ -98,7 +99,7 @@ void run_scenario(const World& city, const Layout& layout, const sim_fire::FireC
   }
   const int last_horizon = kHorizons.back();
   for (int t = options.sample_every; t + last_horizon <= options.cycles; t += options.sample_every) {
-    const Knowledge& k = known_at[static_cast<std::size_t>(t)];
+    const Knowledge& k = known_at.at(t);
     // The fire-model baseline: a fresh city where every building the station has news of is as
     // last reported (temperature, heating ones too; fuel from fieryness: 1-3 burn above 66%,
     // 33%, 0% of it, 5-7 are burnt down to the same bands), everything else cold and whole, run
@@ -191,10 +192,18 @@ std::vector<Example> generate_dataset(const DatasetOptions& options, const std::
   return out;
 }
 
+namespace {
+
+std::string csv_header() {
+  std::string h = "map,scenario,cycle,building,kind";
+  for (const std::string& name : feature_names()) h += "," + name;
+  return h + ",ignites_1,ignites_3,ignites_5,water_l,model_1,model_3,model_5";
+}
+
+}  // namespace
+
 void write_csv(std::ostream& out, const std::vector<Example>& examples) {
-  out << "map,scenario,cycle,building,kind";
-  for (const std::string& name : feature_names()) out << ',' << name;
-  out << ",ignites_1,ignites_3,ignites_5,water_l,model_1,model_3,model_5\n";
+  out << csv_header() << '\n';
   char number[32];
   for (const Example& e : examples) {
     out << e.map << ',' << e.scenario << ',' << e.cycle << ',' << e.building << ',' << (e.kind == Example::Kind::kIgnite ? "ignite" : "water");
@@ -213,10 +222,7 @@ std::vector<Example> read_csv(const std::filesystem::path& file) {
   if (!in) throw InputError(file.string() + ": cannot open the dataset");
   std::string line;
   std::getline(in, line);
-  std::string expected = "map,scenario,cycle,building,kind";
-  for (const std::string& name : feature_names()) expected += "," + name;
-  expected += ",ignites_1,ignites_3,ignites_5,water_l,model_1,model_3,model_5";
-  if (line != expected) throw InputError(file.string() + ":1: the header is not this version's features (" + std::to_string(kFeatures) + " of them); make the dataset again");
+  if (line != csv_header()) throw InputError(file.string() + ":1: the header is not this version's features (" + std::to_string(kFeatures) + " of them); make the dataset again");
   std::vector<Example> out;
   int line_no = 1;
   while (std::getline(in, line)) {

@@ -72,14 +72,12 @@ std::vector<const Example*> of_kind(const std::vector<Example>& rows, Example::K
 /// The neighbour rule (issue 14's baseline): a building with a known-burning neighbour within
 /// 5 m ignites (feature band0_burning > 0).
 double neighbour_rule(const Example& e) {
-  const auto names = feature_names();
-  static const std::size_t k = static_cast<std::size_t>(std::find(names.begin(), names.end(), "band0_burning") - names.begin());
+  static const std::size_t k = feature_index("band0_burning");
   return e.x[k] > 0 ? 1.0 : 0.0;
 }
 
 int fieryness_level(const Example& e) {
-  const auto names = feature_names();
-  static const std::size_t k = static_cast<std::size_t>(std::find(names.begin(), names.end(), "fieryness") - names.begin());
+  static const std::size_t k = feature_index("fieryness");
   return static_cast<int>(std::lround(e.x[k] * 8));
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "fais/core/error.hpp"
+
 namespace fais::predict {
 
 namespace {
@@ -128,6 +130,13 @@ std::vector<std::string> feature_names() {
   }
   n.push_back("burning_area_40m");
   return n;
+}
+
+std::size_t feature_index(const std::string& name) {
+  const auto names = feature_names();
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) throw Error("no feature named '" + name + "'");
+  return static_cast<std::size_t>(it - names.begin());
 }
 
 }  // namespace fais::predict

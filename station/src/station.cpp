@@ -1,7 +1,5 @@
 #include "fais/station/station.hpp"
 
-#include <cmath>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -195,28 +193,21 @@ void Station::forecast() {
     if (belief.seen_cycle <= known.cycle) continue;
     known = known.then(belief.seen_cycle, belief.fieryness, static_cast<int>(belief.temperature_c));
   }
-  int likely = 0;
-  asked_.clear();
+  // Each neighbour is asked once a cycle, however many fires it stands beside.
+  std::map<int, bool> likely;
   for (const EntityId fire : beliefs_.fires()) {
     const Building* building = world_.map.building(fire);
     if (building == nullptr) continue;
     const int b = static_cast<int>(building - world_.map.buildings.data());
     predicted_water_l_[fire] = predictor_->forecast(predict::features(*layout_, known_, b, cycle)).water_l;
-    std::map<int, bool> likely_of;  // neighbours asked before keep their answer
     for (const predict::Layout::Near& n : layout_->near(b)) {
       if (predict::known_burning(known_[static_cast<std::size_t>(n.building)])) continue;
-      auto [it, fresh] = likely_of.try_emplace(n.building, false);
-      if (asked_.contains(n.building)) {
-        it->second = asked_[n.building];
-      } else {
-        it->second = predictor_->forecast(predict::features(*layout_, known_, n.building, cycle)).likely[1];
-        asked_[n.building] = it->second;
-        if (it->second) ++likely;
-      }
+      auto [it, fresh] = likely.try_emplace(n.building, false);
+      if (fresh) it->second = predictor_->forecast(predict::features(*layout_, known_, n.building, cycle)).likely[1];
       if (it->second) ++threatened_[fire];
     }
   }
-  predicted_ignitions_ = likely;
+  predicted_ignitions_ = static_cast<int>(std::count_if(likely.begin(), likely.end(), [](const auto& e) { return e.second; }));
 }
 
 void Station::observe(const agent::Sense& sense) {
@@ -233,10 +224,10 @@ void Station::observe(const agent::Sense& sense) {
   end_missions();
   forecast();
   for (const auto& [id, v] : brigades_) {
-    // A jam is time spent trying to move without getting anywhere: a brigade that moved, or
-    // reported doing anything else (spraying, refilling, or nothing while frozen at the start),
-    // starts its count again.
-    // Counted in the brigade's own reports (a report not heard again is no evidence of a jam).
+    // A jam is time spent trying to move without getting anywhere, counted in the brigade's own
+    // reports (one not heard again is no evidence of a jam): a brigade that moved, or reported
+    // doing anything else (spraying, refilling, or nothing while frozen at the start), starts its
+    // count again.
     auto& t = tracks_[id];
     if (v.heard_cycle <= t.heard_cycle) continue;
     const bool trying = v.activity == agent::Activity::kMoving || v.activity == agent::Activity::kTrapped;

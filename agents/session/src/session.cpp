@@ -66,16 +66,9 @@ int serve_agent_forks(int argc, char** argv, const std::string& program, const s
 
 World obtain_world(transport::Participant& participant, Preloaded* preloaded, transport::Deadline deadline,
                    const gis::ReceiveHooks& hooks, const std::function<void(const std::string&)>& said) {
-  if (preloaded != nullptr && preloaded->kernel_checks) {
+  if (preloaded != nullptr) {
     said("map preloaded (the kernel's connect reply checks it)");
     return std::move(preloaded->world);
-  }
-  if (preloaded != nullptr) {
-    if (gis::gis_serves(participant, preloaded->digest, deadline, hooks)) {
-      said("map confirmed");
-      return std::move(preloaded->world);
-    }
-    said("the gis serves another world than the fork server loaded; receiving it");
   }
   World world = gis::receive_world(participant, deadline, hooks);
   said("map received");
@@ -160,10 +153,9 @@ Joined start_agent(transport::Participant& participant, Session& session, Preloa
   gis::ReceiveHooks hooks;
   hooks.keep_going = [&stopped] { return !stopped(); };
   Joined joined;
-  const bool kernel_checks = preloaded != nullptr && preloaded->kernel_checks;
-  const std::uint64_t digest = preloaded != nullptr ? preloaded->digest : 0;
+  const auto digest = digest_to_check(preloaded);  // before the world moves out of it
   joined.world = obtain_world(participant, preloaded, deadline, hooks, say);
-  joined.me = session.join(kind, "fais", deadline, stopped, say, kernel_checks ? std::optional<std::uint64_t>(digest) : std::nullopt);
+  joined.me = session.join(kind, "fais", deadline, stopped, say, digest);
   return joined;
 }
 

@@ -24,12 +24,4 @@ struct ReceiveHooks {
 /// deadline, and fais::InputError if a sample is malformed.
 World receive_world(transport::Participant& participant, transport::Deadline deadline, const ReceiveHooks& hooks = {});
 
-/// For a process that already holds the map (an agent forked from a fork server that loaded the
-/// map folder): waits for the gis's READY status and tells whether the world it serves has
-/// `digest` (transport::world_digest). One small sample instead of the whole map: a full team's
-/// agents then neither pull nor decode tens of parts each. Throws TransportError at the
-/// deadline, like receive_world.
-bool gis_serves(transport::Participant& participant, std::uint64_t digest, transport::Deadline deadline,
-                const ReceiveHooks& hooks = {});
-
 }  // namespace fais::gis

@@ -63,6 +63,8 @@ inline constexpr int kAgeCap = 20;
 Features features(const Layout& layout, const Knowledge& knowledge, int b, int now);
 /// Their names, for the dataset's header and the network file's check.
 std::vector<std::string> feature_names();
+/// The index of the feature called `name`; Error if there is none.
+std::size_t feature_index(const std::string& name);
 
 /// Believed burning: last report fieryness 1-3.
 inline bool known_burning(const Seen& s) { return s.cycle >= 0 && s.fieryness >= 1 && s.fieryness <= 3; }

@@ -155,10 +155,9 @@ private:
   std::shared_ptr<const predict::Predictor> predictor_;
   std::optional<predict::Layout> layout_;  ///< built with the predictor
   predict::Knowledge known_;               ///< every building's last two reports, for its features
-  std::map<EntityId, double> predicted_water_l_;
-  int predicted_ignitions_ = -1;
-  std::map<EntityId, int> threatened_;  ///< per building believed burning: its neighbours likely to ignite
-  std::map<int, bool> asked_;          ///< this cycle's answers by building index  ///< this cycle's forecast for buildings believed burning
+  std::map<EntityId, double> predicted_water_l_;  ///< this cycle's forecast for buildings believed burning
+  std::map<EntityId, int> threatened_;            ///< per building believed burning: its neighbours likely to ignite
+  int predicted_ignitions_ = -1;                  ///< buildings near known fires likely to ignite; -1: no predictor
   std::map<EntityId, agent::Mission> missions_;
   std::set<EntityId> refilling_;  ///< B2: brigades free again only when full
   std::map<EntityId, EntityId> start_of_;  ///< brigade -> where the scenario put it

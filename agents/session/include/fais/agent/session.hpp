@@ -1,5 +1,4 @@
 #pragma once
-#include <optional>
 // What every agent process does over DDS, whatever its strategy (scripted agents, FAIS brigades,
 // the station): start as a fork server's child or on its own, get and check the map, join the
 // kernel as an agent, read its own senses (kernel/sense in its partition), send its commands, and
@@ -10,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,10 +23,14 @@ namespace fais::agent {
 struct Preloaded {
   World world;
   std::uint64_t digest = 0;
-  /// The agent's participant announces to the kernel only (ParticipantOptions::kernel_only), so
-  /// the digest is checked against the kernel's connect reply, not the gis's status.
-  bool kernel_checks = true;
 };
+
+/// The digest a forked agent's join checks against the kernel's connect reply (its participant
+/// announces to the kernel only: ParticipantOptions::kernel_only); none for an exec'd agent, which
+/// receives the map from the gis.
+inline std::optional<std::uint64_t> digest_to_check(const Preloaded* preloaded) {
+  return preloaded != nullptr ? std::optional<std::uint64_t>(preloaded->digest) : std::nullopt;
+}
 
 /// `PROGRAM --fork-server --map DIR [--seed S] [--scenario FILE]`: loads the map folder as the gis
 /// does, then forks one agent per request, each running `agent_main(argc, argv, &preloaded)`.
@@ -34,9 +38,8 @@ struct Preloaded {
 int serve_agent_forks(int argc, char** argv, const std::string& program,
                       const std::function<int(int, char**, Preloaded*)>& agent_main);
 
-/// The map: a forked agent checks its preloaded copy against the gis's digest (one small sample)
-/// and receives the whole map over DDS only when they differ; others receive it. `said` gets a
-/// line for the log.
+/// The map: a forked agent has its preloaded copy (Session::join checks it against the kernel's
+/// digest); others receive it from the gis. `said` gets a line for the log.
 World obtain_world(transport::Participant& participant, Preloaded* preloaded, transport::Deadline deadline,
                    const gis::ReceiveHooks& hooks, const std::function<void(const std::string&)>& said);
 
