@@ -93,10 +93,10 @@ std::vector<int> agent_children(int parent) {
 }
 
 
-/// CPU ms per cycle of one agent, from its log: "first sense ... (cpu A ms)" and "done at ... (cpu B ms)".
+/// CPU ms per cycle of one agent, from its log: "first sense ... (cpu A ms, F page faults)" and "done at ... (cpu B ms, ...)".
 std::optional<double> agent_cpu_per_cycle(const std::filesystem::path& log, int cycles) {
   std::ifstream in(log);
-  static const std::regex cpu(R"(\(cpu (\d+) ms\))");
+  static const std::regex cpu(R"(\(cpu (\d+) ms[,)])");
   std::optional<double> first, last;
   for (std::string line; std::getline(in, line);) {
     std::smatch m;

@@ -85,7 +85,7 @@ int agent_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
     ::getrusage(RUSAGE_SELF, &usage);
     const auto cpu_ms = (usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) * 1000 + (usage.ru_utime.tv_usec + usage.ru_stime.tv_usec) / 1000;
     return std::to_string(std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - started).count()) + " ms (cpu " +
-           std::to_string(cpu_ms) + " ms)";
+           std::to_string(cpu_ms) + " ms, " + std::to_string(usage.ru_minflt) + " page faults)";
   };
   return fais::transport::guarded_main(app, argc, argv, [&] {
     fais::transport::ParticipantOptions participant_options = flags.participant("scripted_agent");
@@ -101,7 +101,7 @@ int agent_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
     auto say = [&](const std::string& what) { std::cout << "scripted_agent: " << what << " at " << since_start() << std::endl; };
     const auto digest = fais::agent::digest_to_check(preloaded);  // before the world moves out of it
     const fais::World world = fais::agent::obtain_world(participant, preloaded, start_deadline, hooks, say);
-    const fais::RoadGraph graph(world.map);
+    const fais::RoadGraph graph = fais::agent::take_road_graph(preloaded, world);
     std::mt19937_64 rng(seed);
     const fais::EntityId me = session.join(kind == "station" ? msg::AGENT_KIND_FIRE_STATION : msg::AGENT_KIND_FIRE_BRIGADE, "tests",
                                            start_deadline, [&] { return stop.stopped(); }, say, digest);

@@ -34,6 +34,15 @@
       <transport_descriptor>
         <transport_id>fais_shm</transport_id>
         <type>SHM</type>
+        <!-- Fast DDS 2.9 sends a heartbeat to every matched reader each time a writer has sent
+             "the smallest send buffer of its transports" since the last one (StatefulWriter::
+             send_heartbeat_piggyback_nts_, counting a flow controller's bytes cumulatively), and
+             the default 512 kB segment was that smallest buffer. The kernel's discovery writer
+             bringing 60 late agents up to date so sent ~700 heartbeats to all of them, each
+             answered: 40 000-90 000 datagrams before cycle 1. 4 MB, as the UDP buffers above:
+             kobe with 60, 25 000-59 000 datagrams, cycle 1 after 1.9-2.6 s instead of 2.1-3.4 s
+             (issue 11). Segment pages are touched only as used. -->
+        <segment_size>4194304</segment_size>
       </transport_descriptor>
     </transport_descriptors>
 

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <iostream>
 #include <optional>
+#include <thread>
 
 #include "fais/core/error.hpp"
 #include "fais/gis/map_loader.hpp"
@@ -20,6 +21,40 @@ namespace fais::agent {
 
 using namespace std::chrono_literals;
 using transport::Clock;
+
+namespace {
+
+/// The map folder loaded on a thread of its own, then copied onto this one. glibc gives that
+/// thread its own malloc arena, so the loader's temporaries (the GML documents, the digest's
+/// parts: kobe 13 MB in ~2 300 free chunks between the world's blocks) are freed there, and the
+/// copy fills this thread's untouched arena in one run. Forked children allocated from those
+/// holes, and every block they split or cleared was a page shared with this process: a
+/// copy-on-write fault each (unlink_chunk was 30-40% of an agent's start-up faults, `perf record
+/// -e page-faults`, issue 11). The loading arena, emptied and trimmed, is what the children's
+/// threads reuse. No thread is left when forking starts (serve_forks' condition).
+Preloaded load_compact(const std::filesystem::path& map_dir, const gis::LoadOptions& load) {
+  Preloaded preloaded;
+  std::exception_ptr failure;
+  std::thread loader([&] {
+    try {
+      preloaded.world = gis::load_map_folder(map_dir, load);
+      preloaded.digest = transport::world_digest(preloaded.world);
+    } catch (...) {
+      failure = std::current_exception();
+    }
+  });
+  loader.join();
+  if (failure) std::rethrow_exception(failure);
+  World compact = preloaded.world;  // this thread's arena, one run of blocks
+  preloaded.world = std::move(compact);  // frees the loader's copy into the loader's arena
+  preloaded.graph.emplace(preloaded.world.map);
+  // Every child maps what this process has resident: hand the freed memory back first, or each
+  // agent's RSS carries it (paris: 38 MB per agent without this, against 20 MB exec'd).
+  ::malloc_trim(0);
+  return preloaded;
+}
+
+}  // namespace
 
 int serve_agent_forks(int argc, char** argv, const std::string& program, const std::function<int(int, char**, Preloaded*)>& agent_main) {
   CLI::App app{program + " --fork-server: forks agents that share one loaded map", program};
@@ -41,12 +76,7 @@ int serve_agent_forks(int argc, char** argv, const std::string& program, const s
     gis::LoadOptions load;
     load.scenario = scenario;
     load.seed = seed;
-    preloaded.world = gis::load_map_folder(map_dir, load);
-    preloaded.digest = transport::world_digest(preloaded.world);
-    // Every child maps what this process has resident: hand the loader's freed memory (the GML
-    // documents, the digest's parts) back first, or each agent's RSS carries it (paris: 38 MB
-    // per agent without this, against 20 MB exec'd).
-    ::malloc_trim(0);
+    preloaded = load_compact(map_dir, load);
   } catch (const std::exception& e) {
     std::cerr << program << " --fork-server: " << e.what() << std::endl;
     return 2;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "fais/core/road_graph.hpp"
 #include "fais/core/world.hpp"
 #include "fais/gis/world_subscriber.hpp"
 #include "fais/transport/endpoint.hpp"
@@ -23,7 +24,17 @@ namespace fais::agent {
 struct Preloaded {
   World world;
   std::uint64_t digest = 0;
+  /// The road graph of `world`, built before the fork: a child that built its own wrote ~75
+  /// fresh pages (kobe), a page fault each (issue 11).
+  std::optional<RoadGraph> graph;
 };
+
+/// The road graph of `world`: the preloaded one when forked (it must be of the same world), else
+/// built here.
+inline RoadGraph take_road_graph(Preloaded* preloaded, const World& world) {
+  if (preloaded != nullptr && preloaded->graph) return std::move(*preloaded->graph);
+  return RoadGraph(world.map);
+}
 
 /// The digest a forked agent's join checks against the kernel's connect reply (its participant
 /// announces to the kernel only: ParticipantOptions::kernel_only); none for an exec'd agent, which
