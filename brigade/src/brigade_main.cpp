@@ -90,7 +90,7 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
                                                                 flags.start_deadline(60s), [&] { return stop.stopped(); });
     const fais::World& world = joined.world;
     const fais::EntityId me = joined.me;
-    const fais::RoadGraph graph(world.map);
+    const fais::RoadGraph graph = fais::agent::take_road_graph(preloaded, world);
     std::cout << "brigade: controls agent " << me << std::endl;
 
     const fais::Config station_config = station_config_file.empty() ? fais::Config{} : fais::Config::load(station_config_file);
@@ -104,6 +104,10 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
     const fais::brigade::Channels channels =
         fais::agent::channels_from(config, fais::agent::radio_share(config, world, with_station, false));
     std::map<std::string, int> plans;
+    // What it headed for, each time its plan or target changed: the viewer draws missions from it
+    // (the kernel's record has the commands, not the station's orders inside the messages).
+    nlohmann::json targets = nlohmann::json::array();
+    std::pair<fais::brigade::Plan, fais::EntityId> last_target{fais::brigade::Plan::kRest, fais::kNoEntity};
     int senses = 0;
     ThinkTimes think_wall;
     ThinkTimes think_cpu;
@@ -119,6 +123,10 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
         think_cpu.add(thread_cpu_ms() - cpu0, sense.cycle);
         session.send(command);
         ++plans[std::string(fais::brigade::to_string(decision.plan))];
+        if (std::pair(decision.plan, decision.target) != last_target) {
+          last_target = {decision.plan, decision.target};
+          targets.push_back({{"cycle", sense.cycle}, {"plan", fais::brigade::to_string(decision.plan)}, {"target", decision.target}});
+        }
         for (const auto& rule : decision.rules) std::cout << "brigade: cycle " << sense.cycle << ": core rule " << rule << std::endl;
     });
     nlohmann::json report;
@@ -126,6 +134,7 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
     report["strategy"] = strategy;
     report["senses"] = senses;
     report["plans"] = plans;
+    report["targets"] = targets;
     report["rules"] = brigade.rule_counts();
     report["messages_decoded"] = brigade.beliefs().messages_decoded();
     report["messages_dropped"] = brigade.beliefs().messages_dropped();
