@@ -14,6 +14,7 @@ FAIS_PACKAGES=(
   libeigen3-dev libcgal-dev coinor-libipopt-dev libfann-dev libglpk-dev
   libspdlog-dev catch2 libcli11-dev libpugixml-dev nlohmann-json3-dev libsqlite3-dev sqlite3 strace
   iproute2 tshark cyclonedds-dev cyclonedds-tools
+  gnuplot-nox libcpp-httplib-dev chromium nodejs
 )
 
 fais_log() { printf '[fais] %s\n' "$*" >&2; }
@@ -25,6 +26,9 @@ fais_missing_packages() {
       missing+=("$p")
     fi
   done
+  # npm comes with a nodejs from elsewhere (NodeSource's conflicts with Debian's npm): ask for
+  # Debian's only when there is none.
+  command -v npm >/dev/null 2>&1 || missing+=(npm)
   [ ${#missing[@]} -eq 0 ] || printf '%s\n' "${missing[@]}"
 }
 

@@ -99,3 +99,13 @@ fais_add_unit_test(NAME fais_station_e2e_tests
 target_include_directories(fais_station_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(fais_station_e2e_tests PRIVATE FAIS_RUN_EXE="$<TARGET_FILE:fais_run>")
 add_dependencies(fais_station_e2e_tests fais_run brigade station)
+
+# `./fais eval` (issue 15): a two-team tournament on the test map, its table from the records, a
+# plot, and a second call that reads the runs instead of running them.
+fais_add_unit_test(NAME fais_eval_e2e_tests
+  SOURCES test_eval.cpp
+  LIBS fais::launch nlohmann_json::nlohmann_json
+  LABELS e2e SERIAL)
+target_include_directories(fais_eval_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+target_compile_definitions(fais_eval_e2e_tests PRIVATE FAIS_EVAL_EXE="$<TARGET_FILE:fais_eval>")
+add_dependencies(fais_eval_e2e_tests fais_eval)

@@ -58,3 +58,8 @@ fais_add_unit_test(NAME fais_station_unit_tests
 fais_add_unit_test(NAME fais_predict_unit_tests
   SOURCES predict/test_predict.cpp
   LIBS fais::predict_core)
+
+# fais::eval_core: team names, seeds, outcomes from records, the results table and plot data.
+fais_add_unit_test(NAME fais_eval_unit_tests
+  SOURCES eval/test_tournament.cpp
+  LIBS fais::eval_core fais::kernel_record)

@@ -1,0 +1,301 @@
+#include "fais/eval/tournament.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "fais/core/error.hpp"
+#include "fais/kernel/run_record.hpp"
+
+namespace fais::eval {
+
+namespace {
+
+constexpr std::string_view kNoiseSuffix = "-noise";
+constexpr std::string_view kWithoutPrefix = "fais-without-";
+const std::vector<std::string> kModules = {"station", "prediction", "traffic", "critical"};
+
+std::string trim(std::string_view s) {
+  const auto begin = s.find_first_not_of(" \t");
+  if (begin == std::string_view::npos) return {};
+  const auto end = s.find_last_not_of(" \t");
+  return std::string(s.substr(begin, end - begin + 1));
+}
+
+std::vector<std::string> split(std::string_view list, char by) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const auto end = list.find(by, start);
+    parts.push_back(trim(list.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start)));
+    if (end == std::string_view::npos) break;
+    start = end + 1;
+  }
+  return parts;
+}
+
+std::uint64_t parse_seed(const std::string& text, const std::string& part) {
+  if (text.empty() || !std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; }) || text.size() > 18) {
+    throw InputError("--seeds: '" + part + "' is not a seed or a range A-B of seeds");
+  }
+  return std::stoull(text);
+}
+
+std::string fixed(double value, int digits) {
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(digits) << value;
+  return out.str();
+}
+
+}  // namespace
+
+Team parse_team(std::string_view name_view) {
+  const std::string name = trim(name_view);
+  std::string base = name;
+  bool noise = false;
+  if (base.size() > kNoiseSuffix.size() && base.ends_with(kNoiseSuffix)) {
+    noise = true;
+    base.resize(base.size() - kNoiseSuffix.size());
+  }
+  Team team{name, {}, {}};
+  if (base == "null") {
+    team.run_args = {"--team", "null"};
+    team.description = "B-null: brigades that never extinguish";
+  } else if (base == "b0") {
+    team.run_args = {"--team", "b0"};
+    team.description = "B0 Sample-Nearest: K-means sectors, the nearest fire (strategies.md 1.1)";
+  } else if (base == "b2") {
+    team.run_args = {"--team", "b2"};
+    team.description = "B2 Sample-Station: the station gives each reported fire to the nearest free brigade";
+  } else if (base == "fais") {
+    team.run_args = {"--team", "fais"};
+    team.description = "FAIS: three-layer brigades and the FAIS station";
+  } else if (base.starts_with(kWithoutPrefix) && std::find(kModules.begin(), kModules.end(), base.substr(kWithoutPrefix.size())) != kModules.end()) {
+    const std::string module = base.substr(kWithoutPrefix.size());
+    team.run_args = {"--team", "fais", "--without", module};
+    team.description = "FAIS with its " + module + " module switched off";
+  } else if (base == "b3") {
+    throw InputError("team 'b3' (B3 MRL-Hull, strategies.md 1.2) is not built yet");
+  } else {
+    throw InputError("no team '" + name + "': teams are null, b0, b2, fais, fais-without-MODULE (station, prediction, traffic, critical), each also with -noise");
+  }
+  if (noise) {
+    team.run_args.insert(team.run_args.end(), {"--noise", "0.2/0.2"});
+    team.description += ", under channel noise 0.2/0.2 (failure/dropout on every channel)";
+  }
+  return team;
+}
+
+std::vector<Team> parse_teams(std::string_view list) {
+  std::vector<Team> teams;
+  std::set<std::string> seen;
+  for (const std::string& name : split(list, ',')) {
+    if (name.empty()) throw InputError("--teams: an empty name in '" + std::string(list) + "'");
+    if (!seen.insert(name).second) throw InputError("--teams: '" + name + "' is named twice");
+    teams.push_back(parse_team(name));
+  }
+  return teams;
+}
+
+std::vector<std::uint64_t> parse_seeds(std::string_view list) {
+  std::vector<std::uint64_t> seeds;
+  std::set<std::uint64_t> seen;
+  for (const std::string& part : split(list, ',')) {
+    const auto dash = part.find('-');
+    std::uint64_t first = 0;
+    std::uint64_t last = 0;
+    if (dash == std::string::npos) {
+      first = last = parse_seed(part, part);
+    } else {
+      first = parse_seed(trim(part.substr(0, dash)), part);
+      last = parse_seed(trim(part.substr(dash + 1)), part);
+      if (last < first) throw InputError("--seeds: '" + part + "' runs backwards");
+      if (last - first >= 10000) throw InputError("--seeds: '" + part + "' is more than 10 000 seeds");
+    }
+    for (std::uint64_t s = first; s <= last; ++s) {
+      if (!seen.insert(s).second) throw InputError("--seeds: seed " + std::to_string(s) + " is named twice");
+      seeds.push_back(s);
+    }
+  }
+  return seeds;
+}
+
+RunOutcome read_outcome(const std::filesystem::path& record, std::string team, std::string map, std::uint64_t seed) {
+  RunOutcome outcome;
+  outcome.team = std::move(team);
+  outcome.map = std::move(map);
+  outcome.seed = seed;
+  outcome.record = record;
+  const auto summary_file = record / "summary.json";
+  std::ifstream in(summary_file);
+  if (!in) throw InputError(summary_file.string() + ": cannot be read (the run did not finish?)");
+  nlohmann::json summary;
+  try {
+    summary = nlohmann::json::parse(in);
+    outcome.status = summary.at("status").get<std::string>();
+    outcome.score = summary.at("building_damage_score").get<double>();
+    outcome.burnt_ratio = summary.at("burnt_ratio").get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(summary_file.string() + ": " + e.what());
+  }
+  const auto sqlite = record / "run.sqlite";
+  if (!std::filesystem::exists(sqlite)) throw InputError(sqlite.string() + ": missing");
+  for (const kernel::CycleRow& row : kernel::RunRecord::read_cycles(sqlite)) {
+    if (row.cycle < 1) continue;
+    if (static_cast<std::size_t>(row.cycle) > outcome.score_by_cycle.size()) outcome.score_by_cycle.resize(row.cycle, 1.0);
+    outcome.score_by_cycle[row.cycle - 1] = row.building_damage_score;
+  }
+  return outcome;
+}
+
+Spread spread_of(const std::vector<double>& values) {
+  Spread s;
+  s.n = values.size();
+  if (values.empty()) return s;
+  double sum = 0;
+  for (double v : values) sum += v;
+  s.mean = sum / static_cast<double>(values.size());
+  if (values.size() > 1) {
+    double squares = 0;
+    for (double v : values) squares += (v - s.mean) * (v - s.mean);
+    s.sd = std::sqrt(squares / static_cast<double>(values.size() - 1));
+  }
+  return s;
+}
+
+std::vector<Standing> standings(const std::vector<RunOutcome>& outcomes, const std::string& map, const std::vector<Team>& teams) {
+  std::vector<Standing> table;
+  for (const Team& team : teams) {
+    std::vector<double> scores;
+    std::vector<double> burnt;
+    Standing standing;
+    standing.team = team.name;
+    for (const RunOutcome& o : outcomes) {
+      if (o.map != map || o.team != team.name) continue;
+      scores.push_back(o.score);
+      burnt.push_back(o.burnt_ratio);
+      if (o.status != "complete") ++standing.incomplete;
+    }
+    if (scores.empty()) continue;
+    standing.score = spread_of(scores);
+    standing.burnt_ratio = spread_of(burnt);
+    table.push_back(standing);
+  }
+  std::stable_sort(table.begin(), table.end(), [](const Standing& a, const Standing& b) { return a.score.mean > b.score.mean; });
+  const auto null_team = std::find_if(table.begin(), table.end(), [](const Standing& s) { return s.team == "null"; });
+  if (null_team != table.end() && !table.empty() && table.front().score.mean > null_team->score.mean) {
+    const double null_mean = null_team->score.mean;
+    const double best = table.front().score.mean;
+    for (Standing& s : table) s.gap_closed = (s.score.mean - null_mean) / (best - null_mean);
+  }
+  return table;
+}
+
+std::string results_markdown(const std::vector<RunOutcome>& outcomes, const std::vector<std::string>& maps,
+                             const std::vector<Team>& teams, const std::vector<std::uint64_t>& seeds,
+                             const std::string& command) {
+  std::ostringstream md;
+  md << "# Tournament\n\n`" << command << "`\n\n";
+  md << "Building damage score (1 = nothing damaged) and burnt ratio after the last cycle, mean +- sample "
+        "standard deviation over seeds ";
+  for (std::size_t i = 0; i < seeds.size(); ++i) md << (i ? ", " : "") << seeds[i];
+  md << ", the same seeds for every team; every run the whole system in lockstep. *Gap closed*: (team - "
+        "B-null) / (best - B-null), in mean score. Each run's record is listed in runs.csv.\n";
+  for (const std::string& map : maps) {
+    md << "\n## " << map << "\n\n";
+    const auto table = standings(outcomes, map, teams);
+    if (table.empty()) {
+      md << "(no runs)\n";
+      continue;
+    }
+    md << "| rank | team | score | burnt ratio | gap closed | runs |\n|---|---|---|---|---|---|\n";
+    for (std::size_t i = 0; i < table.size(); ++i) {
+      const Standing& s = table[i];
+      md << "| " << i + 1 << " | " << s.team << " | " << fixed(s.score.mean, 4) << " +- " << fixed(s.score.sd, 4) << " | "
+         << fixed(s.burnt_ratio.mean, 4) << " +- " << fixed(s.burnt_ratio.sd, 4) << " | "
+         << (s.gap_closed ? fixed(100.0 * *s.gap_closed, 1) + "%" : std::string("-")) << " | " << s.score.n;
+      if (s.incomplete > 0) md << " (" << s.incomplete << " incomplete)";
+      md << " |\n";
+    }
+    md << "\n![score over cycles, " << map << "](plots/" << map << ".png)\n";
+  }
+  md << "\n## Teams\n\n";
+  for (const Team& team : teams) {
+    md << "- **" << team.name << "**: " << team.description << " (`fais run";
+    for (const std::string& a : team.run_args) md << ' ' << a;
+    md << "`)\n";
+  }
+  return md.str();
+}
+
+std::string runs_csv(const std::vector<RunOutcome>& outcomes, const std::filesystem::path& base) {
+  std::ostringstream csv;
+  csv << "team,map,seed,building_damage_score,burnt_ratio,status,record\n";
+  for (const RunOutcome& o : outcomes) {
+    csv << o.team << ',' << o.map << ',' << o.seed << ',' << fixed(o.score, 6) << ',' << fixed(o.burnt_ratio, 6) << ',' << o.status
+        << ',' << std::filesystem::relative(o.record, base).generic_string() << '\n';
+  }
+  return csv.str();
+}
+
+std::string score_curves(const std::vector<RunOutcome>& outcomes, const std::string& map, const std::vector<Team>& teams) {
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> means;
+  std::size_t cycles = 0;
+  for (const Team& team : teams) {
+    std::vector<const RunOutcome*> runs;
+    for (const RunOutcome& o : outcomes) {
+      if (o.map == map && o.team == team.name && !o.score_by_cycle.empty()) runs.push_back(&o);
+    }
+    if (runs.empty()) continue;
+    std::size_t longest = 0;
+    for (const RunOutcome* r : runs) longest = std::max(longest, r->score_by_cycle.size());
+    std::vector<double> mean(longest, 0.0);
+    for (std::size_t c = 0; c < longest; ++c) {
+      double sum = 0;
+      for (const RunOutcome* r : runs) sum += c < r->score_by_cycle.size() ? r->score_by_cycle[c] : r->score_by_cycle.back();
+      mean[c] = sum / static_cast<double>(runs.size());
+    }
+    columns.push_back(team.name);
+    means.push_back(std::move(mean));
+    cycles = std::max(cycles, longest);
+  }
+  std::ostringstream data;
+  data << "cycle";
+  for (const std::string& c : columns) data << ' ' << c;
+  data << '\n';
+  for (std::size_t c = 0; c < cycles; ++c) {
+    data << c + 1;
+    for (const auto& mean : means) data << ' ' << fixed(c < mean.size() ? mean[c] : mean.back(), 6);
+    data << '\n';
+  }
+  return data.str();
+}
+
+std::string plot_script(const std::string& map, const std::filesystem::path& data, const std::filesystem::path& png,
+                        const std::vector<std::string>& columns) {
+  std::ostringstream gp;
+  // pngcairo draws antialiased lines; gnuplot-nox (Debian) has it without an X server.
+  gp << "set terminal pngcairo size 900,540 font 'sans,11'\n"
+     << "set output '" << png.generic_string() << "'\n"
+     << "set title 'Building damage score over cycles, " << map << " (mean over seeds)'\n"
+     << "set xlabel 'cycle'\nset ylabel 'building damage score'\nset yrange [0:1.02]\nset key bottom left\nset grid\n"
+     << "plot ";
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    gp << (i ? ", \\\n     " : "") << "'" << data.generic_string() << "' using 1:" << i + 2 << " with lines linewidth 2 title '"
+       << columns[i] << "'";
+  }
+  gp << '\n';
+  return gp.str();
+}
+
+std::filesystem::path run_folder(const std::filesystem::path& out, const std::string& team, const std::string& map, std::uint64_t seed) {
+  return out / "runs" / team / (map + "-seed" + std::to_string(seed));
+}
+
+}  // namespace fais::eval
