@@ -32,6 +32,12 @@ BrigadeConfig BrigadeConfig::from(const Config& config, const Config& station_co
   c.local_station = station::StationConfig::from(config, station_config);
   c.local_station.infernos_last = c.infernos_last || c.local_station.infernos_last;
   c.local_station.exact_only = true;
+  const char* materials[3] = {"wooden", "steel", "concrete"};
+  for (std::size_t m = 0; m < 3; ++m) {
+    const std::string key = std::string("resq-fire.") + materials[m];
+    c.mrl.capacity_per_m3[m] = config.get_double(key + "_capacity", c.mrl.capacity_per_m3[m]);
+    c.mrl.energy_per_m3[m] = config.get_double(key + "_energy", c.mrl.energy_per_m3[m]);
+  }
   return c;
 }
 
@@ -72,6 +78,10 @@ Brigade::Brigade(const World& world, const RoadGraph& graph, EntityId me, Brigad
     const auto rank = std::find(brigades.begin(), brigades.end(), me) - brigades.begin();
     my_sector_ = sectors.count > 0 ? static_cast<int>(rank % sectors.count) : 0;
   }
+  if (config_.team == Team::kMrlHull) {
+    const int brigades = static_cast<int>(world.scenario.count(AgentKind::kFireBrigade));
+    mrl_ = std::make_unique<MrlHull>(world, std::max(1, brigades), config_.extinguish_max_l, config_.extinguish_range_mm, config_.mrl);
+  }
   if (config_.team == Team::kFais && config_.local_assignment) local_ = std::make_unique<station::Station>(world, graph, me, config_.local_station);
 }
 
@@ -106,6 +116,15 @@ Decision Brigade::think(const agent::Sense& sense) {
     } else {
       local_->observe(sense);
     }
+  }
+  if (config_.team == Team::kMrlHull) {
+    brigades_here_ = 0;
+    for (const agent::BodyState& a : sense.agents) {
+      if (a.id != me_ && a.kind == AgentKind::kFireBrigade && a.position == beliefs_.self().position) ++brigades_here_;
+    }
+    Decision decision = decide_mrl_hull();
+    last_path_ = decision.path;
+    return decision;
   }
   if (config_.team != Team::kFais) {
     Decision decision = config_.team == Team::kNull ? Decision{} : decide_sample_nearest();
@@ -382,6 +401,81 @@ Decision Brigade::decide_sample_nearest() {
   }
   const auto hops = graph_.bfs_hops(here);
   if (const auto goal = wander_goal(hops)) return walk(Plan::kWander, *goal, kNoEntity, false);
+  Decision d;
+  d.plan = Plan::kWander;
+  return d;
+}
+
+Decision Brigade::decide_mrl_hull() {
+  // strategies.md 1.2 and 1.7, B3: MRL's target choice (mrl_hull.hpp), its water rules and its
+  // stuck mode; paths on the road knowledge every FAIS brigade has (blockades it saw or heard of).
+  const agent::BodyState& self = beliefs_.self();
+  const EntityId here = self.position;
+  const bool at_refill = at_refill_point();
+  const bool at_refuge = std::find(refuges_.begin(), refuges_.end(), here) != refuges_.end();
+  // The refill rate, learned from the tank (FireBrigadeActionStrategy learns it online).
+  if (at_refill && last_position_ == here && last_water_l_ >= 0) refill_rate_l_ = std::max(refill_rate_l_, self.water_l - last_water_l_);
+  stuck_cycles_ = !last_path_.empty() && last_position_ == here ? stuck_cycles_ + 1 : 0;
+  last_position_ = here;
+  last_water_l_ = self.water_l;
+
+  // Hurt: to a refuge (moveToRefugeIfDamagedOrTankIsEmpty), as B0 does at damage 100.
+  if (self.damage >= 100) {
+    Decision d = go_to_nearest(Plan::kRefuge, refuges_);
+    if (!d.no_path) return d;
+  }
+  // Water: out only when the tank is empty; at a refuge until max(2/3 tank, tank + rate - n x rate)
+  // (the refuge's output is shared by the n brigades there), at a hydrant min(3 shots, 2/3 tank).
+  if (self.water_l <= 0) refilling_ = true;
+  if (refilling_) {
+    const int two_thirds = config_.tank_max_l * 2 / 3;
+    const int enough = at_refuge ? std::min(config_.tank_max_l, std::max(two_thirds, config_.tank_max_l + refill_rate_l_ - brigades_here_ * refill_rate_l_))
+                                 : std::min(3 * config_.extinguish_max_l, two_thirds);
+    if (at_refill && self.water_l >= enough) {
+      refilling_ = false;
+    } else if (at_refill) {
+      Decision d;
+      d.plan = Plan::kRefill;
+      return d;
+    } else {
+      Decision to_refuge = go_to_nearest(Plan::kRefill, refuges_);
+      if (!to_refuge.no_path && !refuges_.empty()) return to_refuge;
+      return go_to_nearest(Plan::kRefill, refill_points_);
+    }
+  }
+  auto shoot = [&](EntityId target) {
+    Decision d;
+    d.plan = Plan::kOwnFire;
+    d.action = Decision::Action::kExtinguish;
+    d.target = target;
+    d.water_l = std::min(config_.extinguish_max_l, self.water_l);
+    return d;
+  };
+  // Stuck (StuckFireBrigadeActionStrategy): anything burning in range, heating before burning
+  // before inferno, then the nearest.
+  if (stuck_cycles_ >= 3) {
+    std::optional<EntityId> best;
+    std::pair<int, double> best_key{0, 0};
+    for (const EntityId fire : beliefs_.fires()) {
+      if (!in_range(fire)) continue;
+      const std::pair<int, double> key{beliefs_.building(fire)->fieryness, distance_mm(self.location, world_.map.building(fire)->centroid)};
+      if (!best || key < best_key) {
+        best = fire;
+        best_key = key;
+      }
+    }
+    if (best) return shoot(*best);
+  }
+  if (const auto target = mrl_->choose_target(beliefs_, self.location)) {
+    if (in_range(*target)) return shoot(*target);
+    std::vector<EntityId> stands = roads_in_range(*target);
+    std::erase(stands, here);
+    Decision d = go_to_nearest(Plan::kOwnFire, stands);
+    d.target = *target;
+    return d;
+  }
+  const auto hops = roads_.hops_from(here, beliefs_.cycle());
+  if (const auto goal = wander_goal(hops)) return go_to(Plan::kWander, *goal, kNoEntity);
   Decision d;
   d.plan = Plan::kWander;
   return d;

@@ -63,8 +63,8 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
   int timeout_s = 120;
   std::string strategy = "fais";
   app.add_option("--strategy", strategy,
-                 "fais (the paper's layers), b0 (Sample-Nearest), b2 (Sample-Nearest obeying the B2 station) or null (never extinguishes)")
-      ->check(CLI::IsMember({"fais", "b0", "b2", "null"}));
+                 "fais (the paper's layers), b0 (Sample-Nearest), b2 (Sample-Nearest obeying the B2 station), b3 (MRL-Hull) or null (never extinguishes)")
+      ->check(CLI::IsMember({"fais", "b0", "b2", "b3", "null"}));
   bool with_station = false;
   std::filesystem::path station_config_file;
   app.add_option("--station-config", station_config_file,
@@ -97,6 +97,7 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
     fais::brigade::BrigadeConfig brigade_config = fais::brigade::BrigadeConfig::from(config, station_config);
     brigade_config.team = strategy == "b0"     ? fais::brigade::Team::kSampleNearest
                           : strategy == "b2"   ? fais::brigade::Team::kSampleStation
+                          : strategy == "b3"   ? fais::brigade::Team::kMrlHull
                           : strategy == "null" ? fais::brigade::Team::kNull
                                                : fais::brigade::Team::kFais;
     fais::station::switch_off(brigade_config.local_station, without);

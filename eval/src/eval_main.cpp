@@ -68,7 +68,7 @@ int main(int argc, char** argv) {
   bool fresh = false;
   int run_timeout_s = 900;
   app.add_option("--root", root, "the FAIS source tree (set by ./fais)");
-  app.add_option("--teams", teams_text, "comma-separated teams: null, b0, b2, fais, fais-without-MODULE (station, prediction, traffic, critical), each also with -noise (0.2/0.2)")
+  app.add_option("--teams", teams_text, "comma-separated teams: null, b0, b2, b3, fais, fais-without-MODULE (station, prediction, traffic, critical), each also with -noise (0.2/0.2)")
       ->capture_default_str();
   app.add_option("--maps", map_dirs, "map folders (e.g. maps/sakae maps/kobe)")->required()->check(CLI::ExistingDirectory);
   app.add_option("--seeds", seeds_text, "seeds: A-B, A,B,C or a mix")->capture_default_str();

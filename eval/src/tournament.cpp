@@ -80,9 +80,10 @@ Team parse_team(std::string_view name_view) {
     team.run_args = {"--team", "fais", "--without", module};
     team.description = "FAIS with its " + module + " module switched off";
   } else if (base == "b3") {
-    throw InputError("team 'b3' (B3 MRL-Hull, strategies.md 1.2) is not built yet");
+    team.run_args = {"--team", "b3"};
+    team.description = "B3 MRL-Hull: fire clusters and hulls, controllability, ZJU costs, the border toward the most valuable region (strategies.md 1.2)";
   } else {
-    throw InputError("no team '" + name + "': teams are null, b0, b2, fais, fais-without-MODULE (station, prediction, traffic, critical), each also with -noise");
+    throw InputError("no team '" + name + "': teams are null, b0, b2, b3, fais, fais-without-MODULE (station, prediction, traffic, critical), each also with -noise");
   }
   if (noise) {
     team.run_args.insert(team.run_args.end(), {"--noise", "0.2/0.2"});

@@ -46,8 +46,9 @@ RunContext make_run_context(const World& world, const RunSettings& settings) {
   run.without = settings.without;
   if (!settings.station_config.empty()) run.station_config = std::filesystem::absolute(settings.station_config);
   run.drop_data = parse_drops(settings.drops);
-  if (settings.team != "scripted" && settings.team != "fais" && settings.team != "b0" && settings.team != "b2" && settings.team != "null") {
-    throw InputError("--team: '" + settings.team + "' is none of scripted, fais, b0, b2, null");
+  if (settings.team != "scripted" && settings.team != "fais" && settings.team != "b0" && settings.team != "b2" && settings.team != "b3" &&
+      settings.team != "null") {
+    throw InputError("--team: '" + settings.team + "' is none of scripted, fais, b0, b2, b3, null");
   }
   run.team = settings.team;
   // Read once: process_argv needs it for every agent (100 of them at a full team).

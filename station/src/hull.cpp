@@ -60,4 +60,16 @@ double hull_value(Point at, std::span<const Point> neighbours_burning, std::span
   return best;
 }
 
+std::vector<Point> convex_hull(std::span<const Point> points) {
+  std::vector<Point2> in;
+  in.reserve(points.size());
+  for (const Point& p : points) in.emplace_back(static_cast<double>(p.x), static_cast<double>(p.y));
+  std::vector<Point2> hull;
+  CGAL::convex_hull_2(in.begin(), in.end(), std::back_inserter(hull));
+  std::vector<Point> out;
+  out.reserve(hull.size());
+  for (const Point2& h : hull) out.push_back(Point{static_cast<int>(std::lround(h.x())), static_cast<int>(std::lround(h.y()))});
+  return out;
+}
+
 }  // namespace fais::station

@@ -43,7 +43,7 @@ TEST_CASE("team names become fais run options, noise and ablations included", "[
   CHECK(fais::eval::parse_team("fais-without-station-noise").run_args ==
         std::vector<std::string>{"--team", "fais", "--without", "station", "--noise", "0.2/0.2"});
   CHECK_THROWS_WITH(fais::eval::parse_team("fais-without-radio"), Catch::Contains("no team 'fais-without-radio'"));
-  CHECK_THROWS_WITH(fais::eval::parse_team("b3"), Catch::Contains("not built yet"));
+  CHECK(fais::eval::parse_team("b3").run_args == std::vector<std::string>{"--team", "b3"});
   CHECK_THROWS_WITH(fais::eval::parse_teams("b0,fais,b0"), Catch::Contains("'b0' is named twice"));
   CHECK(fais::eval::parse_teams(" null , fais ").size() == 2);
 }

@@ -17,6 +17,7 @@
 
 #include "fais/agent/agent_world.hpp"
 #include "fais/brigade/collision_detector.hpp"
+#include "fais/brigade/mrl_hull.hpp"
 #include "fais/agent/road_knowledge.hpp"
 #include "fais/brigade/urges.hpp"
 #include "fais/core/config.hpp"
@@ -29,9 +30,10 @@ using agent::RoadKnowledge;  // shared with the station (agents/core)
 
 /// Who plays the brigade: FAIS (the paper's layers), B0 Sample-Nearest (strategies.md 1.1 and
 /// 1.7: the current ADF sample's fire logic, no coordination), B2 Sample-Station (B0's brigade
-/// that goes where the B2 station sends it), or B-null (never extinguishes: the damage a
-/// scenario does by itself).
-enum class Team { kFais, kSampleNearest, kSampleStation, kNull };
+/// that goes where the B2 station sends it), B3 MRL-Hull (strategies.md 1.2: MRL's clusters,
+/// hulls and costs, mrl_hull.hpp), or B-null (never extinguishes: the damage a scenario does by
+/// itself).
+enum class Team { kFais, kSampleNearest, kSampleStation, kMrlHull, kNull };
 
 struct BrigadeConfig {
   Team team = Team::kFais;
@@ -66,6 +68,8 @@ struct BrigadeConfig {
   /// The station counts absent when nothing from it decoded for this many cycles.
   int station_silence_cycles = 10;
   station::StationConfig local_station;
+  /// B3 MRL-Hull's constants (the material ones from the map's resq-fire keys).
+  MrlConfig mrl;
   /// From the map's config (resq-fire keys, rcrs-model.md 1.9); the rest keep their defaults.
   /// `station_config`: the station's settings file (station/station.cfg), for the brigade's own
   /// assignment when there is no station; empty: the station's built-in defaults.
@@ -125,6 +129,7 @@ private:
   std::optional<EntityId> wander_goal(const std::vector<int>& hops) const;
   bool at_refill_point() const;
   Decision decide_sample_nearest();
+  Decision decide_mrl_hull();
   /// Roads whose centre is within extinguishing range of the building: where to stand.
   std::vector<EntityId> roads_in_range(EntityId building) const;
   std::vector<EntityId> roads_within(EntityId building, int mm) const;
@@ -144,7 +149,13 @@ private:
   std::optional<agent::Mission> dropped_;  ///< a mission the core layer dropped
   std::vector<int> sector_of_building_;      ///< B0: K-means sector per building (map order)
   int my_sector_ = 0;                        ///< B0: this brigade's sector
-  bool refilling_ = false;                   ///< B0: refilling until the tank is full
+  bool refilling_ = false;                   ///< B0 and B3: refilling
+  std::unique_ptr<MrlHull> mrl_;             ///< B3: clusters, controllability, its last target
+  int brigades_here_ = 0;                    ///< B3: other brigades seen in its area (a refuge's share)
+  int refill_rate_l_ = 0;                    ///< B3: the most water a cycle at a refill point added
+  int last_water_l_ = -1;                    ///< B3: the tank last cycle
+  EntityId last_position_ = kNoEntity;       ///< B3: where it stood last cycle
+  int stuck_cycles_ = 0;                     ///< B3: cycles its moves left it where it was
   std::unique_ptr<station::Station> local_;  ///< FAIS: the station it runs itself when there is none
   bool station_absent_ = false;
   std::optional<agent::Activity> last_said_activity_;  ///< feedback: what it said it did last

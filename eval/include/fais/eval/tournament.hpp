@@ -21,7 +21,7 @@ struct Team {
   std::string description;           ///< one line for the table's legend
 };
 
-/// Parses one team name: null, b0, b2 (strategies.md 1.1), fais, fais-without-MODULE (MODULE
+/// Parses one team name: null, b0, b2 (strategies.md 1.1), b3 (1.2), fais, fais-without-MODULE (MODULE
 /// station, prediction, traffic or critical: that module of team fais switched off), and any of
 /// these with "-noise" (channel noise 0.2/0.2 on every channel, issue 15's noise case). Throws
 /// fais::InputError naming the name and the ones that exist.

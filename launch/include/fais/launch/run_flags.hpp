@@ -56,9 +56,9 @@ inline void add_run_settings_flags(CLI::App& app, RunSettings& s, std::filesyste
   app.add_option("--team", s.team,
                  node ? "the run's --team"
                       : "who plays the brigades: fais (default: FAIS brigades and the FAIS station), b0 (Sample-Nearest), b2 "
-                        "(Sample-Station: the B2 station and B0 brigades that obey it), null (brigades that never extinguish) or "
+                        "(Sample-Station: the B2 station and B0 brigades that obey it), b3 (MRL-Hull: fire clusters, hulls, controllability), null (brigades that never extinguish) or "
                         "scripted (random walkers that spray what they pass: the test team)")
-      ->check(CLI::IsMember({"scripted", "fais", "b0", "b2", "null"}));
+      ->check(CLI::IsMember({"scripted", "fais", "b0", "b2", "b3", "null"}));
   app.add_option("--without", s.without,
                  node ? "the run's --without"
                       : "switch a module of team fais off (repeatable): station (FAIS brigades alone, each assigning itself), traffic "

@@ -7,6 +7,7 @@
 // marks a front that faces unburnt city; a small one, a corner with fire just ahead.
 
 #include <span>
+#include <vector>
 
 #include "fais/core/geometry.hpp"
 #include "fais/station/valuation.hpp"
@@ -16,5 +17,10 @@ namespace fais::station {
 /// `b` burning at `at`; `neighbours_burning` the centroids of its burning neighbours; `burning`
 /// the centroids of every building believed burning (b's own may be among them: ignored).
 double hull_value(Point at, std::span<const Point> neighbours_burning, std::span<const Point> burning, const ValuationConfig& config);
+
+/// The convex hull of `points` (CGAL's convex_hull_2), counter-clockwise, without collinear
+/// points; fewer than three distinct points come back as they are (distinct). Also for B3's fire
+/// clusters (brigade/mrl_hull.hpp), so CGAL stays in one translation unit.
+std::vector<Point> convex_hull(std::span<const Point> points);
 
 }  // namespace fais::station
