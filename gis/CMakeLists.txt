@@ -1,7 +1,7 @@
 # The GIS: fais::gis_core reads map folders (no DDS); fais::gis_node serves a world over DDS and
 # receives it in every other process; `gis` is the process.
 fais_add_library(NAME fais_gis_core ALIAS fais::gis_core
-  SOURCES src/gml_reader.cpp src/scenario_reader.cpp src/map_loader.cpp
+  SOURCES src/gml_reader.cpp src/scenario_reader.cpp src/map_loader.cpp src/scenario_maker.cpp
   PUBLIC_LIBS fais::core
   PRIVATE_LIBS pugixml::pugixml)
 
@@ -13,3 +13,6 @@ fais_add_process(NAME gis SOURCES src/gis_main.cpp LIBS fais::gis_node CLI11::CL
 
 # `fais map DIR`: load, validate and summarise a map folder.
 fais_add_process(NAME fais_map SOURCES src/map_main.cpp LIBS fais::gis_core)
+
+# `fais scenario --map DIR --seed S`: a scenario made for a map (issue 15).
+fais_add_process(NAME fais_scenario SOURCES src/scenario_main.cpp LIBS fais::gis_core CLI11::CLI11)

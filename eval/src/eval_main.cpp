@@ -17,6 +17,7 @@
 #include "fais/core/world.hpp"
 #include "fais/eval/tournament.hpp"
 #include "fais/gis/map_loader.hpp"
+#include "fais/gis/scenario_maker.hpp"
 #include "fais/launch/process.hpp"
 
 namespace {
@@ -67,6 +68,7 @@ int main(int argc, char** argv) {
   int agents = -1;
   bool fresh = false;
   int run_timeout_s = 900;
+  std::string scenarios = "shipped";
   app.add_option("--root", root, "the FAIS source tree (set by ./fais)");
   app.add_option("--teams", teams_text, "comma-separated teams: null, b0, b2, b3, fais, fais-without-MODULE (station, prediction, traffic, critical), each also with -noise (0.2/0.2)")
       ->capture_default_str();
@@ -75,6 +77,11 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_text, "results folder (default: runs/eval-TEAMS in the source tree)");
   app.add_option("--cycles", cycles, "cycles per run")->check(CLI::PositiveNumber)->capture_default_str();
   app.add_option("--agents", agents, "brigades per run (default: every fire brigade of each map's scenario)")->check(CLI::NonNegativeNumber);
+  app.add_option("--scenarios", scenarios,
+                 "shipped (each map's own scenario), generated (per seed S a scenario made as `fais scenario --map DIR --seed S` "
+                 "makes it; the map is named MAP-gen) or both")
+      ->check(CLI::IsMember({"shipped", "generated", "both"}))
+      ->capture_default_str();
   app.add_flag("--fresh", fresh, "run again runs whose complete record is already in the results folder");
   app.add_option("--run-timeout", run_timeout_s, "seconds one run may take before it is stopped and counted as failed")
       ->check(CLI::PositiveNumber)->capture_default_str();
@@ -93,23 +100,39 @@ int main(int argc, char** argv) {
 
     struct MapCase {
       fs::path dir;
-      std::string name;
+      std::string name;  ///< the folder's name, with "-gen" for made scenarios
       int agents = 0;
+      bool generated = false;
     };
     std::vector<MapCase> maps;
     std::set<std::string> names;
     for (const std::string& dir : map_dirs) {
-      MapCase m{fs::absolute(dir).lexically_normal(), {}, agents};
-      m.name = m.dir.filename().string();
-      if (!names.insert(m.name).second) throw fais::InputError("--maps: two folders named '" + m.name + "'");
-      if (m.agents < 0) m.agents = static_cast<int>(fais::gis::load_map_folder(m.dir).scenario.count(fais::AgentKind::kFireBrigade));
-      maps.push_back(m);
+      const fs::path folder = fs::absolute(dir).lexically_normal();
+      const fais::World shipped = fais::gis::load_map_folder(folder);
+      const int brigades = agents >= 0 ? agents : static_cast<int>(shipped.scenario.count(fais::AgentKind::kFireBrigade));
+      for (const bool generated : {false, true}) {
+        if (generated ? scenarios == "shipped" : scenarios == "generated") continue;
+        MapCase m{folder, folder.filename().string() + (generated ? "-gen" : ""), brigades, generated};
+        if (!names.insert(m.name).second) throw fais::InputError("--maps: two folders named '" + folder.filename().string() + "'");
+        if (generated) {
+          // One scenario per seed, made before any run: the same tournament, the same scenarios.
+          fs::create_directories(out / "scenarios");
+          for (const std::uint64_t seed : seeds) {
+            fais::gis::ScenarioSpec spec;
+            spec.seed = seed;
+            const fais::Scenario made = fais::gis::make_scenario(shipped.map, shipped.scenario, spec);
+            write_file(out / "scenarios" / (m.name + "-seed" + std::to_string(seed) + ".xml"), fais::gis::scenario_xml(made));
+          }
+        }
+        maps.push_back(m);
+      }
     }
 
     std::ostringstream command;
     command << "./fais eval --teams " << teams_text << " --maps";
-    for (const MapCase& m : maps) command << ' ' << fs::relative(m.dir, fs::absolute(root)).generic_string();
+    for (const std::string& dir : map_dirs) command << ' ' << fs::relative(fs::absolute(dir), fs::absolute(root)).generic_string();
     command << " --seeds " << seeds_text << " --cycles " << cycles;
+    if (scenarios != "shipped") command << " --scenarios " << scenarios;
     if (agents >= 0) command << " --agents " << agents;
 
     const fs::path fais_run = fais::launch::sibling_executable("fais_run");
@@ -136,6 +159,9 @@ int main(int argc, char** argv) {
             std::vector<std::string> args = {fais_run.string(), "--root", root, "--runs", folder.string(), "--map", m.dir.string(),
                                              "--agents", std::to_string(m.agents), "--cycles", std::to_string(cycles),
                                              "--seed", std::to_string(seed)};
+            if (m.generated) {
+              args.insert(args.end(), {"--scenario", (out / "scenarios" / (m.name + "-seed" + std::to_string(seed) + ".xml")).string()});
+            }
             args.insert(args.end(), team.run_args.begin(), team.run_args.end());
             const auto t0 = Clock::now();
             fais::launch::Process run("fais run", args, folder / "fais_run.log");

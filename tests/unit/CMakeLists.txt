@@ -7,7 +7,7 @@ fais_add_unit_test(NAME fais_core_unit_tests
 fais_add_unit_test(NAME fais_gis_unit_tests
   SOURCES gis/test_gml_reader.cpp gis/test_scenario_reader.cpp gis/test_map_config.cpp
           gis/test_floors_materials.cpp gis/test_bad_input.cpp gis/test_map_road_graph.cpp
-          gis/test_fais_map.cpp gis/test_server_rules.cpp
+          gis/test_fais_map.cpp gis/test_server_rules.cpp gis/test_scenario_maker.cpp
   LIBS fais::gis_core)
 target_compile_definitions(fais_gis_unit_tests PRIVATE FAIS_MAP_EXE="$<TARGET_FILE:fais_map>")
 add_dependencies(fais_gis_unit_tests fais_map)
