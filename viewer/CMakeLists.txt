@@ -1,5 +1,7 @@
 # fais_view: replays a run's record in the browser (issue 15). fais::view_core reads a run folder
-# into the page's JSON; fais_view serves it with the page on 127.0.0.1; the page is bundled here
+# into the page's JSON, and holds what live mode has seen of a running system (LiveState, no DDS);
+# fais::view_live feeds that from DDS (fais view --live); fais_view serves either with the page
+# on 127.0.0.1; the page is bundled here
 # from viewer/web with esbuild, from npm packages installed into the build dir (nothing is fetched
 # when the page runs, nothing generated is committed).
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # Debian's libcpp-httplib-dev has no CMake config
@@ -12,9 +14,15 @@ if(NOT FAIS_NPM OR NOT FAIS_NODE)
 endif()
 
 fais_add_library(NAME fais_view_core ALIAS fais::view_core
-  SOURCES src/replay.cpp
+  SOURCES src/replay.cpp src/live_state.cpp
   PUBLIC_LIBS fais::core fais::kernel_record nlohmann_json::nlohmann_json
   PRIVATE_LIBS fais::gis_core fais::kernel_core)
+
+# Live mode's DDS side, apart so that fais::view_core (and the replay path) stays DDS-free.
+fais_add_library(NAME fais_view_live ALIAS fais::view_live
+  SOURCES src/live.cpp
+  PUBLIC_LIBS fais::view_core fais::transport
+  PRIVATE_LIBS fais::gis_node)
 
 # npm ci from the committed lock into the build dir, with its cache there too.
 set(FAIS_VIEW_NPM_DIR ${CMAKE_CURRENT_BINARY_DIR}/npm)
@@ -45,15 +53,15 @@ add_custom_command(OUTPUT ${web_out}/app.js ${web_out}/app.css ${web_out}/index.
 add_custom_target(fais_view_page DEPENDS ${web_out}/app.js ${web_out}/app.css ${web_out}/index.html)
 
 fais_add_process(NAME fais_view SOURCES src/view_main.cpp
-  LIBS fais::view_core CLI11::CLI11 PkgConfig::HTTPLIB)
+  LIBS fais::view_core fais::view_live CLI11::CLI11 PkgConfig::HTTPLIB)
 target_compile_definitions(fais_view PRIVATE FAIS_VIEW_WEB_DIR="${web_out}")
 add_dependencies(fais_view fais_view_page)
 
 if(BUILD_TESTING)
   # fais::view_core on a record made in the test (Catch2).
   fais_add_unit_test(NAME fais_view_unit_tests
-    SOURCES ${PROJECT_SOURCE_DIR}/tests/viewer/test_replay.cpp
-    LIBS fais::view_core fais::kernel_record fais::gis_core)
+    SOURCES ${PROJECT_SOURCE_DIR}/tests/viewer/test_replay.cpp ${PROJECT_SOURCE_DIR}/tests/viewer/test_live.cpp
+    LIBS fais::view_core fais::view_live fais::kernel_record fais::gis_core)
 
   # Issue 15's acceptance: headless Chromium replays a sakae record at cycle 50.
   # Missing tools fail this test with a message, not the configure of everything else.
@@ -63,5 +71,13 @@ if(BUILD_TESTING)
     COMMAND ${FAIS_NODE} ${PROJECT_SOURCE_DIR}/tests/viewer/replay_sakae.mjs)
   set_tests_properties("viewer: headless chromium replays a sakae record at cycle 50" PROPERTIES
     LABELS e2e TIMEOUT 180
+    ENVIRONMENT "FAIS_ROOT=${PROJECT_SOURCE_DIR};FAIS_BIN=${PROJECT_BINARY_DIR}/bin;FAIS_NODE_MODULES=${FAIS_VIEW_NPM_DIR}/node_modules;FAIS_CHROMIUM=${FAIS_CHROMIUM};FAIS_SQLITE3=${FAIS_SQLITE3};FAIS_ARTEFACTS=${PROJECT_BINARY_DIR}/test-artefacts")
+
+  # Live mode: fais_view --live follows a realtime run of maps/test on a private domain, checked
+  # against its record as it grows. RUN_SERIAL: a realtime run keeps its timing honest alone.
+  add_test(NAME "viewer: live mode follows a running system over DDS in headless chromium"
+    COMMAND ${FAIS_NODE} ${PROJECT_SOURCE_DIR}/tests/viewer/live_test.mjs)
+  set_tests_properties("viewer: live mode follows a running system over DDS in headless chromium" PROPERTIES
+    LABELS e2e TIMEOUT 180 RUN_SERIAL TRUE
     ENVIRONMENT "FAIS_ROOT=${PROJECT_SOURCE_DIR};FAIS_BIN=${PROJECT_BINARY_DIR}/bin;FAIS_NODE_MODULES=${FAIS_VIEW_NPM_DIR}/node_modules;FAIS_CHROMIUM=${FAIS_CHROMIUM};FAIS_SQLITE3=${FAIS_SQLITE3};FAIS_ARTEFACTS=${PROJECT_BINARY_DIR}/test-artefacts")
 endif()

@@ -137,18 +137,9 @@ std::map<EntityId, int> fieryness_at(const std::vector<kernel::Recorded<kernel::
   return out;
 }
 
-json replay_json(const Replay& replay) {
-  const Map& map = replay.world.map;
-  const json options = replay.run.value("options", json::object());
+json map_json(const Map& map) {
   json out;
-  out["run"] = {{"folder", replay.folder.string()},
-                {"map", map.name},
-                {"seed", options.value("seed", json())},
-                {"team", options.value("team", "")},
-                {"status", replay.run.value("status", "")},
-                {"cycles", replay.cycles.size()}};
   out["extent"] = {map.extent.x, map.extent.y};
-
   json buildings = json::array();
   for (const Building& b : map.buildings) {
     buildings.push_back({{"id", b.id}, {"outline", outline(b)}, {"centroid", {b.centroid.x, b.centroid.y}}, {"use", use_name(b.use)}});
@@ -161,6 +152,28 @@ json replay_json(const Replay& replay) {
     roads.push_back(std::move(road));
   }
   out["roads"] = std::move(roads);
+  return out;
+}
+
+json agent_json(const AgentStart& agent, bool controlled) {
+  return {{"id", agent.id},
+          {"kind", agent.kind == AgentKind::kFireStation ? "station" : "brigade"},
+          {"controlled", controlled},
+          {"states", json::array()},
+          {"targets", json::array()}};
+}
+
+json replay_json(const Replay& replay) {
+  const Map& map = replay.world.map;
+  const json options = replay.run.value("options", json::object());
+  json out;
+  out["run"] = {{"folder", replay.folder.string()},
+                {"map", map.name},
+                {"seed", options.value("seed", json())},
+                {"team", options.value("team", "")},
+                {"status", replay.run.value("status", "")},
+                {"cycles", replay.cycles.size()}};
+  out.update(map_json(map));
   json closures = json::array();
   for (const auto& c : replay.closures) closures.push_back({{"road", c.road}, {"open_at", c.open_at_cycle}});
   out["closures"] = std::move(closures);
@@ -191,11 +204,7 @@ json replay_json(const Replay& replay) {
   for (const json& id : options.value("agents", json::array())) controlled.insert(id.get<EntityId>());
   std::map<EntityId, json> agents;
   for (const AgentStart& a : replay.world.scenario.agents) {
-    agents[a.id] = {{"id", a.id},
-                    {"kind", a.kind == AgentKind::kFireStation ? "station" : "brigade"},
-                    {"controlled", controlled.contains(a.id)},
-                    {"states", json::array()},
-                    {"targets", json::array()}};
+    agents[a.id] = agent_json(a, controlled.contains(a.id));
   }
   for (const auto& s : replay.agent_states) {
     auto it = agents.find(s.row.agent);

@@ -1,11 +1,15 @@
 // The FAIS run viewer: fetches /api/run (fais_view, viewer/src/replay.cpp) once and redraws the
 // map and the score marker for the chosen cycle. Everything it needs is in the bundle.
+// Live mode (fais view --live, run.live in /api/run, viewer/src/live_state.cpp): the same page,
+// which then polls /api/live?since=NEWEST every POLL_MS and appends each new cycle; the slider
+// follows the newest cycle unless the user moved it back (dragging it to the end follows again).
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import './style.css';
 import { FIERYNESS, ROAD, CLOSED_ROAD, MISSION, OTHER_PLAN, waterColour } from './palette.js';
 
 const SVG = 'http://www.w3.org/2000/svg';
+const POLL_MS = 500;
 
 function svg(tag, attrs, parent) {
   const el = document.createElementNS(SVG, tag);
@@ -68,10 +72,12 @@ function buildLegend(box, maxWater) {
 
 function start(data) {
   const [width, height] = data.extent;
-  const first = data.cycles.length ? data.cycles[0] : 0;
-  const last = data.cycles.length ? data.cycles[data.cycles.length - 1] : 0;
-  document.getElementById('title').textContent =
-    `FAIS run viewer: ${data.run.map}, seed ${data.run.seed}, team ${data.run.team || '?'} (${data.run.status})`;
+  const live = data.run.live === true;
+  let first = data.cycles.length ? data.cycles[0] : 0;
+  let last = data.cycles.length ? data.cycles[data.cycles.length - 1] : 0;
+  document.getElementById('title').textContent = live
+    ? `FAIS live viewer: ${data.run.map}, seed ${data.run.seed}, DDS domain ${data.run.domain}`
+    : `FAIS run viewer: ${data.run.map}, seed ${data.run.seed}, team ${data.run.team || '?'} (${data.run.status})`;
 
   const map = document.getElementById('map');
   const pad = Math.max(width, height) * 0.01;
@@ -96,7 +102,7 @@ function start(data) {
     buildings.set(b.id, svg('path', { d: pathOf(b.outline), class: cls, 'data-id': b.id, 'data-use': b.use }, buildingLayer));
   }
 
-  const maxWater = data.agents.reduce((m, a) => a.states.reduce((n, s) => Math.max(n, s[3]), m), 1);
+  let maxWater = data.agents.reduce((m, a) => a.states.reduce((n, s) => Math.max(n, s[3]), m), 1);
   const radius = Math.max(width, height) / 160;
   const agents = data.agents.map((a) => {
     const shape = a.kind === 'station'
@@ -105,7 +111,9 @@ function start(data) {
     shape.setAttribute('data-id', a.id);
     return { ...a, shape };
   });
-  buildLegend(document.getElementById('legend'), maxWater);
+  const agentById = new Map(agents.map((a) => [a.id, a]));
+  const legend = document.getElementById('legend');
+  buildLegend(legend, maxWater);
 
   // The score curve; the marker at the current cycle is drawn by a hook on every redraw.
   let current = first;
@@ -134,6 +142,7 @@ function start(data) {
     },
   }, plotted, box);
   box.dataset.scores = JSON.stringify(data.scores);
+  if (!data.cycles.length) box.dataset.empty = 'true';
   // Clicking the chart picks that cycle.
   plot.over.addEventListener('click', (e) => setCycle(Math.round(plot.posToVal(e.offsetX, 'x'))));
   window.addEventListener('resize', () => plot.setSize({ width: box.clientWidth || 800, height: 200 }));
@@ -143,11 +152,14 @@ function start(data) {
   const readout = document.getElementById('readout');
   slider.min = first;
   slider.max = last;
-  slider.disabled = false;
+  slider.disabled = !data.cycles.length;
+  // Live mode: whether the page moves on to each new cycle (the user did not move back).
+  let following = true;
 
   function setCycle(wanted) {
     const cycle = Math.max(first, Math.min(last, Number.isFinite(wanted) ? wanted : first));
     current = cycle;
+    following = cycle >= last;
     const fieryness = fierynessAt(data.fieryness, cycle);
     for (const [id, el] of buildings) {
       const f = fieryness.get(id) ?? 0;
@@ -197,6 +209,7 @@ function start(data) {
     label.textContent = `${cycle} / ${last}`;
     readout.textContent = `score ${score}, ${onFire} buildings on fire`;
     plot.redraw(false);
+    if (live) showLive();
     const url = new URL(window.location.href);
     url.searchParams.set('cycle', cycle);
     window.history.replaceState(null, '', url);
@@ -224,18 +237,101 @@ function start(data) {
     const f = el.getAttribute('data-fieryness');
     const what = el.classList.contains('building') ? `building ${el.dataset.id} (${el.dataset.use}): ${FIERYNESS[f].name}`
       : el.classList.contains('road') ? `road ${el.dataset.id}${el.classList.contains('closed') ? ' (closed)' : ''}`
-      : `agent ${el.dataset.id}: ${el.dataset.status}, ${el.dataset.water} l`;
+      : `agent ${el.dataset.id}: ${el.dataset.status ? el.dataset.status + ', ' : ''}${el.dataset.water} l`;
     hover.textContent = what;
   });
 
+  // ---- live mode -------------------------------------------------------------------------
+  const liveBox = document.getElementById('live');
+  let liveStatus = data.live ?? null;
+  let lostSince = null;  // the error of the last poll, if it failed
+
+  function showLive() {
+    if (!liveStatus) return;
+    const total = liveStatus.last_cycle ?? '?';
+    let text = liveStatus.state === 'waiting' ? `live: waiting for the first cycle (run of ${total} cycles)`
+      : `live: ${data.cycles.length} cycles so far, newest ${last} of ${total}`;
+    if (liveStatus.state === 'ended') text += ', the run ended';
+    else if (liveStatus.state === 'running') text += following ? ' (following)' : ' (moved back: drag to the end to follow)';
+    if (liveStatus.joined_late) text += `; joined at cycle ${first}: buildings that changed before show unburnt until they change again`;
+    text += '; no target lines live (the reports come at the end of a run: replay its folder)';
+    if (lostSince) text += `; cannot reach fais view (${lostSince}), retrying`;
+    liveBox.textContent = text;
+    liveBox.hidden = false;
+    liveBox.dataset.state = liveStatus.state;
+    document.documentElement.dataset.following = following;
+  }
+
+  // Appends what /api/live?since=... returned (viewer/include/fais/viewer/live_state.hpp).
+  function extend(inc) {
+    liveStatus = inc.live;
+    for (const a of agents) {
+      const controlled = inc.controlled.includes(a.id);
+      if (controlled !== a.controlled && a.kind !== 'station') a.shape.classList.toggle('uncontrolled', !controlled);
+      a.controlled = controlled;
+    }
+    if (!inc.cycles.length) return showLive();
+    const wasFollowing = following || !data.cycles.length;
+    data.cycles.push(...inc.cycles);
+    data.scores.push(...inc.scores);
+    data.on_fire.push(...inc.on_fire);
+    data.fieryness.push(...inc.fieryness);
+    let water = maxWater;
+    for (const [c, id, x, y, w, hp, status] of inc.states) {
+      const a = agentById.get(id);
+      if (!a) continue;
+      a.states.push([c, x, y, w, hp, status]);
+      water = Math.max(water, w);
+    }
+    if (water > maxWater) {
+      maxWater = water;
+      legend.replaceChildren();
+      buildLegend(legend, maxWater);
+    }
+    first = data.cycles[0];
+    last = data.cycles[data.cycles.length - 1];
+    slider.min = first;
+    slider.max = last;
+    slider.disabled = false;
+    plot.setData([data.cycles.slice(), data.scores.slice()]);
+    box.dataset.scores = JSON.stringify(data.scores);
+    delete box.dataset.empty;
+    window.faisView.last = last;
+    if (wasFollowing) setCycle(last);
+    else {
+      following = false;
+      label.textContent = `${current} / ${last}`;
+      showLive();
+    }
+  }
+
+  async function poll() {
+    try {
+      const since = data.cycles.length ? data.cycles[data.cycles.length - 1] : -1;
+      const r = await fetch(`api/live?since=${since}`);
+      if (!r.ok) throw new Error(`HTTP ${r.status}`);
+      lostSince = null;
+      extend(await r.json());
+      window.faisView.polls += 1;
+      if (liveStatus.state === 'ended') return;  // nothing newer will come
+    } catch (e) {
+      lostSince = e.message;
+      showLive();
+    }
+    setTimeout(poll, lostSince ? 4 * POLL_MS : POLL_MS);
+  }
+
   window.faisView = {
-    data, cycles: data.cycles, scores: data.scores, cycle: null, setCycle,
+    data, cycles: data.cycles, scores: data.scores, cycle: null, setCycle, live, last, polls: 0,
+    following: () => following,
+    liveState: () => liveStatus,
     plotted: () => plot.data.map((series) => Array.from(series)),
   };
   const asked = Number(new URLSearchParams(window.location.search).get('cycle'));
-  setCycle(new URLSearchParams(window.location.search).has('cycle') ? asked : first);
+  setCycle(new URLSearchParams(window.location.search).has('cycle') ? asked : live ? last : first);
   window.faisView.ready = true;
   document.documentElement.dataset.ready = 'true';
+  if (live) poll();
 }
 
 fetch('api/run')

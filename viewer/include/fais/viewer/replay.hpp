@@ -49,6 +49,14 @@ Replay read_replay(const std::filesystem::path& run_folder, const std::filesyste
 /// other building is still 0 (unburnt). Changes must be in cycle order, as the record reads them.
 std::map<EntityId, int> fieryness_at(const std::vector<kernel::Recorded<kernel::BuildingChangeRow>>& changes, int cycle);
 
+/// The map part of the page's data, shared by replay and live mode: extent: [w, h] in mm;
+/// buildings/roads: [{id, outline: [x0, y0, x1, y1, ...] mm, centroid, use|hydrant}].
+nlohmann::json map_json(const Map& map);
+
+/// One scenario agent as the page lists it, before any state: {id, kind: "brigade"|"station",
+/// controlled, states: [], targets: []}.
+nlohmann::json agent_json(const AgentStart& agent, bool controlled);
+
 /// The page's data (GET /api/run). Keys:
 ///   run: {folder, map, seed, team, status, cycles}
 ///   extent: [w, h] in mm; buildings/roads: [{id, outline: [x0, y0, x1, y1, ...] mm, centroid, use|hydrant}]
