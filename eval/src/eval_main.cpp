@@ -164,7 +164,16 @@ int main(int argc, char** argv) {
             }
             args.insert(args.end(), team.run_args.begin(), team.run_args.end());
             const auto t0 = Clock::now();
-            fais::launch::Process run("fais run", args, folder / "fais_run.log");
+            std::optional<fais::launch::Process> started;
+            try {
+              started.emplace("fais run", args, folder / "fais_run.log");
+            } catch (const fais::Error& e) {
+              // One run that cannot start is one failed run: the tournament goes on.
+              failures.push_back(what + ": " + e.what());
+              std::cerr << "[eval] " << done << "/" << total << " " << what << ": " << e.what() << std::endl;
+              continue;
+            }
+            fais::launch::Process& run = *started;
             std::optional<fais::launch::ExitStatus> status;
             const auto deadline = t0 + std::chrono::seconds(run_timeout_s);
             while (!status && !stop.stopped() && Clock::now() < deadline) status = run.wait_until(std::min(deadline, Clock::now() + 200ms));
