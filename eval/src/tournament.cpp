@@ -285,11 +285,15 @@ std::string plot_script(const std::string& map, const std::filesystem::path& dat
   gp << "set terminal pngcairo size 900,540 font 'sans,11'\n"
      << "set output '" << png.generic_string() << "'\n"
      << "set title 'Building damage score over cycles, " << map << " (mean over seeds)'\n"
-     << "set xlabel 'cycle'\nset ylabel 'building damage score'\nset yrange [0:1.02]\nset key bottom left\nset grid\n"
-     << "plot ";
+     << "set xlabel 'cycle'\nset ylabel 'building damage score'\nset yrange [0:1.02]\nset key bottom left\nset grid\n";
+  // gnuplot's default colours repeat after eight; a tournament with ablations has more teams. Ten
+  // distinct colours, then the same again dashed.
+  static const char* const kColours[] = {"#000000", "#e41a1c", "#377eb8", "#4daf4a", "#984ea3",
+                                         "#ff7f00", "#a65628", "#f781bf", "#999999", "#17becf"};
+  gp << "plot ";
   for (std::size_t i = 0; i < columns.size(); ++i) {
-    gp << (i ? ", \\\n     " : "") << "'" << data.generic_string() << "' using 1:" << i + 2 << " with lines linewidth 2 title '"
-       << columns[i] << "'";
+    gp << (i ? ", \\\n     " : "") << "'" << data.generic_string() << "' using 1:" << i + 2 << " with lines linewidth 2 linecolor rgb '"
+       << kColours[i % 10] << "' dashtype " << 1 + i / 10 << " title '" << columns[i] << "'";
   }
   gp << '\n';
   return gp.str();

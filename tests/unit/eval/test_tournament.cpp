@@ -100,7 +100,7 @@ TEST_CASE("score curves average the seeds per cycle and carry a short run's last
   const std::string data = fais::eval::score_curves(runs, "sakae", fais::eval::parse_teams("null,b0,fais"));
   CHECK(data == "cycle b0 fais\n1 1.000000 1.000000\n2 0.750000 0.900000\n3 0.600000 0.900000\n");
   const std::string gp = fais::eval::plot_script("sakae", "/o/sakae.dat", "/o/sakae.png", {"b0", "fais"});
-  CHECK(gp.find("using 1:3 with lines linewidth 2 title 'fais'") != std::string::npos);
+  CHECK(gp.find("using 1:3 with lines linewidth 2 linecolor rgb '#e41a1c' dashtype 1 title 'fais'") != std::string::npos);
 }
 
 TEST_CASE("a run's outcome is read from its record, and a broken record is named", "[eval]") {
