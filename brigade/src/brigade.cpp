@@ -186,6 +186,23 @@ Decision Brigade::go_to_nearest(Plan plan, const std::vector<EntityId>& goals) {
   return d;
 }
 
+Decision Brigade::shoot(Plan plan, EntityId target) const {
+  Decision d;
+  d.plan = plan;
+  d.action = Decision::Action::kExtinguish;
+  d.target = target;
+  d.water_l = std::min(config_.extinguish_max_l, beliefs_.self().water_l);
+  return d;
+}
+
+Decision Brigade::go_refill() {
+  // A refuge fills almost four times as fast as a hydrant: the nearest refuge it can reach, else
+  // the nearest hydrant (strategies.md 1.1, ADF's refill order).
+  Decision to_refuge = go_to_nearest(Plan::kRefill, refuges_);
+  if (!to_refuge.no_path && !refuges_.empty()) return to_refuge;
+  return go_to_nearest(Plan::kRefill, refill_points_);
+}
+
 std::vector<EntityId> Brigade::roads_in_range(EntityId building) const { return roads_within(building, config_.extinguish_range_mm); }
 
 std::vector<EntityId> Brigade::roads_within(EntityId building, int mm) const {
@@ -258,11 +275,7 @@ Decision Brigade::decide() {
       return go_to_nearest(Plan::kRefuge, refuges_);
     case Urge::kRefill: {
       if (state.at_refill_point) return go_to_nearest(Plan::kRefill, refill_points_);  // stays: rest
-      // A refuge fills almost four times as fast as a hydrant: the nearest refuge it can reach,
-      // else the nearest hydrant (strategies.md 1.1, ADF's refill order).
-      Decision to_refuge = go_to_nearest(Plan::kRefill, refuges_);
-      if (!to_refuge.no_path && !refuges_.empty()) return to_refuge;
-      return go_to_nearest(Plan::kRefill, refill_points_);
+      return go_refill();
     }
     case Urge::kNone:
       break;
@@ -283,14 +296,7 @@ Decision Brigade::decide() {
   if (target) {
     const agent::BuildingBelief* belief = beliefs_.building(*target);
     const bool burning = belief != nullptr && belief->fieryness >= 1 && belief->fieryness <= 3;
-    if (burning && in_range(*target) && self.water_l > 0) {
-      Decision d;
-      d.plan = plan;
-      d.action = Decision::Action::kExtinguish;
-      d.target = *target;
-      d.water_l = std::min(config_.extinguish_max_l, self.water_l);
-      return d;
-    }
+    if (burning && in_range(*target) && self.water_l > 0) return shoot(plan, *target);
     // Toward it: to where the station said to stand, else to the nearest road within range of
     // it (spraying works from outside; burning buildings are no place to stand).
     if (stand != kNoEntity) return go_to(plan, stand, *target);
@@ -389,14 +395,7 @@ Decision Brigade::decide_sample_nearest() {
     }
   }
   if (target) {
-    if (best_key.second < config_.extinguish_range_mm && self.water_l > 0) {
-      Decision d;
-      d.plan = Plan::kOwnFire;
-      d.action = Decision::Action::kExtinguish;
-      d.target = *target;
-      d.water_l = std::min(config_.extinguish_max_l, self.water_l);
-      return d;
-    }
+    if (best_key.second < config_.extinguish_range_mm && self.water_l > 0) return shoot(Plan::kOwnFire, *target);
     return walk(Plan::kOwnFire, *target, *target, true);
   }
   const auto hops = graph_.bfs_hops(here);
@@ -438,19 +437,9 @@ Decision Brigade::decide_mrl_hull() {
       d.plan = Plan::kRefill;
       return d;
     } else {
-      Decision to_refuge = go_to_nearest(Plan::kRefill, refuges_);
-      if (!to_refuge.no_path && !refuges_.empty()) return to_refuge;
-      return go_to_nearest(Plan::kRefill, refill_points_);
+      return go_refill();
     }
   }
-  auto shoot = [&](EntityId target) {
-    Decision d;
-    d.plan = Plan::kOwnFire;
-    d.action = Decision::Action::kExtinguish;
-    d.target = target;
-    d.water_l = std::min(config_.extinguish_max_l, self.water_l);
-    return d;
-  };
   // Stuck (StuckFireBrigadeActionStrategy): anything burning in range, heating before burning
   // before inferno, then the nearest.
   if (stuck_cycles_ >= 3) {
@@ -464,10 +453,10 @@ Decision Brigade::decide_mrl_hull() {
         best_key = key;
       }
     }
-    if (best) return shoot(*best);
+    if (best) return shoot(Plan::kOwnFire, *best);
   }
   if (const auto target = mrl_->choose_target(beliefs_, self.location)) {
-    if (in_range(*target)) return shoot(*target);
+    if (in_range(*target)) return shoot(Plan::kOwnFire, *target);
     std::vector<EntityId> stands = roads_in_range(*target);
     std::erase(stands, here);
     Decision d = go_to_nearest(Plan::kOwnFire, stands);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <numeric>
 
@@ -34,6 +35,14 @@ bool inside_scaled(const std::vector<Point>& hull, Point c, double k, Point p) {
   return true;
 }
 
+/// How far the outline reaches from the centroid: two outlines are at least centroid distance
+/// minus both reaches apart.
+double reach_mm(const Building& b) {
+  double r = 0;
+  for (const Point& p : b.apexes) r = std::max(r, distance_mm(b.centroid, p));
+  return r;
+}
+
 double capacity_of(const Building& b, const MrlConfig& config) {
   return config.capacity_per_m3[static_cast<std::size_t>(b.material)] * b.ground_area_m2 * b.floors * 3.0;
 }
@@ -43,7 +52,11 @@ double capacity_of(const Building& b, const MrlConfig& config) {
 std::vector<FireCluster> fire_clusters(const World& world, const agent::AgentWorld& beliefs, const MrlConfig& config) {
   const std::vector<EntityId> fires = beliefs.fires();  // by id
   std::vector<const Building*> buildings;
-  for (const EntityId f : fires) buildings.push_back(world.map.building(f));
+  std::vector<double> reach;
+  for (const EntityId f : fires) {
+    buildings.push_back(world.map.building(f));
+    reach.push_back(reach_mm(*buildings.back()));
+  }
   // Single link: union-find over pairs whose outlines come within the link distance.
   std::vector<std::size_t> parent(fires.size());
   std::iota(parent.begin(), parent.end(), 0);
@@ -53,8 +66,8 @@ std::vector<FireCluster> fire_clusters(const World& world, const agent::AgentWor
   };
   for (std::size_t i = 0; i < fires.size(); ++i) {
     for (std::size_t j = i + 1; j < fires.size(); ++j) {
-      // Centroids farther apart than both buildings' reach cannot be linked: skip the apex pairs.
-      if (distance_mm(buildings[i]->centroid, buildings[j]->centroid) > config.cluster_link_mm + 200000) continue;
+      // Outlines that cannot come within the link distance: skip the apex pairs.
+      if (distance_mm(buildings[i]->centroid, buildings[j]->centroid) - reach[i] - reach[j] > config.cluster_link_mm) continue;
       if (outline_gap_mm(*buildings[i], *buildings[j]) <= config.cluster_link_mm) parent[root(j)] = root(i);
     }
   }
@@ -107,7 +120,9 @@ MrlHull::MrlHull(const World& world, int brigades, int water_per_cycle_l, int ex
     : world_(world), brigades_(brigades), water_per_cycle_l_(water_per_cycle_l), extinguish_range_mm_(extinguish_range_mm), config_(config) {
   for (const Building& b : world.map.buildings) {
     max_fuel_ = std::max(max_fuel_, config_.energy_per_m3[static_cast<std::size_t>(b.material)] * b.ground_area_m2 * b.floors * 3.0);
+    mean_area_m2_ += b.total_area_m2();
   }
+  mean_area_m2_ /= static_cast<double>(std::max<std::size_t>(1, world.map.buildings.size()));
 }
 
 double MrlHull::fuel_share(const Building& b) const {
@@ -147,9 +162,6 @@ Point MrlHull::best_region(const agent::AgentWorld& beliefs) const {
     const int cy = std::clamp(static_cast<int>(p.y / h), 0, n - 1);
     return static_cast<std::size_t>(cy * n + cx);
   };
-  double mean_area = 0;
-  for (const Building& b : world_.map.buildings) mean_area += b.total_area_m2();
-  mean_area /= static_cast<double>(std::max<std::size_t>(1, world_.map.buildings.size()));
   for (const Building& b : world_.map.buildings) {
     const agent::BuildingBelief* belief = beliefs.building(b.id);
     const int f = belief ? belief->fieryness : 0;
@@ -158,7 +170,7 @@ Point MrlHull::best_region(const agent::AgentWorld& beliefs) const {
   }
   // A gas station that catches fire explodes into its neighbours: count each as ten buildings.
   for (const EntityId g : world_.scenario.gas_stations) {
-    if (const Building* b = world_.map.building(g)) value[cell(b->centroid)] += 10 * mean_area;
+    if (const Building* b = world_.map.building(g)) value[cell(b->centroid)] += 10 * mean_area_m2_;
   }
   const std::size_t best = static_cast<std::size_t>(std::max_element(value.begin(), value.end()) - value.begin());
   return Point{static_cast<std::int32_t>((static_cast<double>(best % n) + 0.5) * w),
@@ -185,11 +197,11 @@ std::optional<EntityId> MrlHull::choose_target(const agent::AgentWorld& beliefs,
   uncontrollable_fires_ = std::move(uncontrollable);
   // The nearest cluster: the one with the fire nearest to the brigade.
   std::size_t nearest = 0;
-  double nearest_mm = 0;
+  double nearest_mm = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < clusters.size(); ++i) {
     for (const EntityId f : clusters[i].fires) {
       const double d = distance_mm(me, world_.map.building(f)->centroid);
-      if ((i == 0 && f == clusters[i].fires.front()) || d < nearest_mm) {
+      if (d < nearest_mm) {
         nearest = i;
         nearest_mm = d;
       }

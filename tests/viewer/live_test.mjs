@@ -14,38 +14,17 @@
 // fais_view starts first so that its kernel/* readers exist before the kernel's first cycle: the
 // per-cycle topics are volatile, and a viewer that joins later shows the run from the cycle it
 // joined at (the page says so), which could not be compared building by building.
-//
-// Environment (set by viewer/CMakeLists.txt): FAIS_ROOT, FAIS_BIN, FAIS_NODE_MODULES,
-// FAIS_CHROMIUM, FAIS_SQLITE3, FAIS_ARTEFACTS.
+// (Environment and shared helpers: support.mjs.)
 import assert from 'node:assert/strict';
-import { execFileSync, spawn } from 'node:child_process';
+import { spawn } from 'node:child_process';
 import fs from 'node:fs';
-import { createRequire } from 'node:module';
 import os from 'node:os';
 import path from 'node:path';
 
-const env = (name) => {
-  const v = process.env[name];
-  if (!v) throw new Error(`${name} is not set (run this through ctest)`);
-  if (v.endsWith('-NOTFOUND')) throw new Error(`${name}: not found when CMake ran (launch/bootstrap.sh installs chromium and sqlite3)`);
-  return v;
-};
-const ROOT = env('FAIS_ROOT');
-const BIN = env('FAIS_BIN');
-const ARTEFACTS = env('FAIS_ARTEFACTS');
-const SQLITE3 = env('FAIS_SQLITE3');
-const { chromium } = createRequire(path.join(env('FAIS_NODE_MODULES'), 'noop.js'))('playwright-core');
+import { ARTEFACTS, BIN, ROOT, agentsAt, chromium, env, exited, fierynessAt, openPage, sql, waitForOutput, wrongAgents, wrongBuildings } from './support.mjs';
 
 const CYCLES = 40;
 const MIN_CYCLES = 8;
-// The test's own copy of the legend (viewer/web/palette.js): a wrong mapping on the page fails here.
-const FIERYNESS_COLOURS = ['#d8d2c4', '#ffd54f', '#fb8c00', '#d50000', '#4fc3f7', '#a5d6a7', '#43a047', '#1b5e20', '#263238'];
-const rgb = (hex) => `rgb(${parseInt(hex.slice(1, 3), 16)}, ${parseInt(hex.slice(3, 5), 16)}, ${parseInt(hex.slice(5, 7), 16)})`;
-
-const sql = (db, query) => {
-  const out = execFileSync(SQLITE3, ['-readonly', '-json', db, query], { encoding: 'utf8' });
-  return out.trim() ? JSON.parse(out) : [];
-};
 
 // A private DDS domain, as tests/support/e2e.hpp leases them (the same lock files, so C++ e2e
 // tests and this one never share a domain): 230 and 231 first, which fais run's default
@@ -66,31 +45,6 @@ async function leaseDomain(taken = []) {
     if (held) return { domain, release: () => holder.stdin.end() };
   }
   throw new Error('no DDS domain free for this test');
-}
-
-// Resolves with the first match of `re` in the child's output, or rejects at the deadline or
-// if the child exits first.
-function waitForOutput(child, name, re, ms) {
-  return new Promise((resolve, reject) => {
-    let seen = '';
-    const timer = setTimeout(() => reject(new Error(`${name} printed nothing like ${re} within ${ms} ms:\n${seen}`)), ms);
-    const look = (chunk) => {
-      seen += chunk;
-      const m = seen.match(re);
-      if (m) { clearTimeout(timer); resolve(m); }
-    };
-    child.stdout.on('data', look);
-    child.stderr?.on('data', (chunk) => { seen += chunk; });
-    child.on('exit', (code, signal) => { clearTimeout(timer); reject(new Error(`${name} exited ${code ?? signal}:\n${seen}`)); });
-  });
-}
-
-function exited(child, ms) {
-  return new Promise((resolve, reject) => {
-    if (child.exitCode !== null || child.signalCode !== null) return resolve(child.exitCode);
-    const timer = setTimeout(() => reject(new Error(`process ${child.pid} did not stop within ${ms} ms`)), ms);
-    child.on('exit', (code) => { clearTimeout(timer); resolve(code); });
-  });
 }
 
 const alive = (child) => child && child.exitCode === null && child.signalCode === null;
@@ -157,39 +111,17 @@ try {
   console.log(`fais_view serves ${url}; the record is ${db}`);
 
   browser = await chromium.launch({ executablePath: env('FAIS_CHROMIUM'), headless: true, args: ['--no-sandbox'] });
-  const page = await browser.newPage({ viewport: { width: 1500, height: 1100 } });
-  page.setDefaultTimeout(30_000);
-  const pageErrors = [];
-  page.on('pageerror', (e) => pageErrors.push(String(e)));
-  page.on('console', (m) => { if (m.type() === 'error') pageErrors.push(m.text()); });
-  const origin = new URL(url).origin;
-  const foreign = [];
-  page.on('request', (r) => { if (!r.url().startsWith(origin)) foreign.push(r.url()); });
+  const { page, pageErrors, foreign } = await openPage(browser, url);
 
   // What the record says, for the cycles the page shows.
-  const recordAt = (cycle) => {
-    const fieryness = new Map();
-    for (const r of sql(db, `SELECT building, fieryness FROM building_change WHERE cycle <= ${cycle} ORDER BY cycle, rowid`)) {
-      fieryness.set(r.building, r.fieryness);
-    }
-    const agents = new Map(sql(db, `SELECT agent, x, y, water_l FROM agent_state WHERE cycle = ${cycle}`).map((r) => [r.agent, r]));
-    return { fieryness, agents };
-  };
+  const recordAt = (cycle) => ({ fieryness: fierynessAt(db, cycle), agents: agentsAt(db, cycle) });
   const checkShown = (s, how) => {
     const record = recordAt(s.cycle);
     assert.ok(s.buildings.length > 0, `${how}: no buildings drawn`);
-    let wrong = s.buildings.filter((b) => {
-      const f = record.fieryness.get(b.id) ?? 0;
-      return b.fill !== rgb(FIERYNESS_COLOURS[f]) || b.fieryness !== f;
-    }).map((b) => `${b.id}: record ${record.fieryness.get(b.id) ?? 0}, page ${b.fieryness} ${b.fill}`);
-    assert.deepEqual(wrong, [], `${how}: buildings coloured unlike the record at cycle ${s.cycle}`);
+    assert.deepEqual(wrongBuildings(s.buildings, record.fieryness), [], `${how}: buildings coloured unlike the record at cycle ${s.cycle}`);
     const brigades = s.agents.filter((a) => a.visible);
     assert.ok(brigades.length > 0, `${how}: no brigades drawn`);
-    wrong = brigades.filter((a) => {
-      const e = record.agents.get(a.id);
-      return !e || e.x !== a.x || e.y !== a.y || e.water_l !== a.water;
-    }).map((a) => `${a.id}: page ${a.x},${a.y} ${a.water} l, record ${JSON.stringify(record.agents.get(a.id))}`);
-    assert.deepEqual(wrong, [], `${how}: brigades drawn unlike the record at cycle ${s.cycle}`);
+    assert.deepEqual(wrongAgents(brigades, record.agents), [], `${how}: brigades drawn unlike the record at cycle ${s.cycle}`);
     return [...record.fieryness.values()].filter((f) => f > 0).length;
   };
   const checkScores = (s, how) => {

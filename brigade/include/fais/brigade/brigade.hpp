@@ -125,6 +125,10 @@ public:
 private:
   Decision go_to(Plan plan, EntityId goal, EntityId target);
   Decision go_to_nearest(Plan plan, const std::vector<EntityId>& goals);
+  /// The most water it may put on `target` this cycle: min(max-sum, tank).
+  Decision shoot(Plan plan, EntityId target) const;
+  /// Toward the nearest refuge it can reach, else the nearest refill point.
+  Decision go_refill();
   std::optional<EntityId> nearest_fire(const std::vector<int>& hops) const;
   std::optional<EntityId> wander_goal(const std::vector<int>& hops) const;
   bool at_refill_point() const;

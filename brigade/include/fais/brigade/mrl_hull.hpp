@@ -85,6 +85,7 @@ private:
   int extinguish_range_mm_;
   MrlConfig config_;
   double max_fuel_ = 1;
+  double mean_area_m2_ = 0;  ///< mean total floor area: a gas station's weight in best_region
   std::map<EntityId, int> first_burning_;     ///< building -> first cycle believed burning
   std::set<EntityId> uncontrollable_fires_;   ///< fires of clusters found uncontrollable last cycle
   std::optional<EntityId> last_target_;
