@@ -8,6 +8,7 @@
 #include "fais/gis/map_loader.hpp"
 #include "fais/predict/features.hpp"
 #include "fais/predict/network.hpp"
+#include "fais/predict/radiation.hpp"
 #include "stats.hpp"
 
 namespace fais::bench {
@@ -16,7 +17,8 @@ int bench_predict() {
   using Clock = std::chrono::steady_clock;
   const World world = gis::load_map_folder(std::filesystem::path(FAIS_SOURCE_DIR) / "maps/paris", gis::LoadOptions{});
   const auto t0 = Clock::now();
-  const predict::Layout layout(world.map);
+  const Config config = gis::load_map_config(std::filesystem::path(FAIS_SOURCE_DIR) / "maps/paris", std::nullopt);
+  const predict::Layout layout(world.map, predict::radiation_of(world, config, world.seed, {}));
   const double layout_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   const auto dir = std::filesystem::path(FAIS_SOURCE_DIR) / "predict/networks";
   const predict::Network ignition = predict::Network::load(dir / "ignition.net", 3);
@@ -40,7 +42,7 @@ int bench_predict() {
   }
   std::printf("predict: paris, %d buildings a cycle (a third known, %s), 100 cycles: features + ignition (+ water for those believed burning)\n", n,
               "knowledge drawn at random");
-  std::printf("  per cycle: median %.3f ms, p95 %.3f ms, max %.3f ms; layout of %zu buildings built once in %.1f ms (checksum %.3f)\n", median(ms),
+  std::printf("  per cycle: median %.3f ms, p95 %.3f ms, max %.3f ms; layout of %zu buildings (with its view factors) built once in %.1f ms (checksum %.3f)\n", median(ms),
               percentile(ms, 0.95), *std::max_element(ms.begin(), ms.end()), world.map.buildings.size(), layout_ms, sink);
   return 0;
 }

@@ -164,6 +164,7 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
     const std::string id = process.substr(6);
     add({"--team", run.team, "--want", id, "--map", run.map_dir.string(), "--seed", std::to_string(run.seed), "--report",
          (run.dir / (process + ".json")).string(), "--config", run.station_config.string(), "--timeout", "120"});
+    if (!run.cache_dir.empty()) add({"--cache", run.cache_dir.string()});
     for (const std::string& module : run.without) {
       if (module != "station") add({"--without", module});
     }

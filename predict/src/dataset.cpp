@@ -10,6 +10,7 @@
 
 #include "fais/core/error.hpp"
 #include "fais/gis/map_loader.hpp"
+#include "fais/predict/radiation.hpp"
 #include "fais/sim_fire/fire_model.hpp"
 #include "fais/sim_fire/view_factors.hpp"
 
@@ -182,7 +183,7 @@ std::vector<Example> generate_dataset(const DatasetOptions& options, const std::
     const sim_fire::FireConfig fire_config = sim_fire::FireConfig::from(config);
     const sim_fire::ViewFactors factors =
         sim_fire::load_or_compute(city.map, sim_fire::RadiationConfig::from(config), city.seed, options.cache_dir);
-    const Layout layout(city.map);
+    const Layout layout(city.map, radiation_into(city.map, fire_config, factors));
     for (int s = 1; s <= options.scenarios_per_map; ++s) {
       const std::uint64_t seed = options.seed * 1'000'003ULL + m * 10'007ULL + static_cast<std::uint64_t>(s);
       run_scenario(city, layout, fire_config, factors, options, city.map.name, s, seed, out);

@@ -41,7 +41,10 @@ double outline_distance_m(const Area& a, const Area& b) {
   return std::min(one_way_mm(a, b), one_way_mm(b, a)) / 1000.0;
 }
 
-Layout::Layout(const Map& map) : map_(&map), near_(map.buildings.size()) {
+Layout::Layout(const Map& map, Radiation radiation) : map_(&map), near_(map.buildings.size()), radiation_(std::move(radiation)) {
+  if (!radiation_.empty() && radiation_.size() != map.buildings.size()) {
+    throw Error("layout: radiation for " + std::to_string(radiation_.size()) + " buildings, the map has " + std::to_string(map.buildings.size()));
+  }
   const double reach_m = kBandEdges_m.back();
   const auto& bs = map.buildings;
   // Centroid distance bounds the outline distance from above only, so pairs are screened on
@@ -90,6 +93,23 @@ Features features(const Layout& layout, const Knowledge& knowledge, int b, int n
   f[k++] = static_cast<float>(std::clamp(rate / 20.0, -1.0, 1.0));
   // Its temperature now if it kept heating so: how near the ignition point it may be.
   f[k++] = own.cycle < 0 ? 0.0f : static_cast<float>(std::clamp((own.temperature_c + rate * (now - own.cycle)) / 100.0, -1.0, 2.0));
+  // Radiant heating: what the known-hot sources send it per cycle, in degrees (rcrs-model.md 1.8:
+  // emission = (T + 293)^4 x wall area x coefficient x sigma, shared by view factor; the ambient
+  // share every building sends and loses alike is left out). The air grid's share is unknown to
+  // the station: the bands stand in for it.
+  double gain_c = 0;
+  for (const Incoming& in : layout.incoming(b)) {
+    const Seen& s = knowledge[static_cast<std::size_t>(in.source)];
+    if (s.cycle < 0 || s.temperature_c <= 0) continue;
+    const double kelvin = s.temperature_c + 293.0;
+    gain_c += in.c_per_k4 * (kelvin * kelvin * kelvin * kelvin - 293.0 * 293.0 * 293.0 * 293.0);
+  }
+  f[k++] = static_cast<float>(std::log1p(gain_c) / 4.0);
+  // Its temperature next cycle if that gain had heated it since its last report (never seen: from
+  // cold), against the ignition point 47 (resq-fire.*_ignition, the same for every material).
+  const double from_c = own.cycle < 0 ? 0.0 : own.temperature_c;
+  const int cycles = own.cycle < 0 ? 1 : now - own.cycle + 1;
+  f[k++] = static_cast<float>(std::clamp((from_c + gain_c * cycles) / 47.0 - 1.0, -1.0, 2.0));
   // Per band: burning known, hottest known, freshest burning news, burnt or put out, and how many.
   std::array<int, kBandEdges_m.size()> burning{}, done{}, count{};
   std::array<double, kBandEdges_m.size()> hottest{};
@@ -123,7 +143,7 @@ Features features(const Layout& layout, const Knowledge& knowledge, int b, int n
 }
 
 std::vector<std::string> feature_names() {
-  std::vector<std::string> n{"never_seen", "age", "burning", "fieryness", "temperature", "wood", "steel", "concrete", "floors", "log_area", "two_reports", "heating_rate", "extrapolated_temperature"};
+  std::vector<std::string> n{"never_seen", "age", "burning", "fieryness", "temperature", "wood", "steel", "concrete", "floors", "log_area", "two_reports", "heating_rate", "extrapolated_temperature", "radiant_gain", "radiant_projection"};
   for (std::size_t band = 0; band < kBandEdges_m.size(); ++band) {
     const std::string p = "band" + std::to_string(band) + "_";
     for (const char* s : {"burning", "hottest", "freshest_fire_age", "done", "count"}) n.push_back(p + s);

@@ -117,9 +117,9 @@ std::vector<EntityId> Station::free_brigades() const {
   return free;
 }
 
-void Station::set_predictor(std::shared_ptr<const predict::Predictor> predictor) {
+void Station::set_predictor(std::shared_ptr<const predict::Predictor> predictor, predict::Radiation radiation) {
   predictor_ = std::move(predictor);
-  if (predictor_ && !layout_) layout_.emplace(world_.map);
+  if (predictor_) layout_.emplace(world_.map, std::move(radiation));
   known_.assign(world_.map.buildings.size(), predict::Seen{});
 }
 

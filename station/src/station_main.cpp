@@ -11,6 +11,7 @@
 #include "fais/agent/wire.hpp"
 #include "fais/core/stop_signal.hpp"
 #include "fais/gis/map_loader.hpp"
+#include "fais/predict/radiation.hpp"
 #include "fais/station/station.hpp"
 #include "fais/station/station_node.hpp"
 #include "fais/transport/node_flags.hpp"
@@ -52,6 +53,8 @@ int station_main(int argc, char** argv) {
   app.add_option("--config", station_config_file, "the station's settings (station/station.cfg)")->required()->check(CLI::ExistingFile);
   app.add_option("--seed", seed, "the run's seed");
   app.add_option("--report", report_file, "JSON report written at the end");
+  std::filesystem::path cache_dir;
+  app.add_option("--cache", cache_dir, "view-factor cache folder, as the fire simulator's (prediction's radiation input; default: none)");
   app.add_option("--timeout", timeout_s, "seconds without a sense before giving up");
   fais::transport::add_node_flags(app, flags);
   return fais::transport::guarded_main(app, argc, argv, [&] {
@@ -82,7 +85,13 @@ int station_main(int argc, char** argv) {
     std::cout << std::endl;
 
     fais::station::Station station(world, graph, me, settings);
-    station.set_predictor(predictor);
+    if (predictor) {
+      // The networks' radiant inputs: the fire simulator's view factors for this map and seed.
+      const auto t0 = Clock::now();
+      station.set_predictor(predictor, fais::predict::radiation_of(world, config, seed.value_or(world.seed), cache_dir));
+      std::cout << "station: radiation table for prediction in "
+                << std::chrono::duration<double, std::milli>(Clock::now() - t0).count() << " ms" << std::endl;
+    }
     const fais::agent::Channels channels = fais::agent::channels_from(config, fais::agent::radio_share(config, world, true, true));
     std::cout << "station: radio budget " << channels.radio.budget.max_total_bytes << " bytes per cycle on channel " << channels.radio.channel
               << std::endl;

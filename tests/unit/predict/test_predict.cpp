@@ -14,6 +14,7 @@
 #include "fais/predict/evaluation.hpp"
 #include "fais/predict/features.hpp"
 #include "fais/predict/network.hpp"
+#include "fais/predict/radiation.hpp"
 
 namespace {
 
@@ -76,6 +77,42 @@ TEST_CASE("features: a building's own news and its neighbours' by band, worked o
   CHECK(feature(g, "age") == Approx(1.0 / 20));
   CHECK(feature(g, "heating_rate") == Approx(5.0 / 20));
   CHECK(feature(g, "extrapolated_temperature") == Approx((30 + 5 * 1) / 100.0));
+}
+
+TEST_CASE("radiation: the fire model's view factor, wall area and heat capacity, worked out by hand on the street", "[predict][features]") {
+  const fais::World world = fais_test::street::street_world();
+  // 201 sends a quarter of its rays to 202. 201's walls: three 10 m edges (the server leaves the
+  // closing one out) x 3 m = 90 m^2; 202: wood, 100 m^2 x 1 floor x 3 m = 300 m^3 x 1.1 = 330 per
+  // degree (rcrs-model.md 1.2, 1.8). So 0.25 x 90 x 0.011 x 5.6704e-8 / 330 = 4.2528e-11 degrees
+  // per cycle per kelvin^4.
+  fais::sim_fire::ViewFactors factors;
+  factors.targets.resize(5);
+  factors.targets[1] = {{2, 0.25}};
+  const fais::predict::Radiation into = fais::predict::radiation_into(world.map, fais::sim_fire::FireConfig{}, factors);
+  REQUIRE(into.size() == 5);
+  REQUIRE(into[2].size() == 1);
+  CHECK(into[2][0].source == 1);
+  CHECK(into[2][0].c_per_k4 == Approx(4.2528e-11).epsilon(1e-4));
+  for (const int b : {0, 1, 3, 4}) CHECK(into[static_cast<std::size_t>(b)].empty());
+
+  // 201 seen burning at 300 C: (573 + 20)^4 - 293^4 = 1.16287e11 K^4 above the ambient share, so
+  // 202 gains 4.9454 degrees a cycle; never seen, from cold, next cycle: 4.9454 / 47 - 1.
+  const fais::predict::Layout layout(world.map, into);
+  Knowledge k(5);
+  k[1] = Seen{8, 2, 300};
+  const Features f = fais::predict::features(layout, k, 2, 10);
+  CHECK(feature(f, "radiant_gain") == Approx(std::log1p(4.9454) / 4).epsilon(1e-3));
+  CHECK(feature(f, "radiant_projection") == Approx(4.9454 / 47 - 1).epsilon(1e-3));
+  // Seen at 40 C two cycles ago: 40 + 3 x 4.9454 by the next cycle, past the ignition point.
+  k[2] = Seen{8, 0, 40};
+  CHECK(feature(fais::predict::features(layout, k, 2, 10), "radiant_projection") == Approx((40 + 3 * 4.9454) / 47 - 1).epsilon(1e-3));
+  // 203 receives nothing: no gain, its own temperature against the ignition point.
+  k[3] = Seen{9, 0, 30};
+  const Features g = fais::predict::features(layout, k, 3, 10);
+  CHECK(feature(g, "radiant_gain") == 0);
+  CHECK(feature(g, "radiant_projection") == Approx(30.0 / 47 - 1));
+  // A table for another map is refused.
+  CHECK_THROWS_WITH(fais::predict::Layout(world.map, fais::predict::Radiation(3)), Catch::Contains("radiation for 3 buildings, the map has 5"));
 }
 
 TEST_CASE("dataset: every scenario on one side of the split, and the CSV reads back what was written", "[predict][dataset]") {

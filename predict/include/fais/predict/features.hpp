@@ -4,6 +4,7 @@
 // Only knowledge: each building's last report (fieryness, temperature, when), and the map's fixed
 // facts (material, floors, area, outline distances). Never ground truth. DDS-free.
 #include <array>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -31,27 +32,42 @@ using Knowledge = std::vector<Seen>;
 /// grid's 5 m cells, so the bands separate touching, near and farther buildings.
 inline constexpr std::array<double, 3> kBandEdges_m{5.0, 15.0, 40.0};
 
+/// Radiation between buildings, a fixed fact of the map (rcrs-model.md 1.8): for each receiving
+/// building, every source whose rays reach it, with how many degrees per cycle one kelvin^4 of the
+/// source's temperature adds to it (view factor x the source's wall area x radiation coefficient x
+/// Stefan-Boltzmann / the receiver's heat capacity). Built by radiation_into (radiation.hpp).
+struct Incoming {
+  int source;  ///< map index
+  double c_per_k4;
+};
+using Radiation = std::vector<std::vector<Incoming>>;
+
 /// The map's fixed neighbourhoods: for each building, every other within the last band's edge,
-/// with the distance between their outlines, nearest first.
+/// with the distance between their outlines, nearest first; and the radiation it receives (empty:
+/// none known, the radiant features are 0).
 class Layout {
 public:
-  explicit Layout(const Map& map);
+  explicit Layout(const Map& map, Radiation radiation = {});
   struct Near {
     int building;  ///< map index
     double distance_m;
   };
   const Map& map() const { return *map_; }
   const std::vector<Near>& near(int building_index) const { return near_[static_cast<std::size_t>(building_index)]; }
+  std::span<const Incoming> incoming(int building_index) const {
+    return radiation_.empty() ? std::span<const Incoming>{} : std::span<const Incoming>(radiation_[static_cast<std::size_t>(building_index)]);
+  }
 
 private:
   const Map* map_;
   std::vector<std::vector<Near>> near_;
+  Radiation radiation_;
 };
 
 /// The smallest distance between two outlines (m; 0 where they touch or overlap at a vertex).
 double outline_distance_m(const Area& a, const Area& b);
 
-inline constexpr int kOwnFeatures = 13;
+inline constexpr int kOwnFeatures = 15;
 inline constexpr int kBandFeatures = 5;
 inline constexpr int kFeatures = kOwnFeatures + kBandFeatures * static_cast<int>(kBandEdges_m.size()) + 1;
 using Features = std::array<float, kFeatures>;

@@ -100,8 +100,10 @@ public:
   Station(const World& world, const RoadGraph& graph, EntityId me, StationConfig config = {});
 
   /// The prediction module (issue 14): from now on each cycle's forecast feeds the assignment
-  /// (a burning building's need from its predicted water). Null: no prediction.
-  void set_predictor(std::shared_ptr<const predict::Predictor> predictor);
+  /// (a burning building's need from its predicted water). Null: no prediction. `radiation`: the
+  /// map's radiation table (predict::radiation_of), one of the networks' inputs; the networks were
+  /// trained with it, so a real run passes it (empty only in tests of the plumbing).
+  void set_predictor(std::shared_ptr<const predict::Predictor> predictor, predict::Radiation radiation = {});
 
   /// One cycle: the new missions, most valuable first.
   std::vector<agent::Mission> think(const agent::Sense& sense);
