@@ -52,15 +52,15 @@ struct StationConfig {
   double need_area_m2 = 1000;
   int need_max = 4;
   bool need_counts_missions = false;
-  bool prediction = false;  ///< station.prediction: the FANN forecast feeds the assignment
+  bool prediction = true;  ///< station.prediction: the FANN forecast feeds the assignment
   /// station.prediction.networks: ./fais train's folder, relative to the station's config file.
   std::string prediction_networks = "../predict/networks";
   /// station.prediction.water-need: a burning building's need in tanks of its predicted water
-  /// (else from its floor area and fieryness).
-  bool prediction_water_need = true;
+  /// (else from its floor area and fieryness). Off: measured, README "Prediction".
+  bool prediction_water_need = false;
   /// station.prediction.spread-weight: V(b) gains this for each neighbour of b (within 40 m) the
   /// network expects to ignite within 3 cycles: the fire front that is about to move.
-  double prediction_spread_weight = 0;  ///< a building's need less the brigades on missions to it
+  double prediction_spread_weight = 1.0;
   int useful_shot_l = 333;     ///< less water than this: the brigade is refilling, not free
   int tank_max_l = 15000;      ///< B2: free again after a full refill
   int extinguish_range_mm = 50000;  ///< fire.extinguish.max-distance: where a stand must be
