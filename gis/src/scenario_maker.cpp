@@ -69,19 +69,33 @@ Scenario make_scenario(const Map& map, const Scenario& shipped, const ScenarioSp
     if (fires > static_cast<int>(pool.size())) {
       throw InputError("--fires " + std::to_string(fires) + ": the map has only " + std::to_string(pool.size()) + " buildings left for them");
     }
-    const EntityId first = draw(pool, 1, rng, "fires").front();
-    s.fires.push_back(first);
-    taken.insert(first);
+    for (const EntityId at : spec.fires_at) {
+      if (std::find(pool.begin(), pool.end(), at) == pool.end()) {
+        throw InputError("--fire-at " + std::to_string(at) + ": not an ordinary building of " + map.name + " left free for a fire");
+      }
+      s.fires.push_back(at);
+      taken.insert(at);
+      pool = free_buildings();
+    }
+    if (spec.fires_at.size() > static_cast<std::size_t>(fires)) {
+      throw InputError("--fire-at: " + std::to_string(spec.fires_at.size()) + " buildings named, but --fires is " + std::to_string(fires));
+    }
+    const EntityId first = spec.fires_at.empty() ? draw(pool, 1, rng, "fires").front() : spec.fires_at.front();
+    if (spec.fires_at.empty()) {
+      s.fires.push_back(first);
+      taken.insert(first);
+    }
     pool = free_buildings();
     if (spec.fire_cluster_m > 0) {
       const Point at = map.building(first)->centroid;
       std::erase_if(pool, [&](EntityId b) { return distance_mm(map.building(b)->centroid, at) > spec.fire_cluster_m * 1000; });
     }
-    if (fires - 1 > static_cast<int>(pool.size())) {
+    const int rest = fires - static_cast<int>(s.fires.size());
+    if (rest > static_cast<int>(pool.size())) {
       throw InputError("--fires " + std::to_string(fires) + " within " + std::to_string(static_cast<int>(spec.fire_cluster_m)) +
                        " m: only " + std::to_string(pool.size() + 1) + " buildings lie that near the first");
     }
-    for (const EntityId f : draw(pool, fires - 1, rng, "fires")) {
+    for (const EntityId f : draw(pool, rest, rng, "fires")) {
       s.fires.push_back(f);
       taken.insert(f);
     }

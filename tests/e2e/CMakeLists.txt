@@ -5,13 +5,14 @@ target_include_directories(map_check PRIVATE ${PROJECT_SOURCE_DIR}/tests/support
 target_link_libraries(map_check PRIVATE fais_warnings fais::gis_node CLI11::CLI11)
 
 fais_add_unit_test(NAME fais_e2e_tests
-  SOURCES test_gis_serves_map.cpp test_network_safety.cpp test_fais_run.cpp
-  LIBS fais::launch fais::kernel_record nlohmann_json::nlohmann_json
+  SOURCES test_gis_serves_map.cpp test_network_safety.cpp test_fais_run.cpp test_scenario_tool.cpp
+  LIBS fais::launch fais::kernel_record fais::gis_core nlohmann_json::nlohmann_json
   LABELS e2e SERIAL)
 target_include_directories(fais_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(fais_e2e_tests PRIVATE
-  FAIS_GIS_EXE="$<TARGET_FILE:gis>" FAIS_MAP_CHECK_EXE="$<TARGET_FILE:map_check>" FAIS_RUN_EXE="$<TARGET_FILE:fais_run>")
-add_dependencies(fais_e2e_tests gis map_check fais_run)
+  FAIS_GIS_EXE="$<TARGET_FILE:gis>" FAIS_MAP_CHECK_EXE="$<TARGET_FILE:map_check>" FAIS_RUN_EXE="$<TARGET_FILE:fais_run>"
+  FAIS_SCENARIO_EXE="$<TARGET_FILE:fais_scenario>")
+add_dependencies(fais_e2e_tests gis map_check fais_run fais_scenario)
 
 # scripted_agent (agents/scripted) is the kernel tests' agent process (random legal walks, voice
 # and radio, forgeries).

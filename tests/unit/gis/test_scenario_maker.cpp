@@ -101,3 +101,25 @@ TEST_CASE("asking a made scenario for more than the map holds names what is shor
   spec.brigades_from_fire_m = std::pair{1e7, 2e7};
   CHECK_THROWS_WITH(fais::gis::make_scenario(w.map, w.scenario, spec), Catch::Contains("no road lies within"));
 }
+
+TEST_CASE("a made scenario starts its fires where it is told, and refuses a place that is no ordinary building", "[gis][scenario]") {
+  const fais::World& w = sakae();
+  fais::gis::ScenarioSpec spec;
+  spec.fires = 3;
+  spec.fire_cluster_m = 60;
+  spec.refuges = 0;
+  spec.gas_stations = 0;
+  spec.fire_station = false;
+  const fais::EntityId first = w.map.buildings[100].id;
+  spec.fires_at = {first};
+  const fais::Scenario s = fais::gis::make_scenario(w.map, w.scenario, spec);
+  REQUIRE(s.fires.size() == 3);
+  CHECK(s.fires[0] == first);
+  const fais::Point at = w.map.building(first)->centroid;
+  for (const auto f : s.fires) CHECK(fais::distance_mm(w.map.building(f)->centroid, at) <= 60'000);
+  spec.fires_at = {w.map.roads[0].id};
+  CHECK_THROWS_WITH(fais::gis::make_scenario(w.map, w.scenario, spec),
+                    Catch::Contains("--fire-at " + std::to_string(w.map.roads[0].id)) && Catch::Contains("not an ordinary building"));
+  spec.fires_at = {w.map.buildings[1].id, w.map.buildings[2].id, w.map.buildings[3].id, w.map.buildings[4].id};
+  CHECK_THROWS_WITH(fais::gis::make_scenario(w.map, w.scenario, spec), Catch::Contains("4 buildings named, but --fires is 3"));
+}

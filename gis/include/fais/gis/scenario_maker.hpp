@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "fais/core/world.hpp"
 
@@ -23,6 +24,8 @@ struct ScenarioSpec {
   bool fire_station = true;  ///< one fire station (the team's station)
   /// All fires within this many metres (centroids) of the first; 0: anywhere on the map.
   double fire_cluster_m = 0;
+  /// Fires at these buildings first (ordinary buildings of the map), the rest drawn as usual.
+  std::vector<EntityId> fires_at;
   /// Brigades only on roads whose centroid is between these distances (m) from the nearest fire;
   /// none: anywhere. Makes a crowd converge on one fire (a traffic case).
   std::optional<std::pair<double, double>> brigades_from_fire_m;
