@@ -267,14 +267,15 @@ std::vector<agent::Mission> Station::control_traffic() {
     if (here == nullptr || building == nullptr) continue;
     const double to_target_mm = distance_mm(here->centroid, building->centroid);
     if (to_target_mm <= config_.extinguish_range_mm || to_target_mm > config_.traffic_near_m * 1000) continue;
-    // Jammed near its target: the nearest unburnt building beside the target, in range of it,
-    // that it can reach and nobody else was sent to stand in.
+    // Jammed near its target: the nearest unburnt building within extinguishing range of the
+    // target (where a brigade can spray it from; the paper's figure 5), that it can reach and
+    // nobody else was sent to stand in. Not only the valuation's neighbours (30 m): a stand 30-50
+    // m away across a street is as good, and often the one a queue need not pass to reach.
     const auto reach = roads_.reach_from(v.position, cycle);
     std::optional<EntityId> best;
     double best_m = 0;
-    for (const int j : near_.of(static_cast<int>(building - world_.map.buildings.data()))) {
-      const Building& b = world_.map.buildings[static_cast<std::size_t>(j)];
-      if (!believed_unburnt(beliefs_, b.id) || stands.contains(b.id)) continue;
+    for (const Building& b : world_.map.buildings) {
+      if (b.id == target || !believed_unburnt(beliefs_, b.id) || stands.contains(b.id)) continue;
       if (distance_mm(b.centroid, building->centroid) > config_.extinguish_range_mm) continue;
       const auto node = graph_.node_of(b.id);
       if (!node || reach.hops[*node] < 0) continue;

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <regex>
 
@@ -96,4 +97,53 @@ TEST_CASE("the station killed at cycle 40 and restarted: brigades keep extinguis
     mission_cycles_total += report["plans"].value("mission", 0);
   }
   CHECK(mission_cycles_total > 100);
+}
+
+namespace {
+
+/// Litres sprayed (accepted extinguish commands) in cycles 1..last of a record, and how many
+/// brigades had sprayed by then.
+std::pair<long, int> water_and_sprayers(const std::filesystem::path& record, int last) {
+  long litres = 0;
+  std::set<fais::EntityId> sprayers;
+  const std::regex water(R"(water (\d+))");
+  for (const auto& c : RunRecord::read_commands(record)) {
+    if (c.row.kind != "extinguish" || !c.row.accepted || c.cycle > last) continue;
+    std::smatch m;
+    if (std::regex_search(c.row.detail, m, water)) litres += std::stol(m[1].str());
+    sprayers.insert(c.row.agent);
+  }
+  return {litres, static_cast<int>(sprayers.size())};
+}
+
+}  // namespace
+
+TEST_CASE("traffic control on the built alley: jammed brigades told where to stand spray more in cycles 1-20 than without it",
+          "[e2e][station][traffic]") {
+  // maps/alley (make_map.py): the fire at the end of a one-lane alley whose cells are the only
+  // roads in range; 16 buildings in range open onto side streets outside it. The critical
+  // section sends all 24 brigades to the fire and they queue in the alley's mouth (the paper's
+  // figure 5). Lockstep and seeded: each run is the same every time.
+  const fais_test::ScratchDir dir("station_traffic");
+  auto run = [&](const std::string& tag, std::vector<std::string> extra) {
+    std::vector<std::string> args = {"--map", fais_test::bundled_map("alley").string(), "--agents", "24", "--cycles", "20", "--seed", "1",
+                                     "--domain", std::to_string(fais_test::private_domain())};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return fais_test::fais_run_to_end(dir, tag, args);
+  };
+  const auto with = run("with", {});
+  const auto without = run("without", {"--without", "traffic"});
+  const auto [with_l, with_sprayers] = water_and_sprayers(with / "run.sqlite", 20);
+  const auto [without_l, without_sprayers] = water_and_sprayers(without / "run.sqlite", 20);
+  INFO("cycles 1-20: with traffic control " << with_l << " l by " << with_sprayers << " brigades, without " << without_l << " l by "
+                                            << without_sprayers);
+  const fais::World world = fais::gis::load_map_folder(fais_test::bundled_map("alley"));
+  fais::EntityId station = fais::kNoEntity;
+  for (const auto& a : world.scenario.agents) {
+    if (a.kind == fais::AgentKind::kFireStation) station = a.id;
+  }
+  const json report = json::parse(fais_test::read_file(with / ("agent_" + std::to_string(station) + ".json")));
+  CHECK(report["traffic_advice"].get<int>() > 0);
+  CHECK(with_l > without_l);
+  CHECK(with_sprayers > without_sprayers);
 }

@@ -238,6 +238,26 @@ TEST_CASE("traffic control: a brigade stuck on its way near its target is told t
   }
 }
 
+TEST_CASE("traffic control: a stand is any building in extinguishing range of the target, not only its valuation neighbours", "[station][traffic]") {
+  const fais::World world = street_with_brigades();
+  const fais::RoadGraph graph(world.map);
+  StationConfig c = config(0, 10);
+  c.extinguish_range_mm = 20'000;
+  c.value.neighbour_radius_m = 5;  // 204's neighbours for V(b): 203 alone (a shared wall)
+  auto hears = [](int cycle, const std::vector<Record>& more) {
+    return station_hears(cycle, more, {AgentReport{500, 101, 15000, 10000, 0, Activity::kMoving, 204, cycle}});
+  };
+  Station station(world, graph, kStation, c);
+  station.think(hears(5, {FireReport{204, 1, 200, 5}}));
+  station.think(hears(6, {}));
+  station.think(hears(7, {}));
+  const auto advice = station.think(hears(8, {}));
+  // 202 lies 20 m from 204, within range though 10 m beyond the neighbour radius, and 500 on 101
+  // reaches it in 20 m (203: 30 m).
+  REQUIRE(advice.size() == 1);
+  CHECK(advice[0].stand == 202);
+}
+
 TEST_CASE("traffic control: a free brigade jammed near the fire it chose is advised too, on fresh reports of it trying to move only",
           "[station][traffic]") {
   const fais::World world = street_with_brigades();
