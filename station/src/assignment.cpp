@@ -314,7 +314,12 @@ std::vector<std::pair<std::string, std::string>> LpAssigner::ipopt_options() {
   // factorization, and each fresh page is a fault this machine makes dear (about a third of a
   // solve); its scaling and Ipopt's second-order corrections do nothing for a 0/1 LP; a smaller
   // first barrier parameter suits bounds pushed to 0.1. Ipopt raises mem_percent itself and
-  // factorizes again if MUMPS runs short.
+  // factorizes again if MUMPS runs short. The acceptable_* four end the solve at the first
+  // iterate whose rows hold to 0.001 brigade and whose complementarity meets compl_inf_tol: 7
+  // iterations instead of 8 at 30x60 (cold median 9.6-10.4 ms -> 8.8); the LP's objective is
+  // then within 0.1% of the integral optimum on 383 of the tests' 400 solves (400 of 400 before;
+  // looser stops, 6 iterations, 7.9 ms, left it off on 202-275), and the exact step on the
+  // support keeps every answer optimal.
   return {{"print_level", "0"},          {"sb", "yes"},
           {"mehrotra_algorithm", "yes"}, {"fast_step_computation", "yes"},
           {"mumps_pivot_order", "6"},    {"bound_push", "0.1"},
@@ -324,7 +329,9 @@ std::vector<std::pair<std::string, std::string>> LpAssigner::ipopt_options() {
           {"hessian_constant", "yes"},   {"warm_start_bound_push", "0.1"},
           {"warm_start_mult_bound_push", "0.1"},
           {"mumps_mem_percent", "5"},    {"mumps_scaling", "0"},
-          {"max_soc", "0"},              {"mu_init", "0.01"}};
+          {"max_soc", "0"},              {"mu_init", "0.01"},
+          {"acceptable_iter", "1"},      {"acceptable_tol", "0.1"},
+          {"acceptable_compl_inf_tol", "10"}, {"acceptable_constr_viol_tol", "0.001"}};
 }
 
 struct LpAssigner::Application {

@@ -151,7 +151,7 @@ TEST_CASE("the critical section sends every free brigade to the best building, t
   missions = station.think(station_hears(8, {}));
   CHECK_FALSE(station.last_cycle().critical);
   CHECK(targets(missions) == std::map<EntityId, EntityId>{{500, 201}, {501, 203}});
-  CHECK(station.last_cycle().assignment.status == "solved");
+  CHECK((station.last_cycle().assignment.status == "solved" || station.last_cycle().assignment.status == "acceptable"));
 }
 
 TEST_CASE("B2 Sample-Station: each reported fire, by id, to the nearest free brigade, one brigade per building", "[station][b2]") {
