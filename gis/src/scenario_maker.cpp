@@ -69,22 +69,19 @@ Scenario make_scenario(const Map& map, const Scenario& shipped, const ScenarioSp
     if (fires > static_cast<int>(pool.size())) {
       throw InputError("--fires " + std::to_string(fires) + ": the map has only " + std::to_string(pool.size()) + " buildings left for them");
     }
-    for (const EntityId at : spec.fires_at) {
-      if (std::find(pool.begin(), pool.end(), at) == pool.end()) {
+    if (spec.fires_at.size() > static_cast<std::size_t>(fires)) {
+      throw InputError("--fire-at: " + std::to_string(spec.fires_at.size()) + " buildings named, but --fires is " + std::to_string(fires));
+    }
+    // The named fires, else one drawn; the first is the cluster's centre.
+    const std::vector<EntityId> first_fires = spec.fires_at.empty() ? draw(pool, 1, rng, "fires") : spec.fires_at;
+    for (const EntityId at : first_fires) {
+      if (map.building(at) == nullptr || taken.contains(at)) {
         throw InputError("--fire-at " + std::to_string(at) + ": not an ordinary building of " + map.name + " left free for a fire");
       }
       s.fires.push_back(at);
       taken.insert(at);
-      pool = free_buildings();
     }
-    if (spec.fires_at.size() > static_cast<std::size_t>(fires)) {
-      throw InputError("--fire-at: " + std::to_string(spec.fires_at.size()) + " buildings named, but --fires is " + std::to_string(fires));
-    }
-    const EntityId first = spec.fires_at.empty() ? draw(pool, 1, rng, "fires").front() : spec.fires_at.front();
-    if (spec.fires_at.empty()) {
-      s.fires.push_back(first);
-      taken.insert(first);
-    }
+    const EntityId first = first_fires.front();
     pool = free_buildings();
     if (spec.fire_cluster_m > 0) {
       const Point at = map.building(first)->centroid;

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "fais/core/error.hpp"
+#include "fais/sim_fire/fire_model.hpp"
 
 namespace fais::predict {
 
@@ -28,6 +29,9 @@ double one_way_mm(const Area& a, const Area& b) {
   }
   return best;
 }
+
+/// What a building at 0 degrees emits per unit of its factor: every building sends and loses it alike.
+constexpr double kAmbientK4 = sim_fire::kKelvinOffset * sim_fire::kKelvinOffset * sim_fire::kKelvinOffset * sim_fire::kKelvinOffset;
 
 float clamp01(double v) { return static_cast<float>(std::clamp(v, 0.0, 1.0)); }
 float age_of(const Seen& s, int now) { return s.cycle < 0 ? 1.0f : clamp01(static_cast<double>(now - s.cycle) / kAgeCap); }
@@ -101,8 +105,8 @@ Features features(const Layout& layout, const Knowledge& knowledge, int b, int n
   for (const Incoming& in : layout.incoming(b)) {
     const Seen& s = knowledge[static_cast<std::size_t>(in.source)];
     if (s.cycle < 0 || s.temperature_c <= 0) continue;
-    const double kelvin = s.temperature_c + 293.0;
-    gain_c += in.c_per_k4 * (kelvin * kelvin * kelvin * kelvin - 293.0 * 293.0 * 293.0 * 293.0);
+    const double kelvin = s.temperature_c + sim_fire::kKelvinOffset;
+    gain_c += in.c_per_k4 * (kelvin * kelvin * kelvin * kelvin - kAmbientK4);
   }
   f[k++] = static_cast<float>(std::log1p(gain_c) / 4.0);
   // Its temperature next cycle if that gain had heated it since its last report (never seen: from

@@ -8,9 +8,8 @@ Radiation radiation_into(const Map& map, const sim_fire::FireConfig& fire, const
   // The model's own capacities and wall areas (rcrs-model.md 1.2), from a model of a city with no fire.
   const sim_fire::FireModel model(map, Scenario{}, fire, sim_fire::ViewFactors{}, 0);
   const auto states = model.buildings();
-  constexpr double kStefanBoltzmann = 5.6704e-8;  // as radiation_energy
   for (std::size_t source = 0; source < factors.targets.size(); ++source) {
-    const double emits = states[source].total_wall_area_m2 * fire.radiation_coefficient * kStefanBoltzmann;
+    const double emits = states[source].total_wall_area_m2 * fire.radiation_coefficient * sim_fire::kStefanBoltzmann;
     for (const sim_fire::ViewFactors::Target& t : factors.targets[source]) {
       const double capacity = states[t.building].capacity;
       if (capacity <= 0 || t.fraction <= 0) continue;

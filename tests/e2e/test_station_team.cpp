@@ -19,6 +19,15 @@ namespace {
 using fais::kernel::RunRecord;
 using nlohmann::json;
 
+/// The fire station's agent id in a map folder's scenario (kNoEntity: none).
+fais::EntityId station_of(const std::filesystem::path& map) {
+  const fais::World world = fais::gis::load_map_folder(map);
+  for (const auto& a : world.scenario.agents) {
+    if (a.kind == fais::AgentKind::kFireStation) return a.id;
+  }
+  return fais::kNoEntity;
+}
+
 /// The cycles of the station's log lines that said missions ("station: cycle N: ... M missions said").
 std::vector<int> mission_cycles(const std::string& log) {
   std::vector<int> out;
@@ -37,11 +46,7 @@ TEST_CASE("the station killed at cycle 40 and restarted: brigades keep extinguis
   constexpr int kBrigades = 48;
   constexpr int kCycles = 120;
   const auto sakae = fais_test::bundled_map("sakae");
-  const fais::World world = fais::gis::load_map_folder(sakae);
-  fais::EntityId station = fais::kNoEntity;
-  for (const auto& a : world.scenario.agents) {
-    if (a.kind == fais::AgentKind::kFireStation) station = a.id;
-  }
+  const fais::EntityId station = station_of(sakae);
   REQUIRE(station != fais::kNoEntity);
   const std::string name = "agent_" + std::to_string(station);
   // Killed as cycle 40 begins and started again 1 s later; the kernel waits for the station
@@ -137,11 +142,7 @@ TEST_CASE("traffic control on the built alley: jammed brigades told where to sta
   const auto [without_l, without_sprayers] = water_and_sprayers(without / "run.sqlite", 20);
   INFO("cycles 1-20: with traffic control " << with_l << " l by " << with_sprayers << " brigades, without " << without_l << " l by "
                                             << without_sprayers);
-  const fais::World world = fais::gis::load_map_folder(fais_test::bundled_map("alley"));
-  fais::EntityId station = fais::kNoEntity;
-  for (const auto& a : world.scenario.agents) {
-    if (a.kind == fais::AgentKind::kFireStation) station = a.id;
-  }
+  const fais::EntityId station = station_of(fais_test::bundled_map("alley"));
   const json report = json::parse(fais_test::read_file(with / ("agent_" + std::to_string(station) + ".json")));
   CHECK(report["traffic_advice"].get<int>() > 0);
   CHECK(with_l > without_l);

@@ -116,11 +116,16 @@ inline double burn_amount(double temperature_c, double fuel, double init_fuel, d
   return std::min(init_fuel * f, fuel);
 }
 
-/// Radiation emitted in one step: (T+293)^4 x wall area x coefficient x 5.6704e-8 (Stefan-Boltzmann,
-/// ambient 293 K), at most `energy` (Building.getRadiationEnergy).
+/// Building.getRadiationEnergy's constants: Stefan-Boltzmann, and the offset it adds to a
+/// temperature to make it "kelvin" (293, the server's, not 273.15).
+inline constexpr double kStefanBoltzmann = 5.6704e-8;
+inline constexpr double kKelvinOffset = 293.0;
+
+/// Radiation emitted in one step: (T+293)^4 x wall area x coefficient x Stefan-Boltzmann, at most
+/// `energy` (Building.getRadiationEnergy).
 inline double radiation_energy(double temperature_c, double wall_area_m2, double coefficient, double energy) {
-  const double k = temperature_c + 293.0;
-  return std::min(k * k * k * k * wall_area_m2 * coefficient * 5.6704e-8, energy);
+  const double k = temperature_c + kKelvinOffset;
+  return std::min(k * k * k * k * wall_area_m2 * coefficient * kStefanBoltzmann, energy);
 }
 
 /// One water-cooling pass (Simulator.waterCooling).
