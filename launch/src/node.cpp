@@ -98,6 +98,7 @@ int run_node(const NodeOptions& options, StopLatch& stop, std::ostream& out) {
                   {"agents", brigades}, {"drop", run.drop_data}, {"requested", options.processes}};
   if (!run.discovery_server.empty()) r["options"]["discovery_server"] = run.discovery_server;
   if (run.udp_only) r["options"]["udp_only"] = true;
+  if (!run.seats.empty()) r["options"]["seats"] = run.seats;
   if (run.scenario) r["options"]["scenario"] = run.scenario->string();
   if (run.cycles) r["options"]["cycles"] = *run.cycles;
   r["host"] = host_of();

@@ -29,6 +29,7 @@ RunContext make_run_context(const World& world, const RunSettings& settings) {
   run.qos = std::filesystem::absolute(settings.qos_file.empty() ? transport::default_qos_file() : settings.qos_file);
   run.discovery_server = settings.discovery_server;
   run.udp_only = settings.udp_only;
+  if (!settings.seats.empty()) run.seats = transport::seats_text(transport::parse_seats(settings.seats));
   run.log_level = settings.log_level;
   run.cycles = settings.cycles;
   run.mode = settings.mode;
@@ -199,6 +200,7 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
   // A restart (--kill) comes after the start deadline may have passed: it keeps its own.
   if (process != "gis" && !restart) add({"--start-by", std::to_string(run.start_by_ms)});
   if (!run.discovery_server.empty()) add({"--discovery-server", run.discovery_server});
+  if (!run.seats.empty()) add({"--seats", run.seats});
   if (restart || run.udp_only) add({"--udp-only"});
   if (auto it = run.drop_data.find(group_of(process)); it != run.drop_data.end() && it->second > 0) {
     // Each process draws its own drops: seeded by the run and the process name.

@@ -217,6 +217,16 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
     } else {
       participant_options.discovery_server = run.discovery_server;
     }
+    if (run.discovery_server.empty()) {
+      // The hubs' seats among the ids free on this host now: another program on the domain (a
+      // DDS tool, another vendor's participant) may hold the low ones (issue 24).
+      const transport::HubSeats seats = transport::pick_seats(participant_options);
+      run.seats = transport::seats_text(seats);
+      participant_options.seats = seats;
+      r["options"]["seats"] = run.seats;
+      record.save();
+      if (seats != transport::default_seats()) say("hub seats " + run.seats + " (the lower participant ids of domain " + std::to_string(run.domain) + " are taken here)");
+    }
     transport::Participant participant(participant_options);
     start("gis");
     if (options.fork_agents && !brigades.empty() && !remote.contains("agents")) {

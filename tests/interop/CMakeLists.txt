@@ -11,9 +11,9 @@ target_link_libraries(cyclone_reader PRIVATE fais_cyclone_types CycloneDDS::ddsc
 
 fais_add_unit_test(NAME fais_interop_e2e_tests
   SOURCES test_cyclone.cpp
-  LIBS fais::launch fais::kernel_record nlohmann_json::nlohmann_json
+  LIBS fais::launch fais::transport fais::kernel_record nlohmann_json::nlohmann_json
   LABELS e2e SERIAL)
 target_include_directories(fais_interop_e2e_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(fais_interop_e2e_tests PRIVATE FAIS_RUN_EXE="$<TARGET_FILE:fais_run>"
-  FAIS_CYCLONE_READER_EXE="$<TARGET_FILE:cyclone_reader>")
-add_dependencies(fais_interop_e2e_tests fais_run cyclone_reader)
+  FAIS_CYCLONE_READER_EXE="$<TARGET_FILE:cyclone_reader>" FAIS_SPY_EXE="$<TARGET_FILE:fais_spy>")
+add_dependencies(fais_interop_e2e_tests fais_run cyclone_reader fais_spy)

@@ -4,13 +4,22 @@
 
 #include <catch2/catch.hpp>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <chrono>
+#include <set>
+#include <thread>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "e2e.hpp"
 #include "fais/kernel/run_record.hpp"
+#include "fais/transport/participant.hpp"
+#include "run_to_end.hpp"
 
 namespace {
 
@@ -91,4 +100,120 @@ TEST_CASE("Cyclone DDS reads kernel/score and gis/map_info of a running system",
     CHECK(s["building_damage_score"].get<double>() == Approx(row.building_damage_score).margin(1e-6));
     CHECK(s["buildings_on_fire"] == row.buildings_on_fire);
   }
+}
+
+namespace {
+
+/// Whether a socket on this host binds UDP `port` (a bind to it fails).
+bool udp_port_bound(int port) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return false;
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_ANY);
+  address.sin_port = htons(static_cast<std::uint16_t>(port));
+  const bool bound = ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0;
+  ::close(fd);
+  return bound;
+}
+
+/// The discovery port of participant `id` on `domain` (RTPS 9.6.1.1 with the default port numbers).
+int discovery_port(int domain, int id) { return 7400 + 250 * domain + 10 + 2 * id; }
+
+/// Each cycle's building damage score of a run folder's record.
+std::vector<double> scores_of(const std::filesystem::path& folder) {
+  std::vector<double> out;
+  for (const auto& row : fais::kernel::RunRecord::read_cycles(folder / "run.sqlite")) out.push_back(row.building_damage_score);
+  return out;
+}
+
+/// The agents the kernel let join, from the record's events.
+std::set<fais::EntityId> joined(const std::filesystem::path& folder) {
+  std::set<fais::EntityId> out;
+  for (const auto& e : fais::kernel::RunRecord::read_events(folder / "run.sqlite")) {
+    if (e.row.kind == "join") out.insert(e.row.subject);
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST_CASE("agents join with a Cyclone DDS participant and a Fast DDS spy on the domain, and the run is the run without them",
+          "[e2e][interop]") {
+  // Issue 24: a participant of another program started first takes the domain's lowest free
+  // participant id. With fixed seats the gis and the kernel moved up, the agents announced to the
+  // stranger and to the gis, never to the kernel, and every agent gave up. fais run now seats the
+  // hubs on the ids free when it starts and hands the seats to every process.
+  const fais_test::DomainLease lease;
+  const fais_test::ScratchDir dir("cyclone_team");
+  const int domain = lease.domain();
+  constexpr int kCycles = 60;
+  const std::vector<std::string> args = {"--map", fais_test::bundled_map("sakae").string(), "--agents", "3", "--cycles",
+                                         std::to_string(kCycles), "--seed", "2", "--domain", std::to_string(domain)};
+  const auto clean = fais_test::fais_run_to_end(dir, "clean", args);
+
+  // The strangers first, each holding its participant id for the whole run: Cyclone with four
+  // readers (it takes id 0 of the domain), then the spy echoing kernel/score (a tool, from id 4).
+  REQUIRE_FALSE(udp_port_bound(discovery_port(domain, 0)));
+  Process cyclone("cyclone_several", {FAIS_CYCLONE_READER_EXE, std::to_string(domain), "several", std::to_string(kCycles - 10), "120"},
+                  dir / "cyclone.jsonl", {cyclone_uri()});
+  Process spy("fais_spy", {FAIS_SPY_EXE, "echo", "kernel/score", "--domain", std::to_string(domain), "--count", std::to_string(kCycles - 10),
+                           "--wait", "120"},
+              dir / "spy.jsonl");
+  const auto seated = std::chrono::steady_clock::now() + 20s;
+  while (!(udp_port_bound(discovery_port(domain, 0)) && udp_port_bound(discovery_port(domain, fais::transport::kFirstToolId))) &&
+         std::chrono::steady_clock::now() < seated) {
+    REQUIRE_FALSE(cyclone.poll().has_value());
+    REQUIRE_FALSE(spy.poll().has_value());
+    std::this_thread::sleep_for(20ms);  // polling a condition with a deadline, not synchronising
+  }
+  REQUIRE(udp_port_bound(discovery_port(domain, 0)));
+  REQUIRE(udp_port_bound(discovery_port(domain, fais::transport::kFirstToolId)));
+
+  const auto crowded = fais_test::fais_run_to_end(dir, "crowded", args);
+  const auto cyclone_exit = cyclone.wait_until(std::chrono::steady_clock::now() + 20s);
+  const auto spy_exit = spy.wait_until(std::chrono::steady_clock::now() + 20s);
+  INFO("run:\n" << read_file(dir / "crowded.log") << "\nCyclone:\n" << read_file(dir / "cyclone.jsonl") << "\nspy:\n"
+                << read_file(dir / "spy.jsonl"));
+
+  // The hubs sat above the strangers, and said so.
+  const json run = json::parse(read_file(crowded / "run.json"));
+  const std::string seats = run["options"]["seats"].get<std::string>();
+  CHECK(seats.find("gis=0") == std::string::npos);
+  CHECK(read_file(dir / "crowded.log").find("hub seats " + seats) != std::string::npos);
+
+  // Every agent joined (three brigades and the station), as in the clean run, and the run is the same.
+  CHECK(joined(crowded).size() == 4);
+  CHECK(joined(crowded) == joined(clean));
+  CHECK(run["status"] == "complete");
+  CHECK(run["score"]["building_damage_score"] ==
+        json::parse(read_file(clean / "run.json"))["score"]["building_damage_score"]);
+  const std::vector<double> expected = scores_of(clean);
+  REQUIRE(expected.size() == kCycles);
+  CHECK(scores_of(crowded) == expected);
+
+  // Both strangers read the scores while the run went on, Cyclone's reliable reader in order.
+  REQUIRE(cyclone_exit.has_value());
+  CHECK(cyclone_exit->ok());
+  REQUIRE(spy_exit.has_value());
+  CHECK(spy_exit->ok());
+  int cyclone_scores = 0;
+  int previous = 0;
+  for (const std::string& line : fais_test::lines_of(read_file(dir / "cyclone.jsonl"))) {
+    const json s = json::parse(line);
+    if (s.contains("samples")) {
+      if (s["reader"] == "building_transient_local") CHECK(s["samples"].get<int>() > 0);
+      continue;
+    }
+    const int cycle = s["cycle"].get<int>();
+    INFO(line);
+    if (previous > 0) REQUIRE(cycle == previous + 1);
+    REQUIRE(cycle >= 1);
+    REQUIRE(cycle <= kCycles);
+    CHECK(s["building_damage_score"].get<double>() == Approx(expected[static_cast<std::size_t>(cycle - 1)]).margin(1e-6));
+    previous = cycle;
+    ++cyclone_scores;
+  }
+  CHECK(cyclone_scores == kCycles - 10);
+  CHECK(fais_test::lines_of(read_file(dir / "spy.jsonl")).size() >= static_cast<std::size_t>(kCycles - 10));
 }

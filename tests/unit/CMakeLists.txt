@@ -26,7 +26,7 @@ add_dependencies(fais_launch_unit_tests fork_probe)
 # --discovery-server, --flow-limit); looks at the QoS only, creates no participant.
 fais_add_unit_test(NAME fais_transport_qos_unit_tests
   SOURCES common/test_participant_qos.cpp
-  LIBS fais::transport_qos)
+  LIBS fais::transport)
 
 # fais::transport's world codec: the map in parts (gis/world_part) and their reassembly.
 fais_add_unit_test(NAME fais_transport_unit_tests

@@ -31,6 +31,19 @@ ParticipantImpl::ParticipantImpl(const ParticipantOptions& options) : domain_(op
   auto* factory = dds::DomainParticipantFactory::get_instance();
   const dds::DomainParticipantQos qos = participant_qos(options, &faults_);
   flow_limit_ = options.flow_bytes > 0;
+  if (options.seats && options.discovery_server.empty() && options.serve_discovery.empty() && seat_of(name_, *options.seats).hub) {
+    // Agents announce to this hub's seat by port: moved on to another id, it would leave them
+    // waiting for a reply that never comes. Say so now, naming the seat.
+    const int id = qos.wire_protocol().participant_id;
+    for (const bool discovery : {true, false}) {
+      const std::uint32_t port = unicast_port(qos, domain_, id, discovery);
+      if (udp_port_free(port)) continue;
+      throw TransportError("the " + name_ + " cannot take its discovery seat: participant id " + std::to_string(id) + " on DDS domain " +
+                           std::to_string(domain_) + " (UDP port " + std::to_string(port) +
+                           ") was taken by another program after fais run chose the run's seats (--seats " + seats_text(*options.seats) +
+                           "); agents would announce themselves to that program. Start the run again, or on another --domain");
+    }
+  }
   participant_ = factory->create_participant(domain_, qos, this, dds::StatusMask::none());
   if (participant_ == nullptr) {
     throw TransportError("cannot create a DDS participant on domain " + std::to_string(domain_));

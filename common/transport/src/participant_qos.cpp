@@ -10,7 +10,13 @@
 #include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 #include <fastrtps/utils/IPLocator.h>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <unistd.h>
+
+#include <algorithm>
+#include <filesystem>
 
 #include <cstdlib>
 #include <cstring>
@@ -141,25 +147,13 @@ eprosima::fastrtps::rtps::Locator_t server_locator(const std::string& text) {
   return locator;
 }
 
-/// Where a process sits in discovery (see Seat in participant.hpp).
-struct SeatRule {
-  std::string_view name;
-  Seat seat;
-};
-constexpr SeatRule kSeats[] = {
-    // The two processes agents need. Agents announce to them, so they need not announce to the
-    // agents' ids (participant.hpp says what that cost).
-    {"gis", {0, kFirstLeafId, false}},
-    {"kernel", {1, kFirstLeafId, false}},
-    // Processes that talk to the kernel only: they announce to the low ids and so never learn of
-    // an agent (each agent they knew would re-send them every newcomer's announcement).
-    {"firesim", {2, kFirstLeafId, false}},
-    {"fais_run", {3, kFirstLeafId, false}},
-    // Agents: to the gis's and the kernel's ids only.
-    {"scripted_agent", {kFirstLeafId, 2, true}},
-    {"brigade", {kFirstLeafId, 2, true}},
-    {"station", {kFirstLeafId, 2, true}},
-};
+/// The hubs of a run in the order they take the free ids (pick_seats): on a domain nobody else
+/// uses here, the seats are default_seats().
+constexpr std::string_view kHubs[] = {"gis", "kernel", "firesim", "fais_run"};
+/// The participant names of agents: they announce to the gis's and the kernel's seats only.
+constexpr std::string_view kLeaves[] = {"scripted_agent", "brigade", "station"};
+/// Participant ids a domain has room for: 7400 + 250 d + 11 + 2 id stays below the next domain.
+constexpr int kMaxParticipantId = 119;
 
 /// Ids taken by participants of this process: Fast DDS refuses a second participant with an id
 /// it already gave out here (tests make several), while between processes it moves a taken
@@ -175,20 +169,109 @@ int claim_participant_id(int wanted) {
 
 }  // namespace
 
-Seat seat_of(const std::string& name) {
-  for (const SeatRule& rule : kSeats) {
-    if (rule.name == name) return rule.seat;
-  }
-  return Seat{kFirstToolId, 0, false};
+HubSeats default_seats() { return {{"gis", 0}, {"kernel", 1}, {"firesim", 2}, {"fais_run", 3}}; }
+
+std::string seats_text(const HubSeats& seats) {
+  std::string out;
+  for (const auto& [hub, id] : seats) out += (out.empty() ? "" : ",") + hub + "=" + std::to_string(id);
+  return out;
 }
 
-dds::DomainParticipantQos participant_qos(const ParticipantOptions& options, std::shared_ptr<TransportFaults>* faults) {
+HubSeats parse_seats(const std::string& text) {
+  const std::string fault = "--seats: '" + text + "' is not HUB=ID,... for each of fais_run, gis, kernel, firesim (ids 0.." +
+                            std::to_string(kMaxParticipantId) + ", each once)";
+  HubSeats seats;
+  std::set<int> ids;
+  std::istringstream in(text);
+  for (std::string item; std::getline(in, item, ',');) {
+    const auto equals = item.find('=');
+    if (equals == std::string::npos) throw InputError(fault);
+    const std::string hub = item.substr(0, equals);
+    char* end = nullptr;
+    const long id = std::strtol(item.c_str() + equals + 1, &end, 10);
+    if (std::find(std::begin(kHubs), std::end(kHubs), hub) == std::end(kHubs)) throw InputError(fault + ": no hub '" + hub + "'");
+    if (equals + 1 == item.size() || *end != '\0' || id < 0 || id > kMaxParticipantId) throw InputError(fault + ": " + item);
+    if (!seats.emplace(hub, static_cast<int>(id)).second || !ids.insert(static_cast<int>(id)).second) throw InputError(fault + ": " + item + " twice");
+  }
+  if (seats.size() != std::size(kHubs)) throw InputError(fault);
+  return seats;
+}
+
+Seat seat_of(const std::string& name, const HubSeats& seats, bool kernel_only) {
+  int highest_hub = -1;
+  for (const auto& [hub, id] : seats) highest_hub = std::max(highest_hub, id);
+  if (const auto it = seats.find(name); it != seats.end()) {
+    // A hub announces to the low ids, where the others and the tools usually sit, and by port to
+    // each other hub that sits above them.
+    Seat seat{it->second, kFirstLeafId, false, true, {}};
+    for (const auto& [hub, id] : seats) {
+      if (hub != name && id >= kFirstLeafId) seat.peers.push_back(id);
+    }
+    return seat;
+  }
+  if (std::find(std::begin(kLeaves), std::end(kLeaves), name) != std::end(kLeaves)) {
+    // Above every hub, so that an agent's id never pushes a hub that starts after it off its seat.
+    Seat seat{std::max(kFirstLeafId, highest_hub + 1), 0, true, false, {}};
+    if (!kernel_only) seat.peers.push_back(seats.at("gis"));
+    seat.peers.push_back(seats.at("kernel"));
+    return seat;
+  }
+  return Seat{kFirstToolId, 0, false, false, {}};
+}
+
+std::uint32_t unicast_port(const dds::DomainParticipantQos& qos, int domain, int participant_id, bool discovery) {
+  const auto& port = qos.wire_protocol().port;
+  return port.portBase + port.domainIDGain * static_cast<std::uint32_t>(domain) + (discovery ? port.offsetd1 : port.offsetd3) +
+         port.participantIDGain * static_cast<std::uint32_t>(participant_id);
+}
+
+namespace {
+
+/// The participant profile of `options`, loaded with Fast DDS's hidden configuration off.
+dds::DomainParticipantQos profile_qos(const ParticipantOptions& options) {
   neutralise_hidden_configuration();
   load_profile_file(options.qos_file);
   dds::DomainParticipantQos qos;
   if (dds::DomainParticipantFactory::get_instance()->get_participant_qos_from_profile(options.profile, qos) != ReturnCode_t::RETCODE_OK) {
     throw InputError(options.qos_file.string() + ": no participant profile '" + options.profile + "'");
   }
+  return qos;
+}
+
+}  // namespace
+
+bool udp_port_free(std::uint32_t port) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) throw TransportError("cannot open a UDP socket to look for free participant ids");
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_ANY);
+  address.sin_port = htons(static_cast<std::uint16_t>(port));
+  const bool free = ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0;
+  ::close(fd);
+  return free;
+}
+
+HubSeats pick_seats(const ParticipantOptions& options) {
+  const dds::DomainParticipantQos qos = profile_qos(options);
+  HubSeats seats;
+  int id = 0;
+  for (const std::string_view hub : kHubs) {
+    while (id <= kMaxParticipantId &&
+           !(udp_port_free(unicast_port(qos, options.domain, id, true)) && udp_port_free(unicast_port(qos, options.domain, id, false)))) {
+      ++id;
+    }
+    if (id > kMaxParticipantId) {
+      throw TransportError("no free participant id left on DDS domain " + std::to_string(options.domain) +
+                           " on this host for the run's " + std::string(hub) + "; choose another --domain");
+    }
+    seats.emplace(std::string(hub), id++);
+  }
+  return seats;
+}
+
+dds::DomainParticipantQos participant_qos(const ParticipantOptions& options, std::shared_ptr<TransportFaults>* faults) {
+  dds::DomainParticipantQos qos = profile_qos(options);
   // The built-in transports send multicast discovery out of every interface; a FAIS profile
   // must name its transports (launch/qos/localhost.xml, or an opt-in LAN profile).
   if (qos.transport().use_builtin_transports) {
@@ -205,7 +288,7 @@ dds::DomainParticipantQos participant_qos(const ParticipantOptions& options, std
   // (kobe, 10 scripted agents: 86-114 ms from exec to joining the kernel with it, 56-67 ms
   // without), which a full team pays 60 to 100 times on 2 cores, while an agent's per-cycle
   // traffic (its own sense, its command) is a few kB that loopback UDP carries as fast.
-  const Seat seat = seat_of(options.name);
+  const Seat seat = seat_of(options.name, options.seats.value_or(default_seats()), options.kernel_only);
   if (options.udp_only || options.drop_data_percent > 0 || seat.leaf) {
     std::erase_if(transports, [](const auto& t) { return dynamic_cast<rtps::SharedMemTransportDescriptor*>(t.get()) != nullptr; });
   }
@@ -240,13 +323,24 @@ dds::DomainParticipantQos participant_qos(const ParticipantOptions& options, std
   // every participant that learns of a new one re-sends its own announcement to all it knows, so
   // 60 agents that all find one another cost O(N^3) datagrams (kobe, 60 agents: 2.4 million in
   // 36 s, 29 s to the first cycle). Agents never talk to one another over DDS (what they say goes
-  // through the kernel), so an agent announces itself only to the gis's and the kernel's ids,
-  // and those learn of it from that (they announce only to ids 0-7: see Seat). Tools announce
-  // to every id, and every agent answers a tool.
+  // through the kernel), so an agent announces itself only to the gis's and the kernel's seats,
+  // and those learn of it from that (they announce only to ids 0-7 and each other: see Seat).
+  // Tools announce to every id, and every agent answers a tool.
   auto& builtin = qos.wire_protocol().builtin;
   if (seat.participant_id >= 0) qos.wire_protocol().participant_id = claim_participant_id(seat.participant_id);
   // Room for a full team's ids when they move on from taken ports (default 100 tries).
   builtin.mutation_tries = 250;
+  if (options.discovery_server.empty() && !builtin.initialPeersList.empty()) {
+    // The peers by port, on the address of the profile's first initial peer (127.0.0.1 here).
+    const eprosima::fastrtps::rtps::Locator_t address = *builtin.initialPeersList.begin();
+    auto by_port = [&](int id) {
+      eprosima::fastrtps::rtps::Locator_t peer = address;
+      peer.port = unicast_port(qos, options.domain, id, true);
+      return peer;
+    };
+    if (seat.leaf) builtin.initialPeersList.clear();
+    for (const int id : seat.peers) builtin.initialPeersList.push_back(by_port(id));
+  }
   if (seat.announce_to > 0 && options.discovery_server.empty()) {
     // A copy: the descriptor is shared with the loaded profile.
     auto narrowed = [&](const auto& descriptor) {
@@ -258,18 +352,6 @@ dds::DomainParticipantQos participant_qos(const ParticipantOptions& options, std
       if (const auto* udp = dynamic_cast<const rtps::UDPv4TransportDescriptor*>(t.get())) t = narrowed(*udp);
       else if (const auto* lossy = dynamic_cast<const rtps::test_UDPv4TransportDescriptor*>(t.get())) t = narrowed(*lossy);
     }
-  }
-
-  if (options.kernel_only && options.discovery_server.empty()) {
-    // One initial peer with its port: the kernel's metatraffic unicast port (RTPS 9.6.1.1: PB +
-    // DG * domain + d1 + PG * participant id), no range.
-    const auto& port = qos.wire_protocol().port;
-    eprosima::fastrtps::rtps::Locator_t kernel;
-    eprosima::fastrtps::rtps::IPLocator::setIPv4(kernel, "127.0.0.1");
-    kernel.port = port.portBase + port.domainIDGain * static_cast<std::uint32_t>(options.domain) + port.offsetd1 +
-                  port.participantIDGain * static_cast<std::uint32_t>(seat_of("kernel").participant_id);
-    builtin.initialPeersList.clear();
-    builtin.initialPeersList.push_back(kernel);
   }
   if (!options.serve_discovery.empty()) {
     // This participant is the run's discovery server (fais run --discovery hosted), with the

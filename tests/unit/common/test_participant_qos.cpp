@@ -1,6 +1,7 @@
 // fais::transport::participant_qos, the one recipe for every participant the project creates:
 // the loopback profile's transports, and what --udp-only, --drop-data, --discovery-server and
-// --flow-limit change. No participant is created: only the QoS is looked at.
+// --flow-limit change, and where each process sits in discovery (its seat). Only the QoS is looked
+// at, but for one participant made to show that a hub refuses a seat it cannot take.
 
 #include <catch2/catch.hpp>
 
@@ -9,10 +10,16 @@
 #include <fastdds/rtps/transport/shared_mem/SharedMemTransportDescriptor.h>
 #include <fastdds/rtps/transport/test_UDPv4TransportDescriptor.h>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <cstring>
 #include <fstream>
 
 #include "fais/core/error.hpp"
+#include "fais/transport/participant.hpp"
 #include "fais/transport/participant_qos.hpp"
 #include "temp_dir.hpp"
 
@@ -187,15 +194,25 @@ TEST_CASE("discovery seats: agents announce to the gis's and kernel's ids only a
     }
     return -1;
   };
+  // The discovery ports an agent announces to, by participant id on domain 0 (7400 + 10 + 2 id).
+  auto peer_ports = [](const eprosima::fastdds::dds::DomainParticipantQos& qos) {
+    std::vector<std::uint32_t> ports;
+    for (const auto& locator : qos.wire_protocol().builtin.initialPeersList) ports.push_back(locator.port);
+    return ports;
+  };
   fais::transport::ParticipantOptions options;
   options.name = "scripted_agent";
   const auto agent = fais::transport::participant_qos(options);
   CHECK(agent.wire_protocol().participant_id >= fais::transport::kFirstLeafId);
-  CHECK(udp_range(agent) == 2);
+  CHECK(peer_ports(agent) == std::vector<std::uint32_t>{7410, 7412});  // the gis (0) and the kernel (1), by port
   CHECK(count_of<rtps::SharedMemTransportDescriptor>(agent) == 0);
   // A second agent in the same process gets the next id (Fast DDS refuses a repeated one here).
   const auto second = fais::transport::participant_qos(options);
   CHECK(second.wire_protocol().participant_id > agent.wire_protocol().participant_id);
+  // Forked with the map, it announces to the kernel alone.
+  options.kernel_only = true;
+  CHECK(peer_ports(fais::transport::participant_qos(options)) == std::vector<std::uint32_t>{7412});
+  options.kernel_only = false;
 
   options.name = "firesim";
   const auto firesim = fais::transport::participant_qos(options);
@@ -218,4 +235,89 @@ TEST_CASE("discovery seats: agents announce to the gis's and kernel's ids only a
   // The loaded profile itself is untouched: the narrowed descriptor is a copy.
   options.name = "some_tool";
   CHECK(udp_range(fais::transport::participant_qos(options)) == 120);
+}
+
+TEST_CASE("discovery seats handed by fais run: agents announce where the hubs sit, hubs above id 7 announce to each other",
+          "[transport][qos][seat]") {
+  using fais::transport::HubSeats;
+  const HubSeats seats = fais::transport::parse_seats("fais_run=5,gis=6,kernel=9,firesim=10");
+  CHECK(fais::transport::seats_text(seats) == "fais_run=5,firesim=10,gis=6,kernel=9");
+  CHECK(fais::transport::parse_seats(fais::transport::seats_text(seats)) == seats);
+  CHECK(fais::transport::parse_seats(fais::transport::seats_text(fais::transport::default_seats())) == fais::transport::default_seats());
+
+  fais::transport::ParticipantOptions options;
+  options.seats = seats;
+  options.domain = 3;
+  const std::uint32_t base = 7400 + 250 * 3 + 10;
+  auto peer_ports = [](const eprosima::fastdds::dds::DomainParticipantQos& qos) {
+    std::vector<std::uint32_t> ports;
+    for (const auto& locator : qos.wire_protocol().builtin.initialPeersList) ports.push_back(locator.port);
+    return ports;
+  };
+  options.name = "brigade";
+  const auto brigade = fais::transport::participant_qos(options);
+  CHECK(peer_ports(brigade) == std::vector<std::uint32_t>{base + 2 * 6, base + 2 * 9});
+  // Above every hub, so that no agent takes the seat of a hub that starts after it.
+  CHECK(brigade.wire_protocol().participant_id > 10);
+
+  options.name = "kernel";
+  const auto kernel = fais::transport::participant_qos(options);
+  CHECK(kernel.wire_protocol().participant_id == 9);
+  CHECK(fais::transport::seat_of("kernel", seats).hub);
+  // The profile's range (port 0: ids 0..7) and, by port, the hub above it.
+  const auto ports = peer_ports(kernel);
+  CHECK(std::count(ports.begin(), ports.end(), base + 2 * 10) == 1);
+  CHECK(std::count(ports.begin(), ports.end(), base + 2 * 6) == 0);  // inside the range already
+
+  for (const std::string bad : {"", "gis=0", "gis=0,kernel=1,firesim=2,fais_run=2", "gis=0,kernel=1,firesim=2,fais_run=200",
+                                "gis=0,kernel=1,firesim=2,station=3", "gis=0,kernel=1,firesim=2,fais_run=x", "gis=0,kernel=1,firesim=2,fais_run"}) {
+    INFO("--seats '" << bad << "'");
+    CHECK_THROWS_WITH(fais::transport::parse_seats(bad), Contains("--seats"));
+  }
+}
+
+namespace {
+
+/// A UDP socket bound to `port` on every address, held while it lives: another program's seat.
+class HeldPort {
+public:
+  explicit HeldPort(std::uint32_t port) : fd_(::socket(AF_INET, SOCK_DGRAM, 0)) {
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_addr.s_addr = htonl(INADDR_ANY);
+    address.sin_port = htons(static_cast<std::uint16_t>(port));
+    REQUIRE(::bind(fd_, reinterpret_cast<sockaddr*>(&address), sizeof address) == 0);
+  }
+  ~HeldPort() { ::close(fd_); }
+  HeldPort(const HeldPort&) = delete;
+  HeldPort& operator=(const HeldPort&) = delete;
+
+private:
+  int fd_;
+};
+
+}  // namespace
+
+TEST_CASE("fais run seats the hubs on free ids, and a hub whose seat was taken says so", "[transport][seat]") {
+  fais::transport::ParticipantOptions options;
+  options.domain = fais::transport::domain_for_run();
+  const std::uint32_t base = 7400 + 250 * static_cast<std::uint32_t>(options.domain) + 10;
+  const std::string held_text = "domain " + std::to_string(options.domain);
+  {
+    // Another program holds id 0's discovery port and id 2's user port: the hubs go around them.
+    const HeldPort discovery0(base);
+    const HeldPort user2(base + 1 + 4);
+    const auto seats = fais::transport::pick_seats(options);
+    INFO(fais::transport::seats_text(seats) << " on " << held_text);
+    CHECK(seats == fais::transport::HubSeats{{"gis", 1}, {"kernel", 3}, {"firesim", 4}, {"fais_run", 5}});
+  }
+  CHECK(fais::transport::pick_seats(options) == fais::transport::default_seats());  // a domain of its own here
+  // The kernel is told id 1, which another program took after the seats were chosen.
+  options.seats = fais::transport::parse_seats("fais_run=3,gis=0,kernel=1,firesim=2");
+  options.name = "kernel";
+  CHECK(fais::transport::udp_port_free(base + 2));
+  const HeldPort stolen(base + 2);
+  CHECK_FALSE(fais::transport::udp_port_free(base + 2));
+  CHECK_THROWS_WITH(fais::transport::Participant(options),
+                    Contains("kernel cannot take its discovery seat") && Contains("participant id 1") && Contains(held_text));
 }

@@ -38,6 +38,9 @@ struct RunSettings {
   /// fais run is the discovery server of its run on 127.0.0.1 and every process its client.
   std::string discovery = "simple";
   bool udp_only = false;                          ///< every process leaves shared memory out (tshark sees only UDP)
+  /// The run's hub seats as fais run printed them (--seats, for fais node); empty: fais run picks
+  /// them, a node uses the defaults.
+  std::string seats;
   /// Brigades: the first N fire brigades of the scenario, played by `team`.
   int agents = 0;
   /// Also the scenario's fire stations as scripted agents (--station) with the scripted team;
@@ -72,6 +75,9 @@ struct RunContext {
   std::filesystem::path qos;                      ///< XML profile file
   std::string discovery_server;                   ///< ADDRESS:PORT, or empty
   bool udp_only = false;                          ///< every process leaves shared memory out (tshark sees UDP only)
+  /// Where the hubs sit in discovery (transport::HubSeats), handed to every process (--seats).
+  /// Empty: each process's default seats.
+  std::string seats;
   int domain = 0;
   std::string log_level = "info";
   std::uint64_t seed = 0;

@@ -42,6 +42,10 @@ inline void add_run_settings_flags(CLI::App& app, RunSettings& s, std::filesyste
   app.add_option("--log-level", s.log_level, "trace, debug, info, warn, error or off");
   app.add_flag("--udp-only", s.udp_only, "every process leaves shared memory out (for tshark, which sees only UDP)");
   app.add_option("--discovery-server", s.discovery_server, "ADDRESS:PORT of a Fast DDS discovery server every process discovers through");
+  if (node) {
+    app.add_option("--seats", s.seats,
+                   "the run's hub seats, as fais run printed them (\"hub seats ...\"; default: fais_run=3,firesim=2,gis=0,kernel=1)");
+  }
   if (!node) {
     app.add_option("--discovery", s.discovery,
                    "simple (default: each participant finds the others, so DDS tools and other vendors see the run) or hosted "

@@ -30,6 +30,7 @@ struct NodeFlags {
   std::uint64_t drop_seed = 1;
   std::filesystem::path drop_report;
   std::string flow_limit;  ///< "BYTES/MS"
+  std::string seats;       ///< the run's hub seats, "HUB=ID,..." (--seats); empty: default_seats()
   /// The run's one start-up deadline, Unix time in ms (--start-by): set by the launcher for every
   /// process it starts, so no process gives up on its own clock while the run still waits for
   /// it (a full team's late joiners). 0: none given.
@@ -50,6 +51,7 @@ struct NodeFlags {
     options.discovery_server = discovery_server;
     options.drop_data_percent = drop_data_percent;
     options.drop_seed = drop_seed;
+    if (!seats.empty()) options.seats = parse_seats(seats);
     if (!flow_limit.empty()) {
       const auto slash = flow_limit.find('/');
       try {
@@ -97,6 +99,9 @@ inline void add_node_flags(CLI::App& app, NodeFlags& flags) {
   app.add_option("--drop-seed", flags.drop_seed, "seed of the --drop-data draws");
   app.add_option("--drop-report", flags.drop_report, "JSON file for the --drop-data counts at the end");
   app.add_option("--flow-limit", flags.flow_limit, "BYTES/MS: a flow controller on this process's agent/command writer");
+  app.add_option("--seats", flags.seats,
+                 "HUB=ID,...: the participant id of each of the run's fais_run, gis, kernel and firesim (set by fais run and "
+                 "fais node; default: fais_run=3,firesim=2,gis=0,kernel=1)");
   app.add_option("--start-by", flags.start_by_ms,
                  "the run's start-up deadline, Unix time in ms (set by fais run and fais node; default: this process's own)");
 }

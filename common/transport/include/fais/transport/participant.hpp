@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,29 +28,57 @@ int domain_for_run(std::optional<int> requested = std::nullopt);
 
 /// The first participant id of a leaf (see Seat); ids below it are the hubs' and the tools'.
 inline constexpr int kFirstLeafId = 8;
-/// The first participant id of a process without a seat (tools, tests): above the hubs' ids, so
-/// that a tool started before the gis or the kernel never takes an id the agents announce to.
+/// The first participant id of a process without a seat (tools, tests): above the default hubs'
+/// ids, so that a tool started before the gis or the kernel rarely takes a hub's id.
 inline constexpr int kFirstToolId = 4;
 
-/// Where a process sits in discovery, by its participant name (one table, participant_qos.cpp):
-/// gis (id 0), kernel (1), firesim (2) and fais_run (3) announce only to ids below
-/// kFirstLeafId; agents (scripted_agent, brigade, station) start at kFirstLeafId and announce
-/// only to ids 0 and 1. So agents never discover one another, nor the processes that never talk
-/// to them (they share nothing over DDS), and a newcomer costs O(1) announcements, not O(N). The
-/// gis and the kernel learn of each agent from its own announcements (every second, so also
-/// after a hub restarts): announcing to the agents' ids as well doubled every announcement an
-/// agent received, since Fast DDS 2.9 re-sends a participant's DATA(p) to all it knows and to
-/// all its initial peers on each discovery (kobe, 60 agents: 97k heartbeats to agents before
-/// cycle 1 and 6-7.8 s to cycle 1; announcing below id 8: 32k and 3.8-5.3 s). Everything else
-/// (tools, tests) takes the first free id from kFirstToolId and announces to every id, as the
-/// profile says. Only the profile's unicast initial peers are narrowed; a discovery server or
-/// multicast is unchanged. Agents also leave shared memory out (participant_qos.cpp says why).
+/// The participant id each hub of a run sits at: "gis", "kernel", "firesim" and "fais_run" (the
+/// launcher). Agents announce themselves to the gis's and the kernel's seats only (see Seat), so
+/// these must be where the hubs really are, whatever else runs on the domain on this host: fais
+/// run picks them among the ids free when it starts (pick_seats) and hands them to every process
+/// it starts (--seats). Another vendor's participant, or any Fast DDS or ROS 2 program with
+/// default settings, takes the lowest free id of a domain; with fixed seats the hubs then moved
+/// up by port mutation and agents announced to the stranger and never found the kernel (issue 24).
+using HubSeats = std::map<std::string, int>;
+struct ParticipantOptions;
+/// gis 0, kernel 1, firesim 2, fais_run 3: the seats of a process given no --seats.
+HubSeats default_seats();
+/// "fais_run=3,firesim=2,gis=0,kernel=1": the text of --seats.
+std::string seats_text(const HubSeats& seats);
+/// The seats from their text; fais::InputError naming --seats and the fault (an unknown hub, a
+/// missing one, an id outside 0..119, an id twice).
+HubSeats parse_seats(const std::string& text);
+/// Seats for a run on `options.domain` with `options.qos_file`'s ports: the hubs take, in the
+/// order gis, kernel, firesim, fais_run (default_seats() on a domain nobody else uses here), the
+/// lowest participant ids whose two unicast ports (its discovery and its user traffic) nothing on
+/// this host binds now. Microseconds: one bind each.
+HubSeats pick_seats(const ParticipantOptions& options);
+
+/// Where a process sits in discovery, by its participant name (participant_qos.cpp): the gis,
+/// the kernel, firesim and fais_run sit at their HubSeats ids and announce only to ids below
+/// kFirstLeafId (and to each other's seats when those are higher); agents (scripted_agent,
+/// brigade, station) start at the first id above every hub's and kFirstLeafId - 1 and announce
+/// only to the gis's and the kernel's seats, by their ports. So agents never discover one
+/// another, nor the processes that never talk to them (they share nothing over DDS), and a
+/// newcomer costs O(1) announcements, not O(N). The gis and the kernel learn of each agent from
+/// its own announcements (every second, so also after a hub restarts): announcing to the agents'
+/// ids as well doubled every announcement an agent received, since Fast DDS 2.9 re-sends a
+/// participant's DATA(p) to all it knows and to all its initial peers on each discovery (kobe, 60
+/// agents: 97k heartbeats to agents before cycle 1 and 6-7.8 s to cycle 1; announcing below id
+/// 8: 32k and 3.8-5.3 s). Everything else (tools, tests) takes the first free id from
+/// kFirstToolId and announces to every id, as the profile says. Only the profile's unicast
+/// initial peers are changed; a discovery server or multicast is unchanged. Agents also leave
+/// shared memory out (participant_qos.cpp says why).
 struct Seat {
   int participant_id = -1;  ///< the id asked for (the next free one above it if taken); -1: Fast DDS's pick
-  int announce_to = 0;      ///< announce to ids 0..announce_to-1; 0: the profile's range
+  int announce_to = 0;      ///< announce to ids 0..announce_to-1; 0: the profile's range (leaves: see `peers`)
   bool leaf = false;        ///< an agent
+  bool hub = false;         ///< one of HubSeats: it must sit at participant_id (Participant checks)
+  std::vector<int> peers;   ///< ids announced to by port, beside the range (a leaf: only these)
 };
-Seat seat_of(const std::string& name);
+/// The seat of a participant called `name` in a run with `seats`; `kernel_only`: a forked agent
+/// announces to the kernel alone (ParticipantOptions::kernel_only).
+Seat seat_of(const std::string& name, const HubSeats& seats = default_seats(), bool kernel_only = false);
 
 /// How to make a participant.
 struct ParticipantOptions {
@@ -83,6 +112,11 @@ struct ParticipantOptions {
   /// every participant it discovers sends it discovery traffic for as long as others join
   /// (kobe with 60: 11 000 of the gis's heartbeats at the start). Ignored with discovery_server.
   bool kernel_only = false;
+  /// The run's hub seats (--seats, set by fais run and fais node). Given, a hub must take its
+  /// seat or its participant throws TransportError saying so (agents would announce to whoever
+  /// took it); not given, default_seats() and a hub that is moved on keeps running (a process
+  /// started by hand, a test).
+  std::optional<HubSeats> seats;
 };
 
 /// What the lossy test transport of a participant did (drop_data_percent > 0).

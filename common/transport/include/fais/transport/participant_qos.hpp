@@ -30,6 +30,16 @@ public:
 /// profile file once per process, refuses a profile on the built-in transports, then applies
 /// udp_only, discovery_server and drop_data_percent. `faults` receives the drop counters when
 /// drop_data_percent > 0. Throws fais::InputError naming the file or the option at fault.
+/// The unicast port of participant `participant_id` on `domain` by the profile's port numbers
+/// (RTPS 2.3 9.6.1.1: PB + DG domain + d1 + PG id for discovery, d3 for user traffic).
+std::uint32_t unicast_port(const eprosima::fastdds::dds::DomainParticipantQos& qos, int domain, int participant_id, bool discovery);
+
+/// Whether nothing on this host binds UDP `port` now: a bind to it on every address succeeds only
+/// then (whatever address the other socket took), and is closed at once. Fast DDS moves a
+/// participant whose port is taken on to the next id (port mutation) without telling, so a hub
+/// looks before it sits.
+bool udp_port_free(std::uint32_t port);
+
 eprosima::fastdds::dds::DomainParticipantQos participant_qos(const ParticipantOptions& options,
                                                              std::shared_ptr<TransportFaults>* faults = nullptr);
 
