@@ -121,6 +121,21 @@ fais_build() {
   fais_log "built in $((SECONDS - t0)) s"
 }
 
+# The viewer's npm packages and its browser tests ask for a Node.js release (viewer/package.json's
+# "engines"); an older one fails inside npm or a test with a message about some package. Say it here,
+# naming what was found and what is needed. Debian 12's nodejs is 18, which they support.
+fais_check_node() {
+  local need found
+  need=$(sed -n 's/.*"node": *">=\([0-9]*\)".*/\1/p' "$FAIS_ROOT/viewer/package.json" | head -1)
+  command -v node >/dev/null 2>&1 || { fais_log "no Node.js found (Debian: apt-get install nodejs npm)"; return 1; }
+  found=$(node -p 'process.versions.node' 2>/dev/null || echo unknown)
+  if [ -n "$need" ] && [ "${found%%.*}" != unknown ] && [ "${found%%.*}" -lt "$need" ]; then
+    fais_log "Node.js $found at $(command -v node) is too old: the viewer's packages and browser tests need Node.js $need or newer"
+    fais_log "(viewer/package.json \"engines\"); Debian 12's nodejs (18) is enough: apt-get install nodejs npm"
+    return 1
+  fi
+}
+
 # Installs what is missing and builds the given targets (default: everything).
 fais_bootstrap() {
   fais_install
