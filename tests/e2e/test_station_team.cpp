@@ -1,10 +1,14 @@
 // The FAIS station with its brigades as a team of processes (issue 13): 48 brigades and the
 // station on sakae in lockstep. The station is killed at cycle 40 and restarted: the brigades go
-// on extinguishing through the outage (they assign themselves while it is silent), the restarted station
-// rebuilds its model from their feedback and sends missions again, and the run completes.
+// on acting through the outage (they assign themselves while it is silent), the restarted station
+// joins again, rebuilds its model from their feedback and sends missions again, and the run
+// completes. The kill and the restart follow the wall clock, so how many fires the team finds
+// differs from one machine to the next: the test asserts what the restart guarantees, from the
+// record, not how well the team searches (issue 24).
 #include <catch2/catch.hpp>
 
 #include <map>
+#include <optional>
 #include <set>
 #include <nlohmann/json.hpp>
 #include <regex>
@@ -28,23 +32,14 @@ fais::EntityId station_of(const std::filesystem::path& map) {
   return fais::kNoEntity;
 }
 
-/// The cycles of the station's log lines that said missions ("station: cycle N: ... M missions said").
-std::vector<int> mission_cycles(const std::string& log) {
-  std::vector<int> out;
-  const std::regex line(R"(station: cycle (\d+): .* (\d+) missions said)");
-  for (auto it = std::sregex_iterator(log.begin(), log.end(), line); it != std::sregex_iterator(); ++it) {
-    if (std::stoi((*it)[2].str()) > 0) out.push_back(std::stoi((*it)[1].str()));
-  }
-  return out;
-}
-
 }  // namespace
 
-TEST_CASE("the station killed at cycle 40 and restarted: brigades keep extinguishing, the station sends missions again",
+TEST_CASE("the station killed at cycle 40 and restarted: brigades keep acting, the station joins again and sends missions",
           "[e2e][station]") {
   const fais_test::ScratchDir dir("station_team");
   constexpr int kBrigades = 48;
   constexpr int kCycles = 120;
+  constexpr int kKillCycle = 40;
   const auto sakae = fais_test::bundled_map("sakae");
   const fais::EntityId station = station_of(sakae);
   REQUIRE(station != fais::kNoEntity);
@@ -54,42 +49,51 @@ TEST_CASE("the station killed at cycle 40 and restarted: brigades keep extinguis
   const auto folder = fais_test::fais_run_to_end(
       dir, "fais",
       {"--map", sakae.string(), "--agents", std::to_string(kBrigades), "--cycles", std::to_string(kCycles), "--seed", "1", "--domain",
-       std::to_string(fais_test::private_domain()), "--kill", name + "@40+1s"});
+       std::to_string(fais_test::private_domain()), "--kill", name + "@" + std::to_string(kKillCycle) + "+1s"});
   const json run = json::parse(fais_test::read_file(folder / "run.json"));
   CHECK(run["status"] == "complete");
   const json& events = run["faults"]["events"];
   REQUIRE(events.size() >= 2);
 
   const auto record = folder / "run.sqlite";
-  const auto cycles = RunRecord::read_cycles(record);
-  REQUIRE(cycles.size() == static_cast<std::size_t>(kCycles));
-  // Accepted extinguish commands in every 20 cycles from the first fire fought while fires burn.
-  std::map<int, int> sprayed_by_window;
-  int first = kCycles;
-  for (const auto& c : RunRecord::read_commands(record)) {
-    if (c.row.kind != "extinguish" || !c.row.accepted) continue;
-    ++sprayed_by_window[c.cycle / 20];
-    first = std::min(first, c.cycle);
+  REQUIRE(RunRecord::read_cycles(record).size() == static_cast<std::size_t>(kCycles));
+
+  // The station joined, left with the kill and joined again: the kernel's events.
+  std::vector<int> joins;
+  std::optional<int> left;
+  for (const auto& e : RunRecord::read_events(record)) {
+    if (e.row.subject != station) continue;
+    INFO("station event at cycle " << e.cycle << ": " << e.row.kind << " " << e.row.detail);
+    if (e.row.kind == "join" || e.row.kind == "rejoin") joins.push_back(e.cycle);
+    if ((e.row.kind == "leave" || e.row.kind == "missing") && e.cycle >= kKillCycle && !left) left = e.cycle;
   }
-  INFO("first accepted extinguish in cycle " << first);
-  REQUIRE(first < 40);
-  // Through the outage and 50 cycles after it; later the fires left may be ones nobody has seen
-  // (one clean-clone run sprayed nothing in cycles 100-119 with fires still burning out of sight).
-  for (int w = first / 20; w < 100 / 20; ++w) {
-    if (cycles[static_cast<std::size_t>(20 * w)].buildings_on_fire == 0) break;  // all out
-    INFO("cycles " << 20 * w << "-" << 20 * w + 19 << ", " << cycles[static_cast<std::size_t>(20 * w)].buildings_on_fire << " on fire");
-    CHECK(sprayed_by_window[w] > 0);
+  REQUIRE(left.has_value());
+  REQUIRE(joins.size() >= 2);
+  const int rejoined = joins.back();
+  CHECK(rejoined >= *left);
+  CHECK(rejoined < kCycles);
+
+  // The brigades kept acting through the outage: every cycle from the kill to the rejoin has
+  // commands of theirs the kernel accepted.
+  std::map<int, int> brigade_commands;
+  for (const auto& c : RunRecord::read_commands(record)) {
+    if (c.row.agent != station && c.row.accepted) ++brigade_commands[c.cycle];
+  }
+  for (int cycle = kKillCycle; cycle <= rejoined; ++cycle) {
+    INFO("cycle " << cycle << " of the outage (cycles " << kKillCycle << "-" << rejoined << ")");
+    CHECK(brigade_commands[cycle] > 0);
   }
 
-  // The station said missions before the kill, and its restarted process said them again.
-  const std::string log = fais_test::read_file(folder / (name + ".log"));
-  const auto said = mission_cycles(log);
-  INFO("station log:\n" << log.substr(0, 4000));
-  REQUIRE_FALSE(said.empty());
-  CHECK(said.front() < 40);
-  CHECK(said.back() > 40);
-  CHECK(std::count(log.begin(), log.end(), '\n') > 0);
-  CHECK(log.find("controls agent " + std::to_string(station)) != log.rfind("controls agent " + std::to_string(station)));  // joined twice
+  // The station said missions (its radio messages) before the kill, and again after it rejoined.
+  int said_before = 0;
+  int said_after = 0;
+  for (const auto& m : RunRecord::read_messages(record)) {
+    if (m.row.sender != station) continue;
+    if (m.cycle < kKillCycle) ++said_before;
+    if (m.cycle > rejoined) ++said_after;
+  }
+  CHECK(said_before > 0);
+  CHECK(said_after > 0);
 
   // The brigades obeyed: some of their cycles followed a mission (the station's, or their own
   // while it was silent).
