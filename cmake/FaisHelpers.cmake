@@ -31,6 +31,14 @@ endfunction()
 # domain, but running them one at a time also keeps their timing honest on 2 cores).
 function(fais_add_unit_test)
   cmake_parse_arguments(A "SERIAL" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
+  # catch_discover_tests keeps each test's name in a CMake list: a ';' in a TEST_CASE name cuts it,
+  # and ctest then runs a spec that matches no test case and passes (11 tests never ran so).
+  foreach(source ${A_SOURCES})
+    file(STRINGS ${source} bad REGEX "TEST_CASE\\(\"[^\"]*;")
+    if(bad)
+      message(FATAL_ERROR "${source}: a TEST_CASE name holds ';', which ctest cannot run (use ','): ${bad}")
+    endif()
+  endforeach()
   add_executable(${A_NAME} ${A_SOURCES})
   target_link_libraries(${A_NAME} PRIVATE fais_warnings ${A_LIBS} Catch2::Catch2WithMain)
   target_compile_definitions(${A_NAME} PRIVATE FAIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -32,7 +32,7 @@ HeardMessage said(EntityId from, const std::vector<Record>& records) { return He
 
 }  // namespace
 
-TEST_CASE("what the agent sees becomes its belief and its news; what it hears replaces only older news", "[agent][world]") {
+TEST_CASE("what the agent sees becomes its belief and its news, what it hears replaces only older news", "[agent][world]") {
   const fais::World world = grid_world();
   AgentWorld me(world, kMe);
   Sense s = sense_at(5, 100);
@@ -65,7 +65,7 @@ TEST_CASE("what the agent sees becomes its belief and its news; what it hears re
   CHECK(me.messages_decoded() == 2);
 }
 
-TEST_CASE("a road seen closed is believed closed until the agent stands on it; its own voice and garbage are not news",
+TEST_CASE("a road seen closed is believed closed until the agent stands on it, its own voice and garbage are not news",
           "[agent][world]") {
   const fais::World world = grid_world();
   AgentWorld me(world, kMe);

@@ -68,7 +68,7 @@ TEST_CASE("the packer keeps the most useful first and never exceeds a message's 
   }
 }
 
-TEST_CASE("a record too big for the room left gives way to smaller ones after it; none fits a zero budget", "[agent][codec][pack]") {
+TEST_CASE("a record too big for the room left gives way to smaller ones after it, none fits a zero budget", "[agent][codec][pack]") {
   const std::vector<Record> records = {FireReport{1, 1, 1, 1}, AgentReport{70000, 70001, 15000, 10000, 100, Activity::kMoving, 70002, 250},
                                        FireReport{2, 2, 2, 2}};
   const std::size_t small = encoded_size(records[0]);

@@ -155,7 +155,7 @@ TEST_CASE("the station's mission is obeyed while it lasts, and dropped by the co
   CHECK(f.brigade.rule_counts().at("target-out") == 1);
 }
 
-TEST_CASE("a road seen closed is planned around; with every way closed the trapped rule fires and it says so",
+TEST_CASE("a road seen closed is planned around, with every way closed the trapped rule fires and it says so",
           "[brigade][heuristic][core]") {
   Fixture f;
   Sense s = f.at(2, 100);
@@ -253,7 +253,7 @@ TEST_CASE("no-visible-fire: in range of a building it cannot see, on someone els
   CHECK(brigade.rule_counts().at("no-visible-fire") == 1);
 }
 
-TEST_CASE("relay-fires: fires it heard of lately and does not see are said after its own news, freshest first; off by default",
+TEST_CASE("relay-fires: fires it heard of lately and does not see are said after its own news, freshest first, off by default",
           "[brigade][feedback]") {
   fais::World world = grid_world();
   fais::RoadGraph graph{world.map};

@@ -33,7 +33,7 @@ bool passes(const std::optional<RoadGraph::Path>& p, EntityId area) {
 
 }  // namespace
 
-TEST_CASE("BFS plans the fewest hops over roads believed open; a road seen closed is avoided until seen open or not seen closed for a while",
+TEST_CASE("BFS plans the fewest hops over roads believed open, a road seen closed is avoided until seen open or not seen closed for a while",
           "[brigade][path]") {
   const fais::Map map = grid_map();
   const RoadGraph graph(map);
@@ -141,7 +141,7 @@ TEST_CASE("progress, another edge or no move starts the collision count again", 
   CHECK(detector.strikes() == 0);
 }
 
-TEST_CASE("critical injury pre-empts everything, then water insufficiency; a refilling brigade stays until full", "[brigade][urge]") {
+TEST_CASE("critical injury pre-empts everything, then water insufficiency, a refilling brigade stays until full", "[brigade][urge]") {
   const fais::brigade::UrgeConfig config;  // damage 30, hp 3000, useful shot 330 L
   fais::brigade::BrigadeState s;
   s.water_l = 15000;

@@ -155,7 +155,7 @@ TEST_CASE("dataset: every scenario on one side of the split, and the CSV reads b
   CHECK_THROWS_WITH(fais::predict::read_csv(scratch("bad.csv")), Catch::Contains("bad.csv:1: the header"));
 }
 
-TEST_CASE("networks: a saved and reloaded network gives identical outputs; a corrupt or mismatched file is refused by name",
+TEST_CASE("networks: a saved and reloaded network gives identical outputs, a corrupt or mismatched file is refused by name",
           "[predict][network]") {
   std::vector<Features> x;
   std::vector<float> y;

@@ -158,7 +158,7 @@ TEST_CASE("B2 Sample-Station: each reported fire, by id, to the nearest free bri
   const fais::World world = street_with_brigades();
   const fais::RoadGraph graph(world.map);
   StationConfig c = config(3, 10);
-  c.team = fais::station::StationTeam::kSampleStation;
+  c.team = fais::teams::StationPolicy::kSampleStation;
   Station station(world, graph, kStation, c);
   // 202 is reported first by id but both are 30 m from it: the lower id, 500, takes it; 203 then
   // goes to 501, the only one left; 204 finds nobody free.
@@ -341,7 +341,7 @@ TEST_CASE("infernos last (a switch, off by default): a fieryness-3 building only
   }
 }
 
-TEST_CASE("prediction: the shipped networks load and feed each cycle; a missing folder is refused at start by name", "[station][prediction]") {
+TEST_CASE("prediction: the shipped networks load and feed each cycle, a missing folder is refused at start by name", "[station][prediction]") {
   const fais::World world = street_with_brigades();
   const fais::RoadGraph graph(world.map);
   auto predictor = std::make_shared<const fais::predict::Predictor>(
