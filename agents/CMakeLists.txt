@@ -1,4 +1,5 @@
 add_subdirectory(core)
+add_subdirectory(teams)
 add_subdirectory(session)
 # Agent processes. scripted_agent is the baseline team of the fault and multi-host runs (and the
 # kernel tests' agent): random legal walks or a BFS goal, voice and radio every cycle, spraying

@@ -3,7 +3,7 @@
 # `./fais eval`, which runs every team on every map and seed as child `fais run`s.
 fais_add_library(NAME fais_eval_core ALIAS fais::eval_core
   SOURCES src/tournament.cpp
-  PUBLIC_LIBS fais::core
+  PUBLIC_LIBS fais::core fais::teams
   PRIVATE_LIBS fais::kernel_record nlohmann_json::nlohmann_json)
 fais_add_process(NAME fais_eval SOURCES src/eval_main.cpp
   LIBS fais::eval_core fais::gis_core fais::process CLI11::CLI11)

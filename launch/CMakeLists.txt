@@ -7,7 +7,7 @@ fais_add_library(NAME fais_process ALIAS fais::process
 # by `./fais run` and the multi-process tests); fais_run is `./fais run`.
 fais_add_library(NAME fais_launch ALIAS fais::launch
   SOURCES src/run.cpp src/roles.cpp src/faults.cpp src/record_folder.cpp
-  PUBLIC_LIBS fais::core fais::gis_core fais::process nlohmann_json::nlohmann_json
+  PUBLIC_LIBS fais::core fais::gis_core fais::process fais::teams nlohmann_json::nlohmann_json
   PRIVATE_LIBS fais::gis_node fais::transport fais::kernel_record fais::kernel_comms fais::kernel_core nlohmann_json::nlohmann_json)
 
 fais_add_process(NAME fais_run SOURCES src/run_main.cpp LIBS fais::launch fais::transport CLI11::CLI11)

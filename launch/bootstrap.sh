@@ -7,15 +7,28 @@ set -euo pipefail
 FAIS_ROOT=${FAIS_ROOT:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)}
 FAIS_BUILD_DIR=${FAIS_BUILD_DIR:-$FAIS_ROOT/build}
 
-# Debian 12 packages. The toolchain (what each is for is in README.md, "Dependencies"):
-FAIS_PACKAGES=(
+# Debian 12 packages (what each is for is in README.md, "Dependencies"), by what needs them: each
+# command installs only its own, so a first `./fais run` does not wait for a browser, a packet
+# analyser and another DDS (on a fresh Debian 12 those were 103 s of a 172 s install, issue 25).
+# What a run needs: the toolchain and every library the processes link.
+FAIS_RUN_PACKAGES=(
   cmake ninja-build g++ pkg-config ccache
   libfastrtps-dev libfastcdr-dev fastddsgen fastdds-tools
   libeigen3-dev libcgal-dev coinor-libipopt-dev libfann-dev libglpk-dev
-  libspdlog-dev catch2 libcli11-dev libpugixml-dev nlohmann-json3-dev libsqlite3-dev sqlite3 strace
-  iproute2 tshark cyclonedds-dev cyclonedds-tools
-  gnuplot-nox libcpp-httplib-dev chromium nodejs
+  libspdlog-dev catch2 libcli11-dev libpugixml-dev nlohmann-json3-dev libsqlite3-dev
 )
+# `fais view`: the page's bundler and its server (npm is added by fais_missing_packages).
+FAIS_VIEW_PACKAGES=(libcpp-httplib-dev nodejs)
+# `fais eval`: the plots.
+FAIS_EVAL_PACKAGES=(gnuplot-nox)
+# `fais test`: all of the above, the record's CLI, the network tests' tools, another DDS vendor
+# and the browser.
+FAIS_TEST_PACKAGES=(
+  "${FAIS_RUN_PACKAGES[@]}" "${FAIS_VIEW_PACKAGES[@]}" "${FAIS_EVAL_PACKAGES[@]}"
+  sqlite3 strace iproute2 tshark cyclonedds-dev cyclonedds-tools chromium
+)
+# The packages of the command being run (fais_bootstrap_for sets it); all by default.
+FAIS_PACKAGES=("${FAIS_TEST_PACKAGES[@]}")
 
 fais_log() { printf '[fais] %s\n' "$*" >&2; }
 
@@ -27,8 +40,8 @@ fais_missing_packages() {
     fi
   done
   # npm comes with a nodejs from elsewhere (NodeSource's conflicts with Debian's npm): ask for
-  # Debian's only when there is none.
-  command -v npm >/dev/null 2>&1 || missing+=(npm)
+  # Debian's only when there is none, and only with nodejs.
+  if [[ " ${FAIS_PACKAGES[*]} " == *" nodejs "* ]]; then command -v npm >/dev/null 2>&1 || missing+=(npm); fi
   [ ${#missing[@]} -eq 0 ] || printf '%s\n' "${missing[@]}"
 }
 
@@ -81,6 +94,9 @@ fais_install() {
   fi
   rm -f "$log"
   fais_log "installed in $((SECONDS - t0)) s"
+  # What CMake found missing before is there now: configure again, so the parts that need it
+  # (the viewer, the tests) join the build.
+  FAIS_RECONFIGURE=1
 }
 
 # Builds the given targets (default: everything). Each command builds only what it runs, so a
@@ -91,8 +107,9 @@ fais_build() {
     mkdir -p "$FAIS_BUILD_DIR"
     cmake -S "$FAIS_ROOT" -B "$FAIS_BUILD_DIR" -G Ninja ${FAIS_CMAKE_ARGS:-} >"$FAIS_BUILD_DIR/fais-configure.log" 2>&1 \
       || { cat "$FAIS_BUILD_DIR/fais-configure.log" >&2; fais_log "configure failed"; return 1; }
-  elif [ -n "${FAIS_CMAKE_ARGS:-}" ]; then
-    cmake "$FAIS_BUILD_DIR" ${FAIS_CMAKE_ARGS} >/dev/null
+  elif [ -n "${FAIS_CMAKE_ARGS:-}" ] || [ -n "${FAIS_RECONFIGURE:-}" ]; then
+    cmake "$FAIS_BUILD_DIR" ${FAIS_CMAKE_ARGS:-} >"$FAIS_BUILD_DIR/fais-configure.log" 2>&1 \
+      || { cat "$FAIS_BUILD_DIR/fais-configure.log" >&2; fais_log "configure failed"; return 1; }
   fi
   local targets=("$@") t0=$SECONDS
   # Nothing to do is the common case: ask ninja first, so a second run prints nothing and starts at once.
@@ -134,6 +151,16 @@ fais_check_node() {
     fais_log "(viewer/package.json \"engines\"); Debian 12's nodejs (18) is enough: apt-get install nodejs npm"
     return 1
   fi
+}
+
+# Chooses the packages of one command: run (also map, firesim, bench, ...), view, eval or test.
+fais_packages_for() {
+  case "$1" in
+    run) FAIS_PACKAGES=("${FAIS_RUN_PACKAGES[@]}") ;;
+    view) FAIS_PACKAGES=("${FAIS_RUN_PACKAGES[@]}" "${FAIS_VIEW_PACKAGES[@]}") ;;
+    eval) FAIS_PACKAGES=("${FAIS_RUN_PACKAGES[@]}" "${FAIS_EVAL_PACKAGES[@]}") ;;
+    *) FAIS_PACKAGES=("${FAIS_TEST_PACKAGES[@]}") ;;
+  esac
 }
 
 # Installs what is missing and builds the given targets (default: everything).

@@ -5,7 +5,7 @@ pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 find_package(CGAL REQUIRED)
 fais_add_library(NAME fais_station_core ALIAS fais::station_core
   SOURCES src/assignment.cpp src/valuation.cpp src/hull.cpp src/station.cpp
-  PUBLIC_LIBS fais::core fais::agent_core fais::predict_core
+  PUBLIC_LIBS fais::core fais::agent_core fais::predict_core fais::teams
   PRIVATE_LIBS PkgConfig::IPOPT CGAL::CGAL)
 # The station over DDS: missions said on the radio within its share (agent/wire.hpp).
 fais_add_library(NAME fais_station_node ALIAS fais::station_node

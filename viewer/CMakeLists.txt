@@ -4,13 +4,16 @@
 # on 127.0.0.1; the page is bundled here
 # from viewer/web with esbuild, from npm packages installed into the build dir (nothing is fetched
 # when the page runs, nothing generated is committed).
-pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # Debian's libcpp-httplib-dev has no CMake config
+pkg_check_modules(HTTPLIB IMPORTED_TARGET cpp-httplib)  # Debian's libcpp-httplib-dev has no CMake config
 
 find_program(FAIS_NPM npm)
 find_program(FAIS_NODE node)
-if(NOT FAIS_NPM OR NOT FAIS_NODE)
-  message(FATAL_ERROR "viewer: node and npm are needed to bundle the viewer page (Debian: apt-get install nodejs npm; "
-                      "launch/bootstrap.sh installs them). Found node='${FAIS_NODE}', npm='${FAIS_NPM}'.")
+if(NOT FAIS_NPM OR NOT FAIS_NODE OR NOT HTTPLIB_FOUND)
+  # A run needs none of it: `./fais run` installs only what a run needs, and `./fais view` and
+  # `./fais test` install these and configure again (launch/bootstrap.sh).
+  message(STATUS "viewer: not built: it needs node, npm and cpp-httplib (Debian: apt-get install nodejs npm libcpp-httplib-dev; "
+                 "./fais view installs them). Found node='${FAIS_NODE}', npm='${FAIS_NPM}', cpp-httplib: ${HTTPLIB_FOUND}.")
+  return()
 endif()
 
 fais_add_library(NAME fais_view_core ALIAS fais::view_core

@@ -65,7 +65,7 @@ Brigade::Brigade(const World& world, const RoadGraph& graph, EntityId me, Brigad
   for (const Refuge& r : world.scenario.refuges) refuges_.push_back(r.building);
   refill_points_ = refuges_;
   refill_points_.insert(refill_points_.end(), world.scenario.hydrants.begin(), world.scenario.hydrants.end());
-  if (config_.team == Team::kSampleNearest || config_.team == Team::kSampleStation) {
+  if (config_.team == teams::BrigadePolicy::kSampleNearest || config_.team == teams::BrigadePolicy::kSampleStation) {
     // One sector per brigade; the i-th brigade by id takes sector i (ADF assigns clusters to
     // agents; by id keeps it deterministic without talking).
     std::vector<EntityId> brigades;
@@ -78,11 +78,11 @@ Brigade::Brigade(const World& world, const RoadGraph& graph, EntityId me, Brigad
     const auto rank = std::find(brigades.begin(), brigades.end(), me) - brigades.begin();
     my_sector_ = sectors.count > 0 ? static_cast<int>(rank % sectors.count) : 0;
   }
-  if (config_.team == Team::kMrlHull) {
+  if (config_.team == teams::BrigadePolicy::kMrlHull) {
     const int brigades = static_cast<int>(world.scenario.count(AgentKind::kFireBrigade));
     mrl_ = std::make_unique<MrlHull>(world, std::max(1, brigades), config_.extinguish_max_l, config_.extinguish_range_mm, config_.mrl);
   }
-  if (config_.team == Team::kFais && config_.local_assignment) local_ = std::make_unique<station::Station>(world, graph, me, config_.local_station);
+  if (config_.team == teams::BrigadePolicy::kFais && config_.local_assignment) local_ = std::make_unique<station::Station>(world, graph, me, config_.local_station);
 }
 
 std::optional<agent::Mission> Brigade::mission() const {
@@ -117,7 +117,7 @@ Decision Brigade::think(const agent::Sense& sense) {
       local_->observe(sense);
     }
   }
-  if (config_.team == Team::kMrlHull) {
+  if (config_.team == teams::BrigadePolicy::kMrlHull) {
     brigades_here_ = 0;
     for (const agent::BodyState& a : sense.agents) {
       if (a.id != me_ && a.kind == AgentKind::kFireBrigade && a.position == beliefs_.self().position) ++brigades_here_;
@@ -126,8 +126,8 @@ Decision Brigade::think(const agent::Sense& sense) {
     last_path_ = decision.path;
     return decision;
   }
-  if (config_.team != Team::kFais) {
-    Decision decision = config_.team == Team::kNull ? Decision{} : decide_sample_nearest();
+  if (config_.team != teams::BrigadePolicy::kFais) {
+    Decision decision = config_.team == teams::BrigadePolicy::kNull ? Decision{} : decide_sample_nearest();
     last_path_ = decision.path;
     return decision;
   }
@@ -372,7 +372,7 @@ Decision Brigade::decide_sample_nearest() {
   }
   // B2: the station's building while it burns (ADF's sample brigade takes the allocator's target).
   std::vector<EntityId> candidates;
-  if (const auto& mission = beliefs_.mission(); config_.team == Team::kSampleStation && mission && beliefs_.cycle() <= mission->until_cycle) {
+  if (const auto& mission = beliefs_.mission(); config_.team == teams::BrigadePolicy::kSampleStation && mission && beliefs_.cycle() <= mission->until_cycle) {
     const agent::BuildingBelief* b = beliefs_.building(mission->target);
     if (b != nullptr && b->fieryness >= 1 && b->fieryness <= 3) candidates.push_back(mission->target);
   }

@@ -15,6 +15,7 @@
 #include "fais/brigade/brigade_node.hpp"
 #include "fais/core/stop_signal.hpp"
 #include "fais/gis/map_loader.hpp"
+#include "fais/teams/teams.hpp"
 #include "fais/transport/node_flags.hpp"
 
 namespace {
@@ -62,9 +63,8 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
   std::filesystem::path report_file;
   int timeout_s = 120;
   std::string strategy = "fais";
-  app.add_option("--strategy", strategy,
-                 "fais (the paper's layers), b0 (Sample-Nearest), b2 (Sample-Nearest obeying the B2 station), b3 (MRL-Hull) or null (never extinguishes)")
-      ->check(CLI::IsMember({"fais", "b0", "b2", "b3", "null"}));
+  app.add_option("--strategy", strategy, "the team whose brigade this is (fais/teams: " + fais::teams::names_text(fais::teams::names(true)) + ")")
+      ->check(CLI::IsMember(fais::teams::names(true)));
   bool with_station = false;
   std::filesystem::path station_config_file;
   app.add_option("--station-config", station_config_file,
@@ -95,11 +95,7 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
 
     const fais::Config station_config = station_config_file.empty() ? fais::Config{} : fais::Config::load(station_config_file);
     fais::brigade::BrigadeConfig brigade_config = fais::brigade::BrigadeConfig::from(config, station_config);
-    brigade_config.team = strategy == "b0"     ? fais::brigade::Team::kSampleNearest
-                          : strategy == "b2"   ? fais::brigade::Team::kSampleStation
-                          : strategy == "b3"   ? fais::brigade::Team::kMrlHull
-                          : strategy == "null" ? fais::brigade::Team::kNull
-                                               : fais::brigade::Team::kFais;
+    brigade_config.team = *fais::teams::named(strategy, "--strategy").brigade;
     fais::station::switch_off(brigade_config.local_station, without);
     fais::brigade::Brigade brigade(world, graph, me, brigade_config);
     const fais::brigade::Channels channels =

@@ -11,6 +11,7 @@
 
 #include "fais/core/error.hpp"
 #include "fais/kernel/run_record.hpp"
+#include "fais/teams/teams.hpp"
 
 namespace fais::eval {
 
@@ -18,7 +19,7 @@ namespace {
 
 constexpr std::string_view kNoiseSuffix = "-noise";
 constexpr std::string_view kWithoutPrefix = "fais-without-";
-const std::vector<std::string> kModules = {"station", "prediction", "traffic", "critical"};
+const std::span<const std::string_view> kModules = teams::modules();
 
 std::string trim(std::string_view s) {
   const auto begin = s.find_first_not_of(" \t");
@@ -63,27 +64,18 @@ Team parse_team(std::string_view name_view) {
     base.resize(base.size() - kNoiseSuffix.size());
   }
   Team team{name, {}, {}};
-  if (base == "null") {
-    team.run_args = {"--team", "null"};
-    team.description = "B-null: brigades that never extinguish";
-  } else if (base == "b0") {
-    team.run_args = {"--team", "b0"};
-    team.description = "B0 Sample-Nearest: K-means sectors, the nearest fire (strategies.md 1.1)";
-  } else if (base == "b2") {
-    team.run_args = {"--team", "b2"};
-    team.description = "B2 Sample-Station: the station gives each reported fire to the nearest free brigade";
-  } else if (base == "fais") {
-    team.run_args = {"--team", "fais"};
-    team.description = "FAIS: three-layer brigades and the FAIS station";
+  // The brigade process's teams of the one table (fais/teams); the scripted test team plays none.
+  const teams::Team* row = teams::find(base);
+  if (row != nullptr && row->brigade) {
+    team.run_args = {"--team", std::string(row->name)};
+    team.description = std::string(row->description);
   } else if (base.starts_with(kWithoutPrefix) && std::find(kModules.begin(), kModules.end(), base.substr(kWithoutPrefix.size())) != kModules.end()) {
     const std::string module = base.substr(kWithoutPrefix.size());
     team.run_args = {"--team", "fais", "--without", module};
     team.description = "FAIS with its " + module + " module switched off";
-  } else if (base == "b3") {
-    team.run_args = {"--team", "b3"};
-    team.description = "B3 MRL-Hull: fire clusters and hulls, controllability, ZJU costs, the border toward the most valuable region (strategies.md 1.2)";
   } else {
-    throw InputError("no team '" + name + "': teams are null, b0, b2, b3, fais, fais-without-MODULE (station, prediction, traffic, critical), each also with -noise");
+    throw InputError("no team '" + name + "': teams are " + teams::names_text(teams::names(true)) +
+                     ", fais-without-MODULE (station, prediction, traffic, critical), each also with -noise");
   }
   if (noise) {
     team.run_args.insert(team.run_args.end(), {"--noise", "0.2/0.2"});

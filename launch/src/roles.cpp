@@ -11,10 +11,24 @@
 #include "fais/kernel/kernel_config.hpp"
 #include "fais/launch/faults.hpp"
 #include "fais/launch/process.hpp"
+#include "fais/teams/teams.hpp"
 #include "fais/transport/endpoint.hpp"
 #include "fais/transport/participant.hpp"
 
 namespace fais::launch {
+
+namespace {
+
+/// The teams whose modules can be switched off, for a message.
+std::string names_with_modules() {
+  std::vector<std::string> out;
+  for (const teams::Team& t : teams::all()) {
+    if (t.has_modules) out.emplace_back(t.name);
+  }
+  return teams::names_text(out);
+}
+
+}  // namespace
 
 RunContext make_run_context(const World& world, const RunSettings& settings) {
   if (settings.mode != "lockstep" && settings.mode != "realtime") {
@@ -38,19 +52,18 @@ RunContext make_run_context(const World& world, const RunSettings& settings) {
   for (const AgentStart& a : world.scenario.agents) {
     if ((settings.station || runs_station(settings)) && a.kind == AgentKind::kFireStation) run.stations.insert(a.id);
   }
+  const teams::Team& team = teams::named(settings.team);
   for (const std::string& module : settings.without) {
-    if (module != "station" && module != "traffic" && module != "critical" && module != "prediction") {
+    if (std::find(teams::modules().begin(), teams::modules().end(), module) == teams::modules().end()) {
       throw InputError("--without: '" + module + "' is not a module that can be switched off (station, traffic, critical, prediction)");
     }
-    if (settings.team != "fais") throw InputError("--without " + module + ": only team fais has it (this run's team is " + settings.team + ")");
+    if (!team.has_modules) {
+      throw InputError("--without " + module + ": only team " + names_with_modules() + " has it (this run's team is " + settings.team + ")");
+    }
   }
   run.without = settings.without;
   if (!settings.station_config.empty()) run.station_config = std::filesystem::absolute(settings.station_config);
   run.drop_data = parse_drops(settings.drops);
-  if (settings.team != "scripted" && settings.team != "fais" && settings.team != "b0" && settings.team != "b2" && settings.team != "b3" &&
-      settings.team != "null") {
-    throw InputError("--team: '" + settings.team + "' is none of scripted, fais, b0, b2, b3, null");
-  }
   run.team = settings.team;
   // Read once: process_argv needs it for every agent (100 of them at a full team).
   run.map_config = std::make_shared<const Config>(gis::load_map_config(run.map_dir, run.seed));
@@ -72,8 +85,9 @@ std::string group_of(const std::string& process) { return process.starts_with("a
 std::vector<EntityId> first_brigades(const World& world, int n) {
   std::vector<EntityId> out;
   for (const auto& a : world.scenario.agents) {
-    if (static_cast<int>(out.size()) < n && a.kind == AgentKind::kFireBrigade) out.push_back(a.id);
+    if ((n == kEveryBrigade || static_cast<int>(out.size()) < n) && a.kind == AgentKind::kFireBrigade) out.push_back(a.id);
   }
+  if (n == kEveryBrigade) return out;
   if (static_cast<int>(out.size()) < n) {
     throw InputError("--agents " + std::to_string(n) + ": the scenario of " + world.map.name + " has only " +
                      std::to_string(out.size()) + " fire brigades");
@@ -89,10 +103,13 @@ void apply_niceness(const std::string& process, int pid) {
 
 bool runs_station(const RunSettings& settings) {
   if (settings.agents == 0) return false;
-  return (settings.team == "fais" && !settings.without.contains("station")) || settings.team == "b2";
+  const teams::Team& team = teams::named(settings.team);
+  return team.station != teams::StationPolicy::kNone && !settings.without.contains("station");
 }
 
-bool has_team_station(const RunContext& run) { return !run.stations.empty() && (run.team == "fais" || run.team == "b2"); }
+bool has_team_station(const RunContext& run) {
+  return !run.stations.empty() && teams::named(run.team).station != teams::StationPolicy::kNone;
+}
 
 std::vector<EntityId> team_agents(const World& world, const RunSettings& settings) {
   std::vector<EntityId> out = first_brigades(world, settings.agents);
@@ -126,7 +143,7 @@ std::filesystem::path drop_report_file(const RunContext& run, const std::string&
   return run.dir / "drops" / (process + ".json");
 }
 
-std::string brigade_executable(const RunContext& run) { return run.team != "scripted" ? "brigade" : "scripted_agent"; }
+std::string brigade_executable(const RunContext& run) { return std::string(teams::named(run.team).brigade_executable()); }
 
 std::string agent_executable(const RunContext& run, EntityId agent) {
   if (!run.stations.contains(agent)) return brigade_executable(run);

@@ -259,7 +259,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
     Process& kernel = start("kernel");
     if (!remote.contains("firesim")) start("firesim");
     if (brigades.empty()) {
-      say("no agents (--agents N starts N scripted brigades): the fire spreads unopposed");
+      say("no agents (--agents 0, or a scenario without fire brigades): the fire spreads unopposed");
     } else if (!remote.contains("agents")) {
       if (forks) {
         try {

@@ -165,7 +165,7 @@ void Station::end_missions() {
     if (cycle > m.until_cycle) return true;                // its time is up: free (the brigade drops it too)
     return !believed_burning(beliefs_, m.target);          // out: the brigade's target-out rule
   });
-  if (config_.team == StationTeam::kSampleStation) {
+  if (config_.team == teams::StationPolicy::kSampleStation) {
     // B2: a brigade that went to refill is free again only once full.
     for (const auto& [id, v] : brigades_) {
       if (v.water_l < config_.useful_shot_l || v.activity == agent::Activity::kRefilling) refilling_.insert(id);
@@ -306,9 +306,9 @@ std::vector<agent::Mission> Station::think(const agent::Sense& sense) {
   last_.free = static_cast<int>(free.size());
   std::vector<agent::Mission> out;
   if (!free.empty() && last_.fires > 0) {
-    out = config_.team == StationTeam::kSampleStation ? assign_sample(free) : assign_fais(free);
+    out = config_.team == teams::StationPolicy::kSampleStation ? assign_sample(free) : assign_fais(free);
   }
-  if (config_.team == StationTeam::kFais) {
+  if (config_.team != teams::StationPolicy::kSampleStation) {
     const auto advice = control_traffic();
     last_.advised = static_cast<int>(advice.size());
     out.insert(out.end(), advice.begin(), advice.end());

@@ -14,6 +14,7 @@
 #include "fais/predict/radiation.hpp"
 #include "fais/station/station.hpp"
 #include "fais/station/station_node.hpp"
+#include "fais/teams/teams.hpp"
 #include "fais/transport/node_flags.hpp"
 
 namespace {
@@ -46,8 +47,8 @@ int station_main(int argc, char** argv) {
   std::vector<std::string> without;
   app.add_option("--without", without, "switch a module off: traffic (traffic control), critical (the critical section)")
       ->check(CLI::IsMember({"traffic", "critical", "prediction"}));
-  app.add_option("--team", team, "fais (value, domains, Ipopt assignment) or b2 (Sample-Station: nearest free brigade per fire)")
-      ->check(CLI::IsMember({"fais", "b2"}));
+  app.add_option("--team", team, "the team whose station this is (fais/teams: " + fais::teams::names_text(fais::teams::names(false, true)) + ")")
+      ->check(CLI::IsMember(fais::teams::names(false, true)));
   app.add_option("--want", wanted, "agent id to ask for (default: any free fire station)");
   app.add_option("--map", map_dir, "the run's map folder: its config (extinguishing, tank, comms)")->required();
   app.add_option("--config", station_config_file, "the station's settings (station/station.cfg)")->required()->check(CLI::ExistingFile);
@@ -61,7 +62,7 @@ int station_main(int argc, char** argv) {
     const fais::Config config = fais::gis::load_map_config(map_dir, seed);
     const fais::Config station_config = fais::Config::load(station_config_file);
     fais::station::StationConfig settings = fais::station::StationConfig::from(config, station_config);
-    settings.team = team == "b2" ? fais::station::StationTeam::kSampleStation : fais::station::StationTeam::kFais;
+    settings.team = fais::teams::named(team).station;
     fais::station::switch_off(settings, without);
     fais::transport::Participant participant(flags.participant("station"));
     fais::agent::Session session(participant, "station", wanted);
@@ -74,7 +75,7 @@ int station_main(int argc, char** argv) {
     // network is an error at start that names the file, never a silent fallback.
     std::shared_ptr<const fais::predict::Predictor> predictor;
     std::filesystem::path networks;
-    if (settings.prediction && settings.team == fais::station::StationTeam::kFais) {
+    if (settings.prediction && settings.team == fais::teams::StationPolicy::kFais) {
       networks = settings.prediction_networks;
       if (networks.is_relative()) networks = station_config_file.parent_path() / networks;
       predictor = std::make_shared<const fais::predict::Predictor>(fais::predict::Predictor::load(networks));

@@ -22,7 +22,7 @@ constexpr int kCycles = 7;
 
 std::vector<std::string> run_argv(const std::filesystem::path& map, const std::filesystem::path& runs, int cycles = kCycles) {
   return {FAIS_RUN_EXE, "--root", FAIS_SOURCE_DIR, "--map", map.string(), "--runs", runs.string(), "--domain",
-          std::to_string(fais_test::private_domain()), "--cycles", std::to_string(cycles)};
+          std::to_string(fais_test::private_domain()), "--cycles", std::to_string(cycles), "--agents", "0"};
 }
 
 TEST_CASE("fais run brings up gis and kernel on the test map and leaves a readable run record", "[e2e][run]") {

@@ -58,7 +58,7 @@ TEST_CASE("Cyclone DDS reads kernel/score and gis/map_info of a running system",
   Process map("cyclone_map", {FAIS_CYCLONE_READER_EXE, domain, "map_info", "1", "60"}, dir / "map.jsonl", {cyclone_uri()});
   Process run("fais_run",
               {FAIS_RUN_EXE, "--root", FAIS_SOURCE_DIR, "--map", fais_test::bundled_map("sakae").string(), "--runs", (dir / "runs").string(),
-               "--domain", domain, "--cycles", std::to_string(kCycles)},
+               "--domain", domain, "--cycles", std::to_string(kCycles), "--agents", "0"},
               dir / "run.log");
   const auto run_exit = run.wait_until(std::chrono::steady_clock::now() + 120s);
   const auto map_exit = map.wait_until(std::chrono::steady_clock::now() + 10s);

@@ -63,3 +63,8 @@ fais_add_unit_test(NAME fais_predict_unit_tests
 fais_add_unit_test(NAME fais_eval_unit_tests
   SOURCES eval/test_tournament.cpp
   LIBS fais::eval_core fais::kernel_record)
+
+# fais::teams: the one table of teams.
+fais_add_unit_test(NAME fais_teams_unit_tests
+  SOURCES teams/test_teams.cpp
+  LIBS fais::teams)

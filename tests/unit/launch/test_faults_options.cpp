@@ -136,7 +136,7 @@ TEST_CASE("the run context takes the run's settings, and every process's flags f
   CHECK_THROWS_WITH(fais::launch::make_run_context(world, settings), Contains("--mode"));
 }
 
-TEST_CASE("teams: fais runs its station beside its brigades unless --without station; b2 its own; b0 none", "[launch][roles]") {
+TEST_CASE("teams: fais runs its station beside its brigades unless --without station, b2 its own, b0 none", "[launch][roles]") {
   const fais::World world = fais::gis::load_map_folder(map("sakae"));
   fais::EntityId station = fais::kNoEntity;
   for (const auto& a : world.scenario.agents) {
@@ -189,6 +189,32 @@ TEST_CASE("teams: fais runs its station beside its brigades unless --without sta
   settings.without = {"traffic"};
   CHECK_THROWS_WITH(context(), Contains("only team fais has it"));
   settings.team = "fais";
-  settings.without = {"prediction"};
+  settings.without = {"prediction"};  // a module since issue 14
+  CHECK(context().without.contains("prediction"));
+  settings.without = {"radio"};
   CHECK_THROWS_WITH(context(), Contains("not a module that can be switched off"));
+}
+
+TEST_CASE("fais run's default plays every fire brigade of the scenario and the station as team fais, --agents 0 the fires alone",
+          "[launch][roles]") {
+  const fais::World world = fais::gis::load_map_folder(map("sakae"));
+  const std::size_t brigades = world.scenario.count(fais::AgentKind::kFireBrigade);
+  REQUIRE(brigades > 3);
+  fais::launch::RunSettings settings;
+  settings.map_dir = map("sakae");
+  settings.station_config = "/opt/fais/station.cfg";
+  auto run = fais::launch::make_run_context(world, settings);
+  CHECK(run.team == "fais");
+  CHECK(run.agents.size() == brigades + 1);  // and the station
+  CHECK(fais::launch::first_brigades(world, fais::launch::kEveryBrigade).size() == brigades);
+  run.dir = "/tmp/run";
+  run.bin_dir = "/opt/fais/bin";
+  CHECK(fais::launch::process_argv(run, "agent_" + std::to_string(run.agents.front()))[0] == "/opt/fais/bin/brigade");
+
+  settings.team = "b0";  // --team T alone: every brigade, played by T
+  CHECK(fais::launch::make_run_context(world, settings).agents.size() == brigades);
+  settings.agents = 0;
+  CHECK(fais::launch::make_run_context(world, settings).agents.empty());
+  settings.team = "fais";
+  CHECK(fais::launch::make_run_context(world, settings).agents.empty());
 }

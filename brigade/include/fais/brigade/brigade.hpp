@@ -23,20 +23,15 @@
 #include "fais/core/config.hpp"
 #include "fais/core/road_graph.hpp"
 #include "fais/station/station.hpp"
+#include "fais/teams/teams.hpp"
 
 namespace fais::brigade {
 
 using agent::RoadKnowledge;  // shared with the station (agents/core)
 
-/// Who plays the brigade: FAIS (the paper's layers), B0 Sample-Nearest (strategies.md 1.1 and
-/// 1.7: the current ADF sample's fire logic, no coordination), B2 Sample-Station (B0's brigade
-/// that goes where the B2 station sends it), B3 MRL-Hull (strategies.md 1.2: MRL's clusters,
-/// hulls and costs, mrl_hull.hpp), or B-null (never extinguishes: the damage a scenario does by
-/// itself).
-enum class Team { kFais, kSampleNearest, kSampleStation, kMrlHull, kNull };
-
 struct BrigadeConfig {
-  Team team = Team::kFais;
+  /// Who decides (teams.hpp; B3's state is mrl_hull.hpp).
+  teams::BrigadePolicy team = teams::BrigadePolicy::kFais;
   int extinguish_max_l = 1000;      ///< fire.extinguish.max-sum: water per brigade per cycle
   int extinguish_range_mm = 50000;  ///< fire.extinguish.max-distance
   int tank_max_l = 15000;           ///< fire.tank.maximum

@@ -22,6 +22,9 @@ namespace fais::launch {
 
 /// The options a run's processes are built from, the same for `fais run` and for every `fais node`
 /// of that run: a node given other values plays a different run.
+/// RunSettings::agents for every fire brigade of the scenario.
+inline constexpr int kEveryBrigade = -1;
+
 struct RunSettings {
   std::filesystem::path map_dir;                  ///< a RoboCup Rescue map folder
   std::optional<std::filesystem::path> scenario;  ///< replaces map/scenario.xml
@@ -42,7 +45,9 @@ struct RunSettings {
   /// them, a node uses the defaults.
   std::string seats;
   /// Brigades: the first N fire brigades of the scenario, played by `team`.
-  int agents = 0;
+  /// -1 (the default): every fire brigade of the scenario, so a first `fais run` plays the whole
+  /// team; 0: the fires alone.
+  int agents = kEveryBrigade;
   /// Also the scenario's fire stations as scripted agents (--station) with the scripted team;
   /// teams fais and b2 run their station whenever they run brigades (runs_station).
   bool station = false;
@@ -119,7 +124,7 @@ gis::LoadOptions map_load_options(const RunSettings& settings, const std::functi
 /// The group a process belongs to for --drop and --remote: "agents" for agent_<id>, else its name.
 std::string group_of(const std::string& process);
 
-/// The brigades' ids: the first `n` fire brigades of the scenario. InputError if fewer.
+/// The brigades' ids: the first `n` fire brigades of the scenario (kEveryBrigade: all). InputError if fewer.
 std::vector<EntityId> first_brigades(const World& world, int n);
 
 /// The niceness a run gives `process`: agents 10, everything else 0 (as started). The gis, kernel

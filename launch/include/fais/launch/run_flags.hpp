@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "fais/launch/roles.hpp"
+#include "fais/teams/teams.hpp"
 
 namespace fais::launch {
 
@@ -26,8 +27,8 @@ inline void add_run_settings_flags(CLI::App& app, RunSettings& s, std::filesyste
       ->check(CLI::PositiveNumber);
   app.add_option("--mode", s.mode, node ? "the run's --mode" : "lockstep (default) or realtime")->check(CLI::IsMember({"lockstep", "realtime"}));
   app.add_option("--agents", s.agents,
-                 node ? "the run's --agents N: its brigades are the scenario's first N"
-                      : "brigades to run: the scenario's first N fire brigades, played by --team (default 0)")
+                 node ? "the run's --agents N: its brigades are the scenario's first N (default: every one, as fais run's)"
+                      : "brigades to run: the scenario's first N fire brigades, played by --team (default: every one; 0: the fires alone)")
       ->check(CLI::NonNegativeNumber);
   app.add_flag("--station", s.station,
                node ? "the run's --station" : "also run the scenario's fire stations as scripted agents (a whole team with --agents)");
@@ -57,17 +58,15 @@ inline void add_run_settings_flags(CLI::App& app, RunSettings& s, std::filesyste
                  "exec each scripted agent, each receiving the whole map over DDS, instead of forking them all from one "
                  "process that loaded it (the default: a full team starts in half the CPU)");
   }
-  app.add_option("--team", s.team,
-                 node ? "the run's --team"
-                      : "who plays the brigades: fais (default: FAIS brigades and the FAIS station), b0 (Sample-Nearest), b2 "
-                        "(Sample-Station: the B2 station and B0 brigades that obey it), b3 (MRL-Hull: fire clusters, hulls, controllability), null (brigades that never extinguish) or "
-                        "scripted (random walkers that spray what they pass: the test team)")
-      ->check(CLI::IsMember({"scripted", "fais", "b0", "b2", "b3", "null"}));
+  std::string team_help = "who plays the brigades (default fais):";
+  for (const teams::Team& t : teams::all()) team_help += std::string(" ") + std::string(t.name) + " (" + std::string(t.description) + ");";
+  team_help.back() = '.';
+  app.add_option("--team", s.team, node ? "the run's --team" : team_help)->check(CLI::IsMember(teams::names()));
   app.add_option("--without", s.without,
                  node ? "the run's --without"
                       : "switch a module of team fais off (repeatable): station (FAIS brigades alone, each assigning itself), traffic "
                         "(traffic control), critical (the critical section), prediction (the station's FANN forecast)")
-      ->check(CLI::IsMember({"station", "traffic", "critical", "prediction"}));
+      ->check(CLI::IsMember(std::vector<std::string>(teams::modules().begin(), teams::modules().end())));
   app.add_option("--station-config", s.station_config, "the FAIS station's settings (default: station/station.cfg)")->check(CLI::ExistingFile);
   app.add_option("--start-timeout", s.start_timeout_s,
                  "seconds from now by which every process must have the map and have joined (one deadline for all; default 120)")

@@ -34,14 +34,14 @@
 #include "fais/predict/features.hpp"
 #include "fais/predict/network.hpp"
 #include "fais/station/assignment.hpp"
+#include "fais/teams/teams.hpp"
 #include "fais/station/valuation.hpp"
 
 namespace fais::station {
 
-enum class StationTeam { kFais, kSampleStation };
-
 struct StationConfig {
-  StationTeam team = StationTeam::kFais;
+  /// Which allocator it runs: the FAIS station's or B2's (teams.hpp; kNone acts as kFais).
+  teams::StationPolicy team = teams::StationPolicy::kFais;
   ValuationConfig value;
   int candidates = 20;         ///< the most valuable buildings offered to the assignment
   int mission_cycles = 10;     ///< a mission's time; after it the brigade is free
