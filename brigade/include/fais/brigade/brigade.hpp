@@ -18,6 +18,8 @@
 #include "fais/agent/agent_world.hpp"
 #include "fais/brigade/collision_detector.hpp"
 #include "fais/brigade/mrl_hull.hpp"
+#include "fais/brigade/moves.hpp"
+#include "fais/brigade/policy.hpp"
 #include "fais/agent/road_knowledge.hpp"
 #include "fais/brigade/urges.hpp"
 #include "fais/core/config.hpp"
@@ -71,20 +73,7 @@ struct BrigadeConfig {
   static BrigadeConfig from(const Config& config, const Config& station_config = Config{});
 };
 
-/// Which plan the decision follows, for logs and tests.
-enum class Plan { kRest, kRefuge, kRefill, kMission, kOwnFire, kWander };
 std::string_view to_string(Plan plan);
-
-struct Decision {
-  enum class Action { kRest, kMove, kExtinguish };
-  Plan plan = Plan::kRest;
-  Action action = Action::kRest;
-  std::vector<EntityId> path;  ///< kMove: from the brigade's area to the goal
-  EntityId target = kNoEntity; ///< kExtinguish, or the building it heads for
-  int water_l = 0;             ///< kExtinguish
-  bool no_path = false;        ///< it wanted to move but no path reaches its goal
-  std::vector<std::string> rules;  ///< core rules that changed this decision, by name
-};
 
 class Brigade {
 public:
@@ -104,12 +93,12 @@ public:
   // For the core rules (core_rules.cpp).
   /// The heuristic and decision layers' choice for the current beliefs.
   Decision decide();
-  bool in_range(EntityId building) const;
+  bool in_range(EntityId building) const { return moves_.in_range(building); }
   /// Puts back every edge collision detection removed (they are guesses about jams).
   void forget_blocked_edges() { roads_.forget_blocked_edges(); }
   /// Instead of `decision` (a shot at a building it cannot see): toward the nearest road from
   /// which it would see the target; a rest (no_path) when none can be reached.
-  Decision look_closer(const Decision& decision);
+  Decision look_closer(const Decision& decision) { return moves_.look_closer(decision); }
   /// Ignores the current mission from now on (the target-out rule); a new mission is obeyed.
   void drop_mission();
   /// The mission it follows: the station's, or its own assignment's when the station is absent.
@@ -118,43 +107,19 @@ public:
   bool station_absent() const { return station_absent_; }
 
 private:
-  Decision go_to(Plan plan, EntityId goal, EntityId target);
-  Decision go_to_nearest(Plan plan, const std::vector<EntityId>& goals);
-  /// The most water it may put on `target` this cycle: min(max-sum, tank).
-  Decision shoot(Plan plan, EntityId target) const;
-  /// Toward the nearest refuge it can reach, else the nearest refill point.
-  Decision go_refill();
-  std::optional<EntityId> nearest_fire(const std::vector<int>& hops) const;
-  std::optional<EntityId> wander_goal(const std::vector<int>& hops) const;
-  bool at_refill_point() const;
-  Decision decide_sample_nearest();
-  Decision decide_mrl_hull();
-  /// Roads whose centre is within extinguishing range of the building: where to stand.
-  std::vector<EntityId> roads_in_range(EntityId building) const;
-  std::vector<EntityId> roads_within(EntityId building, int mm) const;
-
   const World& world_;
   const RoadGraph& graph_;
   EntityId me_;
   BrigadeConfig config_;
   agent::AgentWorld beliefs_;
   RoadKnowledge roads_;
+  Moves moves_;                          ///< the heuristic layer's options, over beliefs_ and roads_
+  std::unique_ptr<Policy> policy_;       ///< a baseline team's decision layer; null: FAIS's own (decide)
   CollisionDetector collisions_;
-  std::vector<EntityId> refuges_;
-  std::vector<EntityId> refill_points_;  ///< refuges and hydrants
   std::vector<EntityId> last_path_;      ///< the move sent last cycle
-  std::map<EntityId, int> visited_;      ///< area -> last cycle the brigade stood there (wander)
+  std::map<EntityId, int> visited_;      ///< area -> last cycle the brigade stood there
   std::map<std::string, int> rule_counts_;
   std::optional<agent::Mission> dropped_;  ///< a mission the core layer dropped
-  std::vector<int> sector_of_building_;      ///< B0: K-means sector per building (map order)
-  int my_sector_ = 0;                        ///< B0: this brigade's sector
-  bool refilling_ = false;                   ///< B0 and B3: refilling
-  std::unique_ptr<MrlHull> mrl_;             ///< B3: clusters, controllability, its last target
-  int brigades_here_ = 0;                    ///< B3: other brigades seen in its area (a refuge's share)
-  int refill_rate_l_ = 0;                    ///< B3: the most water a cycle at a refill point added
-  int last_water_l_ = -1;                    ///< B3: the tank last cycle
-  EntityId last_position_ = kNoEntity;       ///< B3: where it stood last cycle
-  int stuck_cycles_ = 0;                     ///< B3: cycles its moves left it where it was
   std::unique_ptr<station::Station> local_;  ///< FAIS: the station it runs itself when there is none
   bool station_absent_ = false;
   std::optional<agent::Activity> last_said_activity_;  ///< feedback: what it said it did last
