@@ -14,5 +14,3 @@ fais_add_process(NAME gis SOURCES src/gis_main.cpp LIBS fais::gis_node CLI11::CL
 # `fais map DIR`: load, validate and summarise a map folder.
 fais_add_process(NAME fais_map SOURCES src/map_main.cpp LIBS fais::gis_core)
 
-# `fais scenario --map DIR --seed S`: a scenario made for a map (issue 15).
-fais_add_process(NAME fais_scenario SOURCES src/scenario_main.cpp LIBS fais::gis_core fais::kernel_core CLI11::CLI11)

@@ -1,2 +1,3 @@
-# Tools for looking at a running system with DDS eyes.
+# Tools: looking at a running system with DDS eyes (spy), and making scenarios (scenario).
 add_subdirectory(spy)
+add_subdirectory(scenario)

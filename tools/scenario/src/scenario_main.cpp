@@ -10,53 +10,7 @@
 #include "fais/core/error.hpp"
 #include "fais/gis/map_loader.hpp"
 #include "fais/gis/scenario_maker.hpp"
-#include "fais/kernel/traffic.hpp"
-
-namespace {
-
-/// Where a crowd sent to one fire jams soonest (issue 13's traffic case, the paper's figure 5):
-/// of the buildings with two or more others in extinguishing range that open only onto roads
-/// outside that range (where a brigade told to stand need not queue for the roads at the fire;
-/// buildings hold any number), the one whose in-range roads hold the fewest brigades in the
-/// kernel's traffic model.
-struct JamSite {
-  fais::EntityId building = fais::kNoEntity;
-  int road_room = 0;  ///< brigades the in-range roads hold, both directions
-  int stands = 0;     ///< buildings in range whose doors open outside it
-};
-
-JamSite find_jam_site(const fais::World& world, const fais::Config& config) {
-  using namespace fais;
-  const double range_mm = static_cast<double>(config.get_int("fire.extinguish.max-distance", 50000));
-  const kernel::Traffic traffic(world.map, kernel::TrafficConfig::from(config));
-  std::optional<JamSite> best;
-  for (const Building& b : world.map.buildings) {
-    // Big enough to burn for a while (rcrs-model.md 1.2: fuel grows with volume).
-    if (b.use != BuildingUse::kOrdinary || b.total_area_m2() < 300) continue;
-    std::set<EntityId> in_range;
-    int room = 0;
-    for (const Road& r : world.map.roads) {
-      if (distance_mm(r.centroid, b.centroid) > range_mm) continue;
-      in_range.insert(r.id);
-      room += 2 * traffic.room(r.id)->capacity_per_direction;
-    }
-    if (in_range.empty()) continue;
-    int stands = 0;
-    for (const Building& s : world.map.buildings) {
-      if (s.id == b.id || s.use != BuildingUse::kOrdinary || distance_mm(s.centroid, b.centroid) > range_mm) continue;
-      const auto doors = s.entrances();
-      const bool outside = !doors.empty() && std::none_of(doors.begin(), doors.end(), [&](EntityId d) { return in_range.contains(d) || world.map.building(d) != nullptr; });
-      stands += outside;
-    }
-    const JamSite site{b.id, room, stands};
-    if (site.stands < 2) continue;
-    if (!best || std::pair(site.road_room, -site.stands) < std::pair(best->road_room, -best->stands)) best = site;
-  }
-  if (!best) throw InputError(world.map.name + ": no building with two or more buildings in extinguishing range that open onto roads outside it");
-  return *best;
-}
-
-}  // namespace
+#include "fais/scenario/jam_site.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"fais scenario: a scenario for a map from a seed (by default as many of each kind as the map's own)", "fais scenario"};
@@ -102,7 +56,7 @@ int main(int argc, char** argv) {
     }
     const fais::World shipped = fais::gis::load_map_folder(map_dir);
     if (jam_site) {
-      const JamSite site = find_jam_site(shipped, fais::gis::load_map_config(map_dir, std::nullopt));
+      const fais::scenario::JamSite site = fais::scenario::find_jam_site(shipped, fais::gis::load_map_config(map_dir, std::nullopt));
       std::cerr << "fais scenario: jam site " << site.building << ": its in-range roads hold " << site.road_room << " brigades, "
                 << site.stands << " buildings in range open onto other roads" << std::endl;
       spec.fires_at.insert(spec.fires_at.begin(), site.building);
