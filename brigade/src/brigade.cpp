@@ -172,7 +172,7 @@ Decision Brigade::decide() {
   if (!target) target = moves_.nearest_fire(hops);
   if (target) {
     const agent::BuildingBelief* belief = beliefs_.building(*target);
-    const bool burning = belief != nullptr && belief->fieryness >= 1 && belief->fieryness <= 3;
+    const bool burning = belief != nullptr && is_burning(belief->fieryness);
     if (burning && moves_.in_range(*target) && self.water_l > 0) return moves_.shoot(plan, *target);
     // Toward it: to where the station said to stand, else to the nearest road within range of
     // it (spraying works from outside; burning buildings are no place to stand).

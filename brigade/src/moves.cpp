@@ -96,7 +96,7 @@ std::optional<EntityId> Moves::nearest_fire(const std::vector<int>& hops) const 
     if (!node || hops[*node] < 0) continue;
     // In range counts as zero hops: a brigade at one fire does not leave it for another.
     // Infernos last: after every younger fire it can reach.
-    const bool inferno = limits_.infernos_last && beliefs_.building(fire)->fieryness == 3;
+    const bool inferno = limits_.infernos_last && beliefs_.building(fire)->fieryness == kInferno;
     const int h = (inferno ? 1'000'000 : 0) + (in_range(fire) ? 0 : hops[*node]);
     if (!best || h < best_hops) {  // fires() is by id: ties keep the lower id
       best = fire;

@@ -77,7 +77,7 @@ Decision SampleNearestPolicy::decide(const agent::Sense&, Moves& moves) {
   std::vector<EntityId> candidates;
   if (const auto& mission = beliefs.mission(); obey_station_ && mission && beliefs.cycle() <= mission->until_cycle) {
     const agent::BuildingBelief* b = beliefs.building(mission->target);
-    if (b != nullptr && b->fieryness >= 1 && b->fieryness <= 3) candidates.push_back(mission->target);
+    if (b != nullptr && is_burning(b->fieryness)) candidates.push_back(mission->target);
   }
   // Else burning buildings it knows in its sector, else all; infernos last, then the nearest.
   if (candidates.empty()) {
@@ -90,7 +90,7 @@ Decision SampleNearestPolicy::decide(const agent::Sense&, Moves& moves) {
   std::optional<EntityId> target;
   std::pair<int, double> best_key{0, 0};
   for (const EntityId fire : candidates) {
-    const std::pair<int, double> key{beliefs.building(fire)->fieryness == 3 ? 1 : 0,
+    const std::pair<int, double> key{beliefs.building(fire)->fieryness == kInferno ? 1 : 0,
                                      distance_mm(self.location, world.map.building(fire)->centroid)};
     if (!target || key < best_key) {
       target = fire;

@@ -357,7 +357,7 @@ std::vector<agent::Mission> Station::assign_fais(const std::vector<EntityId>& fr
   }
   // Infernos last (ADF's rule, strategies.md 1.1): a fieryness-3 building takes far more water
   // for what it saves; offered only after every younger fire.
-  auto inferno = [&](EntityId b) { return config_.infernos_last && beliefs_.building(b)->fieryness == 3; };
+  auto inferno = [&](EntityId b) { return config_.infernos_last && beliefs_.building(b)->fieryness == kInferno; };
   std::sort(candidates.begin(), candidates.end(), [&](const Candidate& a, const Candidate& b) {
     if (inferno(a.building) != inferno(b.building)) return !inferno(a.building);
     return a.value != b.value ? a.value > b.value : a.building < b.building;

@@ -53,7 +53,7 @@ Neighbourhood::Neighbourhood(const Map& map, double radius_m) : neighbours_(map.
 
 bool believed_burning(const agent::AgentWorld& beliefs, EntityId building) {
   const agent::BuildingBelief* b = beliefs.building(building);
-  return b != nullptr && b->fieryness >= 1 && b->fieryness <= 3;
+  return b != nullptr && is_burning(b->fieryness);
 }
 
 bool believed_unburnt(const agent::AgentWorld& beliefs, EntityId building) {

@@ -17,7 +17,7 @@ const BuildingBelief* AgentWorld::building(EntityId id) const {
 std::vector<EntityId> AgentWorld::fires() const {
   std::vector<EntityId> out;
   for (const auto& [id, b] : buildings_) {
-    if (b.fieryness >= 1 && b.fieryness <= 3) out.push_back(id);
+    if (is_burning(b.fieryness)) out.push_back(id);
   }
   return out;
 }

@@ -18,6 +18,13 @@ namespace fais {
 using EntityId = std::int32_t;
 inline constexpr EntityId kNoEntity = -1;
 
+/// Fieryness as the server reports it (rcrs-model.md 1.10): 0 unburnt, 1 heating, 2 burning,
+/// 3 inferno, 4 water-damaged, 5-7 put out after slight/moderate/severe damage, 8 burnt out.
+inline constexpr int kInferno = 3;
+/// Fieryness 1-3: a building on fire (heating, burning or inferno), the one rule everyone who
+/// reads a fieryness number uses (the fire model has its own enum, sim_fire::on_fire).
+inline constexpr bool is_burning(int fieryness) { return fieryness >= 1 && fieryness <= kInferno; }
+
 /// One side of an area's outline. An edge with a neighbour is passable (a doorway, or a link
 /// between two areas); one without is a wall.
 struct AreaEdge {

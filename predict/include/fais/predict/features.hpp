@@ -83,6 +83,6 @@ std::vector<std::string> feature_names();
 std::size_t feature_index(const std::string& name);
 
 /// Believed burning: last report fieryness 1-3.
-inline bool known_burning(const Seen& s) { return s.cycle >= 0 && s.fieryness >= 1 && s.fieryness <= 3; }
+inline bool known_burning(const Seen& s) { return s.cycle >= 0 && is_burning(s.fieryness); }
 
 }  // namespace fais::predict
