@@ -122,7 +122,10 @@ function start(data) {
   const plot = new uPlot({
     width: box.clientWidth || 800,
     height: 200,
-    scales: { x: { time: false } },
+    // At least one cycle wide: with a single cycle (live mode's first poll) uPlot's own range is
+    // narrower than the smallest step in `incrs`, it finds no step for the axis and its draw
+    // throws ('object null is not iterable' in drawAxesGrid); with none, a placeholder range.
+    scales: { x: { time: false, range: (u, min, max) => (min == null || max == null ? [0, 1] : [min, Math.max(max, min + 1)]) } },
     axes: [{ label: 'cycle', incrs: [1, 2, 5, 10, 20, 25, 50, 100, 200, 500] }, { label: 'score', size: 60 }],
     series: [{ label: 'cycle' }, { label: 'building damage score', stroke: '#c62828', width: 2 }],
     legend: { show: true },
