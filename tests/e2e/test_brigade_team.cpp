@@ -27,7 +27,7 @@ TEST_CASE("48 FAIS brigades on sakae answer every cycle, spray, refill and talk,
   const auto domain = std::to_string(fais_test::private_domain());
   const auto fais = fais_test::fais_run_to_end(dir, "fais", {"--map", sakae, "--agents", std::to_string(kBrigades), "--team", "fais", "--without", "station", "--cycles",
                                                              std::to_string(kCycles), "--seed", "1", "--domain", domain});
-  const auto null = fais_test::fais_run_to_end(dir, "null", {"--map", sakae, "--cycles", std::to_string(kCycles), "--seed", "1", "--domain", domain});
+  const auto null = fais_test::fais_run_to_end(dir, "null", {"--map", sakae, "--agents", "0", "--cycles", std::to_string(kCycles), "--seed", "1", "--domain", domain});
 
   const auto record = fais / "run.sqlite";
   const auto cycles = RunRecord::read_cycles(record);
