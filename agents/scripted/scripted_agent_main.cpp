@@ -19,6 +19,7 @@
 #include "fais/core/road_graph.hpp"
 #include "fais/core/stop_signal.hpp"
 #include "fais/agent/session.hpp"
+#include "fais/agent/think_times.hpp"
 #include "fais/transport/node_flags.hpp"
 
 namespace {
@@ -194,7 +195,7 @@ int agent_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
           command.say().push_back(utterance(1, 32, static_cast<std::uint8_t>(cycle)));
           // Radio needs a subscription; commands are ignored before kernel.agents.ignoreuntil (3),
           // so ask in each of the first cycles.
-          if (cycle <= 5) {
+          if (cycle <= fais::agent::kSubscribeUntilCycle) {
             command.change_subscription(true);
             command.subscribe({1});
           }

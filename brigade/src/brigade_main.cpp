@@ -3,7 +3,6 @@
 // saying what it found within the map's message budget. At the end it writes a JSON report: the
 // plans it followed, the core rules that fired, the messages it could not decode.
 #include <sys/resource.h>
-#include <time.h>
 
 #include <fstream>
 #include <iostream>
@@ -11,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fais/agent/session.hpp"
+#include "fais/agent/think_times.hpp"
 #include "fais/brigade/brigade.hpp"
 #include "fais/brigade/brigade_node.hpp"
 #include "fais/core/stop_signal.hpp"
@@ -23,34 +23,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
-/// This thread's CPU time: think time without the waits of a preempted process (100 brigades
-/// share 2 cores, so wall time measures the scheduler as much as the brigade).
-double thread_cpu_ms() {
-  timespec t{};
-  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
-}
-
-/// Median and worst of one brigade's think times, with the cycle of the worst.
-struct ThinkTimes {
-  std::vector<double> ms;
-  double worst_ms = 0;
-  int worst_cycle = -1;
-  void add(double t, int cycle) {
-    ms.push_back(t);
-    if (t > worst_ms) {
-      worst_ms = t;
-      worst_cycle = cycle;
-    }
-  }
-  nlohmann::json to_json() {
-    std::sort(ms.begin(), ms.end());
-    return {{"median", ms.empty() ? 0.0 : ms[ms.size() / 2]}, {"max", worst_ms}, {"max_cycle", worst_cycle}};
-  }
-};
-
-/// Radio subscriptions count from kernel.agents.ignoreuntil (3): ask in each of the first cycles.
-constexpr int kSubscribeUntilCycle = 5;
+using fais::agent::kSubscribeUntilCycle;
+using fais::agent::ThinkTimes;
+using fais::agent::thread_cpu_ms;
 
 int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
   fais::StopLatch stop;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "fais/agent/session.hpp"
+#include "fais/agent/think_times.hpp"
 #include "fais/agent/wire.hpp"
 #include "fais/core/stop_signal.hpp"
 #include "fais/gis/map_loader.hpp"
@@ -22,8 +23,7 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using namespace std::chrono_literals;
 
-/// Radio subscriptions count from kernel.agents.ignoreuntil (3): ask in each of the first cycles.
-constexpr int kSubscribeUntilCycle = 5;
+using fais::agent::kSubscribeUntilCycle;
 
 double median_of(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -101,7 +101,7 @@ int station_main(int argc, char** argv) {
     int unsaid = 0;
     int critical_cycles = 0;
     int advised = 0;
-    std::vector<double> think_ms;
+    fais::agent::ThinkTimes think_ms;
     std::vector<double> solve_iterations;
     std::map<std::string, int> solve_status;
     session.each_sense([&] { return stop.stopped(); }, std::chrono::seconds(timeout_s), [&](const fais::msg::AgentSense& wire) {
@@ -112,7 +112,7 @@ int station_main(int argc, char** argv) {
         station.unsent(command.unsent);
         session.send(command.command);
         const auto& c = station.last_cycle();
-        think_ms.push_back(c.think_ms);
+        think_ms.add(c.think_ms, c.cycle);
         said += static_cast<int>(missions.size() - command.unsent.size());
         unsaid += static_cast<int>(command.unsent.size());
         if (c.critical) ++critical_cycles;
@@ -150,7 +150,7 @@ int station_main(int argc, char** argv) {
     report["traffic_advice"] = advised;
     report["solves"] = solve_status;
     report["solve_iterations_median"] = median_of(solve_iterations);
-    report["think_ms"] = {{"median", median_of(think_ms)}, {"max", think_ms.empty() ? 0.0 : *std::max_element(think_ms.begin(), think_ms.end())}};
+    report["think_ms"] = think_ms.to_json();
     report["messages_decoded"] = station.beliefs().messages_decoded();
     report["messages_dropped"] = station.beliefs().messages_dropped();
     report["prediction"] = predictor ? networks.lexically_normal().string() : std::string("off");
