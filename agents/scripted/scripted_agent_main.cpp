@@ -236,8 +236,8 @@ int agent_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
       if (Clock::now() - last_sense > std::chrono::seconds(timeout_s)) throw fais::Error("no sense for " + std::to_string(timeout_s) + " s");
     }
     report["foreign_senses"] = session.foreign_senses();
-    if (!report_file.empty()) std::ofstream(report_file) << report.dump() << "\n";
     report["heard"] = heard;
+    if (!report_file.empty()) std::ofstream(report_file) << report.dump() << "\n";
     std::cout << "scripted_agent: " << report["senses"].size() << " senses, " << heard << " messages heard, done at " << since_start() << "\n";
     if (const std::string drops = flags.report_drops(participant); !drops.empty()) std::cout << "scripted_agent: " << drops << "\n";
     return 0;

@@ -149,7 +149,14 @@ TEST_CASE("kernel, gis and three scripted agents run 50 lockstep cycles on sakae
     REQUIRE(report["agent"] == a.want);
     REQUIRE(report["senses"].size() == kCycles);
     for (int c = 1; c <= kCycles; ++c) REQUIRE(report["senses"][static_cast<std::size_t>(c - 1)]["cycle"] == c);
-    for (const auto& sense : report["senses"]) heard_at[sense["cycle"].get<int>()] += sense["heard"].get<int>();
+    int heard = 0;
+    for (const auto& sense : report["senses"]) {
+      heard_at[sense["cycle"].get<int>()] += sense["heard"].get<int>();
+      heard += sense["heard"].get<int>();
+    }
+    // The report's total is in the file (it was set after the file was written, issue 25).
+    REQUIRE(report.contains("heard"));
+    CHECK(report["heard"].get<int>() == heard);
   }
   // From the first cycle commands count, every agent answered in time.
   for (const auto& row : r.cycles) {
