@@ -24,15 +24,7 @@ using Action = Decision::Action;
 constexpr EntityId kMe = 500;
 constexpr EntityId kStation = 900;
 
-fais::World grid_world() {
-  fais::World w;
-  w.map = fais_test::grid::grid_map();
-  w.scenario.refuges.push_back(fais::Refuge{200});
-  w.scenario.hydrants.push_back(108);
-  w.scenario.agents.push_back({kStation, fais::AgentKind::kFireStation, 200});  // a station it hears
-  w.scenario.agents.push_back({kMe, fais::AgentKind::kFireBrigade, 100});
-  return w;
-}
+fais::World grid_world() { return fais_test::grid::grid_world(kMe, kStation); }
 
 BrigadeConfig config() {
   BrigadeConfig c;

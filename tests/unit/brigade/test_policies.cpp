@@ -21,14 +21,6 @@ using Action = Decision::Action;
 
 constexpr EntityId kMe = 500;
 
-fais::World grid_world() {
-  fais::World w;
-  w.map = fais_test::grid::grid_map();
-  w.scenario.refuges.push_back(fais::Refuge{200});
-  w.scenario.hydrants.push_back(108);
-  w.scenario.agents.push_back({kMe, fais::AgentKind::kFireBrigade, 100});
-  return w;
-}
 
 struct Fixture {
   explicit Fixture(fais::teams::BrigadePolicy policy) {
@@ -37,7 +29,7 @@ struct Fixture {
     c.extinguish_range_mm = 20'000;
     brigade = std::make_unique<Brigade>(world, graph, kMe, c);
   }
-  fais::World world = grid_world();
+  fais::World world = fais_test::grid::grid_world(kMe);
   fais::RoadGraph graph{world.map};
   std::unique_ptr<Brigade> brigade;
 

@@ -55,4 +55,16 @@ inline fais::Map grid_map() {
   return map;
 }
 
+/// The grid as a world for a brigade `me` standing on road 100: building 200 the refuge, road
+/// 108 a hydrant; `station` (kNoEntity: none) a fire station in building 200.
+inline fais::World grid_world(EntityId me, EntityId station = kNoEntity) {
+  fais::World w;
+  w.map = grid_map();
+  w.scenario.refuges.push_back(fais::Refuge{kBuilding});
+  w.scenario.hydrants.push_back(108);
+  if (station != kNoEntity) w.scenario.agents.push_back({station, fais::AgentKind::kFireStation, kBuilding});  // a station it hears
+  w.scenario.agents.push_back({me, fais::AgentKind::kFireBrigade, 100});
+  return w;
+}
+
 }  // namespace fais_test::grid
