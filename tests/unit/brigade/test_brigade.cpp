@@ -9,7 +9,7 @@
 // (25.5 m) it cannot.
 #include <catch2/catch.hpp>
 
-#include "../common/grid_map.hpp"
+#include "grid_sense.hpp"
 #include "fais/brigade/brigade.hpp"
 
 namespace {
@@ -38,15 +38,7 @@ struct Fixture {
   fais::RoadGraph graph{world.map};
   Brigade brigade{world, graph, kMe, config()};
 
-  Sense at(int cycle, EntityId position, int water = 15000) const {
-    Sense s;
-    s.cycle = cycle;
-    s.self.id = kMe;
-    s.self.position = position;
-    s.self.location = world.map.area(position)->centroid;
-    s.self.water_l = water;
-    return s;
-  }
+  Sense at(int cycle, EntityId position, int water = 15000) const { return fais_test::grid::sense_at(world, kMe, cycle, position, water); }
 };
 
 fais::agent::HeardMessage from_station(const std::vector<fais::agent::Record>& records) {

@@ -9,14 +9,13 @@
 // (strategies.md 1.2), with 1000 L a cycle and a 15 000 L tank.
 #include <catch2/catch.hpp>
 
-#include "../common/grid_map.hpp"
+#include "grid_sense.hpp"
 #include "fais/brigade/brigade.hpp"
 
 namespace {
 
 using namespace fais::brigade;
 using fais::EntityId;
-using fais::agent::Sense;
 using Action = Decision::Action;
 
 constexpr EntityId kMe = 500;
@@ -34,14 +33,7 @@ struct Fixture {
   std::unique_ptr<Brigade> brigade;
 
   Decision at(int cycle, EntityId position, int water, int damage = 0) {
-    Sense s;
-    s.cycle = cycle;
-    s.self.id = kMe;
-    s.self.position = position;
-    s.self.location = world.map.area(position)->centroid;
-    s.self.water_l = water;
-    s.self.damage = damage;
-    return brigade->think(s);
+    return brigade->think(fais_test::grid::sense_at(world, kMe, cycle, position, water, damage));
   }
 };
 
