@@ -6,6 +6,16 @@
 
 namespace fais::brigade {
 
+namespace {
+
+/// Cycles its moves left it where it was before B3 counts itself stuck and sprays what is in
+/// range (StuckFireBrigadeActionStrategy, strategies.md 1.2).
+constexpr int kStuckCycles = 3;
+/// At a hydrant B3 refills to min(this many full shots, 2/3 of the tank) (strategies.md 1.2).
+constexpr int kHydrantShots = 3;
+
+}  // namespace
+
 MrlHullPolicy::MrlHullPolicy(const World& world, EntityId me, int extinguish_max_l, int extinguish_range_mm, MrlConfig config)
     : me_(me),
       mrl_(world, std::max(1, static_cast<int>(world.scenario.count(AgentKind::kFireBrigade))), extinguish_max_l, extinguish_range_mm, config) {}
@@ -33,8 +43,8 @@ Decision MrlHullPolicy::choose(Moves& moves) {
   last_position_ = here;
   last_water_l_ = self.water_l;
 
-  // Hurt: to a refuge (moveToRefugeIfDamagedOrTankIsEmpty), as B0 does at damage 100.
-  if (self.damage >= 100) {
+  // Hurt: to a refuge (moveToRefugeIfDamagedOrTankIsEmpty), as B0 does.
+  if (self.damage >= kBaselineHurtDamage) {
     Decision d = moves.go_to_nearest(Plan::kRefuge, moves.refuges());
     if (!d.no_path) return d;
   }
@@ -44,7 +54,7 @@ Decision MrlHullPolicy::choose(Moves& moves) {
   if (refilling_) {
     const int two_thirds = limits.tank_max_l * 2 / 3;
     const int enough = at_refuge ? std::min(limits.tank_max_l, std::max(two_thirds, limits.tank_max_l + refill_rate_l_ - brigades_here_ * refill_rate_l_))
-                                 : std::min(3 * limits.extinguish_max_l, two_thirds);
+                                 : std::min(kHydrantShots * limits.extinguish_max_l, two_thirds);
     if (at_refill && self.water_l >= enough) {
       refilling_ = false;
     } else if (at_refill) {
@@ -57,7 +67,7 @@ Decision MrlHullPolicy::choose(Moves& moves) {
   }
   // Stuck (StuckFireBrigadeActionStrategy): anything burning in range, heating before burning
   // before inferno, then the nearest.
-  if (stuck_cycles_ >= 3) {
+  if (stuck_cycles_ >= kStuckCycles) {
     std::optional<EntityId> best;
     std::pair<int, double> best_key{0, 0};
     for (const EntityId fire : beliefs.fires()) {

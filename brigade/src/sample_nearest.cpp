@@ -56,8 +56,8 @@ Decision SampleNearestPolicy::decide(const agent::Sense&, Moves& moves) {
     }
     return best;
   };
-  // Rest at a refuge when badly hurt (damage >= 100).
-  if (self.damage >= 100) {
+  // Rest at a refuge when badly hurt.
+  if (self.damage >= kBaselineHurtDamage) {
     if (const auto refuge = nearest_of(moves.refuges())) return walk(Plan::kRefuge, *refuge, kNoEntity, false);
   }
   // Refill from one full shot or less, to a full tank; refuges first, then hydrants.

@@ -16,6 +16,10 @@ namespace fais::brigade {
 
 struct BrigadeConfig;
 
+/// The damage from which a baseline brigade rests at a refuge: the ADF sample's (and MRL's)
+/// threshold, strategies.md 1.1 and 1.2; the FAIS brigade has its own urges (urges.hpp).
+inline constexpr int kBaselineHurtDamage = 100;
+
 class Policy {
 public:
   virtual ~Policy() = default;
