@@ -169,7 +169,14 @@ pid_t ForkClient::fork(const std::vector<std::string>& argv, const std::filesyst
       std::count(line.begin(), line.end(), '\t') != static_cast<std::ptrdiff_t>(argv.size())) {
     throw Error("fork server: an argument of " + (argv.empty() ? std::string("?") : argv[0]) + " holds a tab or a newline");
   }
-  write_all(requests_, line + "\n");
+  try {
+    write_all(requests_, line + "\n");
+  } catch (const Error&) {
+    // A server that is gone closes its end of the pipe: the write fails (EPIPE) or the answer
+    // never comes (below), by timing. Either way, say that it ended and how.
+    const auto status = server_.wait_until(std::chrono::steady_clock::now() + std::chrono::seconds(1));
+    throw Error("fork server ended (" + (status ? status->describe() : std::string("still running")) + ") before forking " + argv[0]);
+  }
   for (;;) {
     if (const auto eol = pending_.find('\n'); eol != std::string::npos) {
       const std::string answer = pending_.substr(0, eol);
