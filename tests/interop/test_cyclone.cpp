@@ -4,14 +4,9 @@
 
 #include <catch2/catch.hpp>
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <set>
-#include <thread>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -19,6 +14,7 @@
 #include "e2e.hpp"
 #include "fais/kernel/run_record.hpp"
 #include "fais/transport/participant.hpp"
+#include "fais/transport/participant_qos.hpp"
 #include "run_to_end.hpp"
 
 namespace {
@@ -104,18 +100,8 @@ TEST_CASE("Cyclone DDS reads kernel/score and gis/map_info of a running system",
 
 namespace {
 
-/// Whether a socket on this host binds UDP `port` (a bind to it fails).
-bool udp_port_bound(int port) {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
-  if (fd < 0) return false;
-  sockaddr_in address{};
-  address.sin_family = AF_INET;
-  address.sin_addr.s_addr = htonl(INADDR_ANY);
-  address.sin_port = htons(static_cast<std::uint16_t>(port));
-  const bool bound = ::bind(fd, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0;
-  ::close(fd);
-  return bound;
-}
+/// Whether a socket on this host binds UDP `port` (transport::udp_port_free's bind fails).
+bool udp_port_bound(int port) { return !fais::transport::udp_port_free(static_cast<std::uint32_t>(port)); }
 
 /// The discovery port of participant `id` on `domain` (RTPS 9.6.1.1 with the default port numbers).
 int discovery_port(int domain, int id) { return 7400 + 250 * domain + 10 + 2 * id; }
@@ -163,9 +149,9 @@ TEST_CASE("agents join with a Cyclone DDS participant and a Fast DDS spy on the 
   const auto seated = std::chrono::steady_clock::now() + 20s;
   while (!(udp_port_bound(discovery_port(domain, 0)) && udp_port_bound(discovery_port(domain, fais::transport::kFirstToolId))) &&
          std::chrono::steady_clock::now() < seated) {
-    REQUIRE_FALSE(cyclone.poll().has_value());
+    // Waits on the strangers' exit (each must stay for the whole run) for 20 ms between looks.
+    REQUIRE_FALSE(cyclone.wait_until(std::chrono::steady_clock::now() + 20ms).has_value());
     REQUIRE_FALSE(spy.poll().has_value());
-    std::this_thread::sleep_for(20ms);  // polling a condition with a deadline, not synchronising
   }
   REQUIRE(udp_port_bound(discovery_port(domain, 0)));
   REQUIRE(udp_port_bound(discovery_port(domain, fais::transport::kFirstToolId)));
