@@ -52,8 +52,8 @@ long status_field(int pid, const std::string& key) {
   return -1;
 }
 
-/// The scripted agents among the children of `parent`, by pid: exec'd ones are called
-/// scripted_agent, forked ones agent_<id> (fork_server.hpp); the fork server is not an agent.
+/// The agents among the children of `parent`, by pid: exec'd ones are called scripted_agent,
+/// brigade or station, forked ones agent_<id> (fork_server.hpp); the fork server is not an agent.
 std::vector<int> agent_children(int parent) {
   struct Entry {
     int pid;
@@ -71,7 +71,7 @@ std::vector<int> agent_children(int parent) {
     const auto open = line.find('(');
     if (close == std::string::npos || open == std::string::npos) continue;
     const std::string comm = line.substr(open + 1, close - open - 1);
-    if (comm != "scripted_agent" && !comm.starts_with("agent_")) continue;
+    if (comm != "scripted_agent" && comm != "brigade" && comm != "station" && !comm.starts_with("agent_")) continue;
     std::ifstream cmdline(e.path() / "cmdline");
     const std::string args((std::istreambuf_iterator<char>(cmdline)), std::istreambuf_iterator<char>());
     std::istringstream rest(line.substr(close + 2));
@@ -112,10 +112,10 @@ std::optional<double> agent_cpu_per_cycle(const std::filesystem::path& log, int 
 
 int bench_scale(const std::filesystem::path& maps, const ScaleBenchOptions& options) {
   const auto base = std::filesystem::temp_directory_path() / ("fais-bench-scale-" + std::to_string(::getpid()));
-  std::printf("scale: one `fais run --station` per case, lockstep, scripted brigades and the fire station talking each cycle, seed 7, "
+  std::printf("scale: one `fais run --station` per case, lockstep, the team's brigades and the fire station talking each cycle, seed 7, "
               "%u cores\n",
               std::thread::hardware_concurrency());
-  std::printf("%-6s %6s %6s | %8s %8s %8s | %9s %9s %9s | %8s %7s %9s | %6s %6s %6s %6s %6s %6s\n", "map", "agents", "cycles",
+  std::printf("%-8s %-6s %6s %6s | %8s %8s %8s | %9s %9s %9s | %8s %7s %9s | %6s %6s %6s %6s %6s %6s\n", "team", "map", "agents", "cycles",
               "first_s", "run_s", "cyc/s", "dgram/cyc", "kB/cyc", "samp/cyc", "rss_MB", "threads", "cpu_ms/c", "sense", "cmds",
               "sims", "merge", "total", "p95");
   int failures = 0;
@@ -124,7 +124,7 @@ int bench_scale(const std::filesystem::path& maps, const ScaleBenchOptions& opti
     std::filesystem::remove_all(runs);
     const std::vector<std::string> argv = {launch::sibling_executable("fais_run").string(), "--root", FAIS_SOURCE_DIR, "--map",
                                            (maps / c.map).string(), "--runs", runs.string(), "--agents", std::to_string(c.agents),
-                                           "--cycles", std::to_string(c.cycles), "--seed", "7", "--station", "--team", "scripted"};
+                                           "--cycles", std::to_string(c.cycles), "--seed", "7", "--station", "--team", c.team};
     std::filesystem::create_directories(runs);
     const auto t0 = Clock::now();
     launch::Process p("fais_run", argv, runs / "fais_run.log");
@@ -160,7 +160,7 @@ int bench_scale(const std::filesystem::path& maps, const ScaleBenchOptions& opti
     }
     const Loopback at_end = loopback();
     if (!exit || !exit->ok() || folder.empty()) {
-      std::printf("%-6s %6d %6d | fais run failed; see %s\n", c.map.c_str(), c.agents, c.cycles, (runs / "fais_run.log").c_str());
+      std::printf("%-8s %-6s %6d %6d | fais run failed; see %s\n", c.team.c_str(), c.map.c_str(), c.agents, c.cycles, (runs / "fais_run.log").c_str());
       ++failures;
       continue;
     }
@@ -215,9 +215,14 @@ int bench_scale(const std::filesystem::path& maps, const ScaleBenchOptions& opti
       if (name.rfind("agent_", 0) == 0 && e.path().extension() == ".log") {
         if (auto v = agent_cpu_per_cycle(e.path(), static_cast<int>(rows.size()))) cpu.push_back(*v);
       }
+      // A thinking team's agents report their think time's CPU (agent/think_times.hpp).
+      if (name.rfind("agent_", 0) == 0 && e.path().extension() == ".json") {
+        const json report = json::parse(std::ifstream(e.path()), nullptr, false);
+        if (!report.is_discarded() && report.contains("think_cpu_ms")) cpu.push_back(report["think_cpu_ms"].value("median", 0.0));
+      }
     }
-    std::printf("%-6s %6d %6d | %8.2f %8.2f %8.1f | %9.0f %9.1f %9.0f | %8.1f %7.0f %9.2f | %6.1f %6.1f %6.1f %6.1f %6.1f %6.1f\n",
-                c.map.c_str(), c.agents, c.cycles, r.value("first_cycle_s", 0.0), r.value("duration_s", 0.0),
+    std::printf("%-8s %-6s %6d %6d | %8.2f %8.2f %8.1f | %9.0f %9.1f %9.0f | %8.1f %7.0f %9.2f | %6.1f %6.1f %6.1f %6.1f %6.1f %6.1f\n",
+                c.team.c_str(), c.map.c_str(), c.agents, c.cycles, r.value("first_cycle_s", 0.0), r.value("duration_s", 0.0),
                 kernel_ms > 0 ? 1000.0 * cycles_done / kernel_ms : 0.0,
                 static_cast<double>(at_end.packets - first.packets) / n, static_cast<double>(at_end.bytes - first.bytes) / n / 1024.0,
                 (written + taken) / n, median(rss), median(threads), median(cpu), median(sense), median(commands), median(sims),
@@ -241,7 +246,7 @@ int bench_scale(const std::filesystem::path& maps, const ScaleBenchOptions& opti
   std::printf("columns: first_s launch to cycle 1 and run_s the whole fais run (wall); cyc/s over the kernel's cycle times; "
               "dgram/cyc and kB/cyc loopback traffic per cycle after cycle 1 (the whole machine's); samp/cyc DDS samples the "
               "kernel writes and takes per cycle; rss_MB, threads per agent process (median of each agent's peak); cpu_ms/c an "
-              "agent's CPU per cycle (median); kernel phase medians in ms (sense, commands = the wait for the last agent, "
+              "agent's CPU per cycle (median; a thinking team's: its think time's median CPU from its report); kernel phase medians in ms (sense, commands = the wait for the last agent, "
               "simulators, merge, total) and the 95th percentile of total\n");
   if (!options.keep) std::filesystem::remove_all(base);
   return failures == 0 ? 0 : 1;
