@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "fais/station/assignment.hpp"
+#include "fais/station/lp_assigner.hpp"
 #include "stats.hpp"
 
 namespace fais::bench {

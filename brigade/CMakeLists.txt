@@ -2,7 +2,7 @@
 fais_add_library(NAME fais_brigade_core ALIAS fais::brigade_core
   SOURCES src/collision_detector.cpp src/urges.cpp src/moves.cpp src/brigade.cpp src/core_rules.cpp src/policy.cpp
           src/sample_nearest.cpp src/sectors.cpp src/mrl_hull.cpp src/mrl_hull_policy.cpp
-  PUBLIC_LIBS fais::core fais::agent_core fais::station_core
+  PUBLIC_LIBS fais::core fais::agent_core fais::mission_core
   PRIVATE_LIBS Eigen3::Eigen)
 # The brigade over DDS: kernel/sense in, agent/command out, feedback packed to comms.cfg.
 fais_add_library(NAME fais_brigade_node ALIAS fais::brigade_node

@@ -13,7 +13,7 @@ BrigadeConfig BrigadeConfig::from(const Config& config, const Config& station_co
   c.extinguish_max_l = config.get_int("fire.extinguish.max-sum", c.extinguish_max_l);
   c.extinguish_range_mm = config.get_int("fire.extinguish.max-distance", c.extinguish_range_mm);
   c.tank_max_l = config.get_int("fire.tank.maximum", c.tank_max_l);
-  c.urges.useful_shot_l = std::max(1, c.extinguish_max_l / 3);
+  c.urges.useful_shot_l = station::useful_shot_of(config);
   c.feedback_interval = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.feedback-interval", c.feedback_interval)));
   c.relay_fires_cycles = std::max<int>(0, static_cast<int>(config.get_int("fais.brigade.relay-fires", c.relay_fires_cycles)));
   const std::string planner = config.get_string("fais.brigade.planner", "bfs");
@@ -28,9 +28,8 @@ BrigadeConfig BrigadeConfig::from(const Config& config, const Config& station_co
   c.collision.strikes = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.collision.strikes", c.collision.strikes)));
   c.collision.block_cycles = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.collision.block-cycles", c.collision.block_cycles)));
   // The same valuation and assignment as the station's: brigades that take over agree with it.
-  c.local_station = station::StationConfig::from(config, station_config);
-  c.local_station.infernos_last = c.infernos_last || c.local_station.infernos_last;
-  c.local_station.exact_only = true;
+  c.local_missions = station::MissionConfig::from(config, station_config);
+  c.local_missions.infernos_last = c.infernos_last || c.local_missions.infernos_last;
   const char* materials[3] = {"wooden", "steel", "concrete"};
   for (std::size_t m = 0; m < 3; ++m) {
     const std::string key = std::string("resq-fire.") + materials[m];
@@ -78,41 +77,34 @@ Brigade::Brigade(const World& world, const RoadGraph& graph, EntityId me, Brigad
       collisions_(config.collision) {
   roads_.set_planner(config_.planner);
   if (config_.team == teams::BrigadePolicy::kFais && config_.local_assignment) {
-    local_ = std::make_unique<station::Station>(world, graph, me, config_.local_station);
+    // The exact min-cost flow (the planner's default solver): the LP's optimum, ~20x faster.
+    planner_.emplace(world, graph, beliefs_, roads_, me, config_.local_missions);
   }
 }
 
 std::optional<agent::Mission> Brigade::mission() const {
-  if (!station_absent_ || !local_) return beliefs_.mission();
-  const auto it = local_->missions().find(me_);
-  if (it == local_->missions().end()) return std::nullopt;
+  if (!station_absent_ || !planner_) return beliefs_.mission();
+  const auto it = planner_->missions().find(me_);
+  if (it == planner_->missions().end()) return std::nullopt;
   return it->second;
 }
 
 Decision Brigade::think(const agent::Sense& sense) {
   beliefs_.update(sense);
   const int cycle = sense.cycle;
-  for (const auto& [road, belief] : beliefs_.roads()) {
-    if (belief.state == agent::RoadState::kClosed) {
-      roads_.mark_closed(road, belief.seen_cycle);
-    } else {
-      roads_.mark_open(road);
-    }
-  }
+  roads_.follow(beliefs_);
   visited_[beliefs_.self().position] = cycle;
-  if (local_) {
+  if (planner_) {
     // The station is absent when the scenario has none, or nothing from it decoded lately.
     const bool has_station = world_.scenario.count(AgentKind::kFireStation) > 0;
     const int heard = beliefs_.station_heard_cycle();
     station_absent_ = !has_station || (heard < 0 ? cycle > config_.station_silence_cycles : cycle - heard > config_.station_silence_cycles);
-    const auto mine = local_->missions().find(me_);
-    const bool busy = mine != local_->missions().end() && cycle <= mine->second.until_cycle;
-    // Its own assignment only when it may need a mission: the rest of the time it just listens.
-    if (station_absent_ && !busy) {
-      local_->think(sense);
-    } else {
-      local_->observe(sense);
-    }
+    // Its own assignment only when it may need a mission (none still in time when the cycle
+    // began): the rest of the time it just listens.
+    const auto mine = planner_->missions().find(me_);
+    const bool busy = mine != planner_->missions().end() && cycle <= mine->second.until_cycle;
+    planner_->observe();
+    if (station_absent_ && !busy) planner_->plan();
   }
   if (policy_) {
     // A baseline team's brigade: its own decision layer, no core rules, no collision detection.

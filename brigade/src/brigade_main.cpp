@@ -46,8 +46,7 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
                  "the station's settings (station/station.cfg), for its own assignment when there is no station")
       ->check(CLI::ExistingFile);
   std::vector<std::string> without;
-  app.add_option("--without", without, "switch a module of its own assignment off (when there is no station): traffic, critical")
-      ->check(CLI::IsMember({"traffic", "critical", "prediction"}));
+  app.add_option("--without", without, "switch a module of its own assignment off (when there is no station): traffic, critical");
   app.add_flag("--with-station", with_station, "a FAIS station runs: it keeps its share of the radio (fais.station.radio-share)");
   app.add_option("--want", wanted, "agent id to ask for (default: any free fire brigade)");
   app.add_option("--map", map_dir, "the run's map folder: its config (extinguishing, tank, comms)")->required();
@@ -71,7 +70,7 @@ int brigade_main(int argc, char** argv, fais::agent::Preloaded* preloaded) {
     const fais::Config station_config = station_config_file.empty() ? fais::Config{} : fais::Config::load(station_config_file);
     fais::brigade::BrigadeConfig brigade_config = fais::brigade::BrigadeConfig::from(config, station_config);
     brigade_config.team = *fais::teams::named(strategy, "--strategy").brigade;
-    fais::station::switch_off(brigade_config.local_station, without);
+    fais::station::switch_off(brigade_config.local_missions, without, false);
     fais::brigade::Brigade brigade(world, graph, me, brigade_config);
     const fais::brigade::Channels channels =
         fais::agent::channels_from(config, fais::agent::radio_share(config, world, with_station, false));

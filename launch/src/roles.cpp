@@ -193,8 +193,9 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
     add({"--strategy", run.team, "--want", id, "--map", run.map_dir.string(), "--seed", std::to_string(run.seed), "--report",
          (run.dir / (process + ".json")).string(), "--timeout", "120"});
     if (has_team_station(run)) add({"--with-station"});
+    // Its own planner has no prediction (only the station runs the network).
     for (const std::string& module : run.without) {
-      if (module != "station") add({"--without", module});
+      if (module != "station" && module != "prediction") add({"--without", module});
     }
     if (run.team == "fais" && !run.station_config.empty()) add({"--station-config", run.station_config.string()});
     const FlowLimit flow = agent_flow_limit(*run.map_config, run.mode);

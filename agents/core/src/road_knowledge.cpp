@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "fais/agent/agent_world.hpp"
+
 namespace fais::agent {
 
 RoadKnowledge::RoadKnowledge(const RoadGraph& graph, int closed_memory) : graph_(graph), closed_memory_(closed_memory) {}
@@ -34,9 +36,9 @@ bool RoadKnowledge::is_blocked(EntityId from, EntityId to, int cycle) const {
   return it != blocked_until_.end() && cycle < it->second;
 }
 
-RoadGraph::ArcMask RoadKnowledge::mask(int cycle, std::span<const EntityId> exempt) const {
+RoadGraph::ArcMask RoadKnowledge::mask(int cycle, std::span<const EntityId> exempt, bool with_blocked_edges) const {
   RoadGraph::ArcMask blocked;
-  if (closed_.empty() && blocked_until_.empty()) return blocked;  // nothing known: every arc
+  if (closed_.empty() && (blocked_until_.empty() || !with_blocked_edges)) return blocked;  // nothing known: every arc
   blocked.assign(graph_.arc_count(), false);
   // An arc into a closed area is closed; leaving one is allowed (the agent may stand in it).
   for (const auto& [area, seen] : closed_) {
@@ -50,6 +52,7 @@ RoadGraph::ArcMask RoadKnowledge::mask(int cycle, std::span<const EntityId> exem
       if (const auto in = graph_.arc_between(neighbour, area)) blocked[*in] = true;
     }
   }
+  if (!with_blocked_edges) return blocked;
   for (const auto& [arc, until] : blocked_until_) {
     if (cycle < until) blocked[arc] = true;
   }
@@ -91,6 +94,21 @@ std::vector<int> RoadKnowledge::hops_from(EntityId from, int cycle) const {
 RoadGraph::Reach RoadKnowledge::reach_from(EntityId from, int cycle) const {
   const EntityId exempt[] = {from};
   return graph_.bfs_reach(from, mask(cycle, exempt));
+}
+
+RoadGraph::Reach RoadKnowledge::shared_reach_from(EntityId from, int cycle) const {
+  const EntityId exempt[] = {from};
+  return graph_.bfs_reach(from, mask(cycle, exempt, false));
+}
+
+void RoadKnowledge::follow(const AgentWorld& beliefs) {
+  for (const auto& [road, belief] : beliefs.roads()) {
+    if (belief.state == RoadState::kClosed) {
+      mark_closed(road, belief.seen_cycle);
+    } else {
+      mark_open(road);
+    }
+  }
 }
 
 }  // namespace fais::agent

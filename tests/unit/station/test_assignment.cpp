@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "fais/station/assignment.hpp"
+#include "fais/station/lp_assigner.hpp"
 
 using fais::station::AssignmentProblem;
 using fais::station::exact_assignment;

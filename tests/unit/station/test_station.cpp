@@ -174,8 +174,7 @@ TEST_CASE("without a station each brigade runs the station's assignment on what 
   const fais::RoadGraph graph(world.map);
   fais::brigade::BrigadeConfig bc;
   bc.extinguish_range_mm = 5'000;  // from a road it reaches only the building above it
-  bc.local_station.critical_cycles = 0;
-  bc.local_station.exact_only = true;
+  bc.local_missions.critical_cycles = 0;
   fais::brigade::Brigade west(world, graph, 500, bc);
   fais::brigade::Brigade east(world, graph, 501, bc);
   // Both hear the same: the two fires, and each other's state.

@@ -24,7 +24,7 @@
 #include "fais/brigade/urges.hpp"
 #include "fais/core/config.hpp"
 #include "fais/core/road_graph.hpp"
-#include "fais/station/station.hpp"
+#include "fais/station/mission_planner.hpp"
 #include "fais/teams/teams.hpp"
 
 namespace fais::brigade {
@@ -44,8 +44,9 @@ struct BrigadeConfig {
   bool collision_detection = true;
   CollisionConfig collision;
   /// Without a station (none in the scenario, killed, or out of earshot: no radio), each FAIS
-  /// brigade runs the station's valuation and assignment on its own world model and obeys its own
-  /// answer (issue 13, item 8). Deterministic: brigades that know the same agree.
+  /// brigade runs the station's mission planner (valuation, domains, the exact assignment) on its
+  /// own world model and obeys its own answer (issue 13, item 8). Deterministic: brigades that
+  /// know the same agree.
   bool local_assignment = true;
   /// Feedback at set intervals (paper, section 4.1): its own state and the fires it sees are said
   /// every this many cycles, and at once when what it does changes; news (what changed) always
@@ -64,7 +65,8 @@ struct BrigadeConfig {
   RoadKnowledge::Planner planner = RoadKnowledge::Planner::kBfs;
   /// The station counts absent when nothing from it decoded for this many cycles.
   int station_silence_cycles = 10;
-  station::StationConfig local_station;
+  /// Its own planner's settings: the station's (station/station.cfg), its infernos-last rule.
+  station::MissionConfig local_missions;
   /// B3 MRL-Hull's constants (the material ones from the map's resq-fire keys).
   MrlConfig mrl;
   /// From the map's config (resq-fire keys, rcrs-model.md 1.9); the rest keep their defaults.
@@ -120,7 +122,8 @@ private:
   std::map<EntityId, int> visited_;      ///< area -> last cycle the brigade stood there
   std::map<std::string, int> rule_counts_;
   std::optional<agent::Mission> dropped_;  ///< a mission the core layer dropped
-  std::unique_ptr<station::Station> local_;  ///< FAIS: the station it runs itself when there is none
+  /// FAIS: the station's planner over its own beliefs and roads, run when there is no station.
+  std::optional<station::MissionPlanner> planner_;
   bool station_absent_ = false;
   std::optional<agent::Activity> last_said_activity_;  ///< feedback: what it said it did last
 };

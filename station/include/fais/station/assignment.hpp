@@ -12,10 +12,11 @@
 // the polytope is integral; Ipopt (an interior-point method) solves the relaxation, and where ties
 // leave it inside an optimal face, an exact min-cost flow on the pairs the LP kept (its support)
 // picks an integral optimum of the same cost (../shared/reference/toolchain.md 16, 16a).
+// This header and min_cost_flow.cpp are the exact half, DDS- and Ipopt-free (a brigade planning
+// alone solves with it); the Ipopt LP is lp_assigner.hpp, the station's.
 
 #include <cstdint>
-#include <map>
-#include <memory>
+#include <functional>
 #include <span>
 #include <string>
 #include <utility>
@@ -65,42 +66,13 @@ std::vector<std::size_t> prune_pairs(const AssignmentProblem& problem);
 /// cost. `only`: the pairs to use (indices); empty: all.
 Assignment exact_assignment(const AssignmentProblem& problem, std::span<const std::size_t> only = {});
 
-struct LpOptions {
-  double support_threshold = 1e-3;  ///< x above this is in the support
-  bool warm_start = true;
-  bool prune = true;
-};
-
-/// Tunes this process's allocator for repeated solves (LpAssigner's MUMPS work arrays): large
-/// blocks stay in the heap instead of being mapped and unmapped each factorization. A process
-/// that solves every cycle (the station, the bench) calls it once at start.
-void keep_solver_memory();
-
-/// The relaxed LP solved with Ipopt, warm-started from the previous solve's primal and dual
-/// values of the pairs, brigades and buildings that are still there (by key).
-class LpAssigner {
-public:
-  explicit LpAssigner(LpOptions options = {});
-  ~LpAssigner();
-  LpAssigner(LpAssigner&&) noexcept;
-  LpAssigner& operator=(LpAssigner&&) noexcept;
-  Assignment solve(const AssignmentProblem& problem);
-  /// The Ipopt options set on every solve, for logs and the bench.
-  static std::vector<std::pair<std::string, std::string>> ipopt_options();
-
-private:
-  struct Application;  // Ipopt's, made and initialised once
-  LpOptions options_;
-  std::unique_ptr<Application> application_;
-  std::map<std::pair<std::int64_t, std::int64_t>, std::pair<double, double>> pair_start_;  ///< x, z
-  std::map<std::int64_t, double> brigade_start_;   ///< constraint multipliers
-  std::map<std::int64_t, double> building_start_;
-};
-
 /// A random instance for tests and the bench: brigades and buildings at random places in a 3 km
 /// square, needs 1-4, each brigade reaching a random 30-100% of the buildings, distances straight
 /// lines, rounded to 100 m in half the instances (ties).
 AssignmentProblem random_assignment_problem(std::uint64_t seed, int brigades, int buildings);
+
+/// Solves one assignment problem (the exact min-cost flow, or the station's LP).
+using AssignmentSolver = std::function<Assignment(const AssignmentProblem&)>;
 
 /// Every constraint holds for `a` on `problem`: for tests and the bench. Empty: it does; else the
 /// first violation, named.

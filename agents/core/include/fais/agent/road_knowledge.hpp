@@ -14,6 +14,8 @@
 
 namespace fais::agent {
 
+class AgentWorld;
+
 class RoadKnowledge {
 public:
   /// `graph` must outlive this object (the agent's graph of the static map). A closure not seen
@@ -54,12 +56,22 @@ public:
   /// What one breadth-first search from `from` reaches over what may be open at `cycle`
   /// (RoadGraph::bfs_reach): the station's domain of a brigade (issue 13, item 3).
   RoadGraph::Reach reach_from(EntityId from, int cycle) const;
+  /// The same over the closures alone, without the edges this agent's collision detection took
+  /// out: what every agent that heard the same news believes. The mission planner's domains use
+  /// it, so a brigade planning alone agrees with the others (and with a station) on who reaches
+  /// what; its own jam guesses only shape its own paths.
+  RoadGraph::Reach shared_reach_from(EntityId from, int cycle) const;
+
+  /// Takes the road beliefs of `beliefs` (what the agent saw and heard): closed roads leave the
+  /// graph at the cycle they were seen closed, open ones come back. Once per cycle, after the
+  /// beliefs took the sense; the brigade and the station keep their roads so.
+  void follow(const AgentWorld& beliefs);
 
   const RoadGraph& graph() const { return graph_; }
 
 private:
   /// Arcs to leave out at `cycle`; arcs into the `exempt` areas stay (where the agent is, its goals).
-  RoadGraph::ArcMask mask(int cycle, std::span<const EntityId> exempt) const;
+  RoadGraph::ArcMask mask(int cycle, std::span<const EntityId> exempt, bool with_blocked_edges = true) const;
 
   const RoadGraph& graph_;
   int closed_memory_;
