@@ -16,9 +16,10 @@ fais_add_library(NAME fais_station_core ALIAS fais::station_core
   SOURCES src/lp_assigner.cpp src/station.cpp
   PUBLIC_LIBS fais::mission_core fais::predict_core
   PRIVATE_LIBS PkgConfig::IPOPT)
-# The station over DDS: missions said on the radio within its share (agent/wire.hpp).
+# The station over DDS: missions said on the radio within its share (agent/wire.hpp); StationNode
+# is the whole process (configure, run, stop, its report), station_main.cpp parses and calls it.
 fais_add_library(NAME fais_station_node ALIAS fais::station_node
   SOURCES src/station_node.cpp
-  PUBLIC_LIBS fais::station_core fais::agent_session)
-fais_add_process(NAME station SOURCES src/station_main.cpp
-  LIBS fais::station_node fais::agent_session fais::gis_core CLI11::CLI11 nlohmann_json::nlohmann_json)
+  PUBLIC_LIBS fais::station_core fais::agent_session CLI11::CLI11 nlohmann_json::nlohmann_json
+  PRIVATE_LIBS fais::gis_core)
+fais_add_process(NAME station SOURCES src/station_main.cpp LIBS fais::station_node)

@@ -1,14 +1,12 @@
 // The core layer's rule base (paper, section 4.3), as data: each rule names the special case it
-// handles. Add a rule here, with a test in tests/unit/brigade/test_brigade.cpp.
+// handles, and `fais.brigade.rule.NAME: false` switches it off. Add a rule here, with its key in
+// brigade/brigade.cfg and a test in tests/unit/brigade/test_brigade.cpp.
 #include "fais/brigade/core_rules.hpp"
 
 #include <array>
 
 namespace fais::brigade {
 namespace {
-
-/// A report this old, of a building the brigade cannot see itself, no longer justifies water.
-constexpr int kStaleShotCycles = 2;
 
 const std::array<CoreRule, 3> kRules = {{
     {"trapped",
@@ -42,7 +40,7 @@ const std::array<CoreRule, 3> kRules = {{
      [](const CoreRuleContext& c) {
        if (c.decision.action != Decision::Action::kExtinguish) return false;
        const agent::BuildingBelief* b = c.brigade.beliefs().building(c.decision.target);
-       return b != nullptr && !b->seen_by_me && c.brigade.beliefs().cycle() - b->seen_cycle > kStaleShotCycles;
+       return b != nullptr && !b->seen_by_me && c.brigade.beliefs().cycle() - b->seen_cycle > c.brigade.config().stale_shot_cycles;
      },
      [](CoreRuleContext& c) {
        // Go and look instead of wasting a shot; if it cannot get closer, spray on the report.

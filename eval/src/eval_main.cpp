@@ -1,90 +1,17 @@
-// fais_eval: `./fais eval`, a tournament. Every team on every map and seed, each run the whole
-// system (`fais run`, lockstep) in a folder of its own under OUT/runs, then the results page
-// (OUT/results.md), every run's figures (OUT/runs.csv) and a plot of the score over cycles per
-// map (OUT/plots/MAP.png, gnuplot). A run whose record is already complete in OUT is read, not
-// run again (--fresh runs it anew), so an interrupted tournament goes on where it stopped.
+// fais_eval: `./fais eval`, a tournament (fais/eval/scheduler.hpp): every team on every map and
+// seed, each run the whole system in lockstep; a results table and plots.
 #include <CLI/CLI.hpp>
-#include <chrono>
-#include <cstdlib>
-#include <fstream>
-#include <iomanip>
 #include <iostream>
-#include <set>
-#include <sstream>
 
 #include "fais/core/error.hpp"
 #include "fais/core/stop_signal.hpp"
-#include "fais/core/world.hpp"
-#include "fais/eval/tournament.hpp"
-#include "fais/gis/map_loader.hpp"
-#include "fais/gis/scenario_maker.hpp"
-#include "fais/launch/process.hpp"
-
-namespace {
-
-namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-using namespace std::chrono_literals;
-
-void write_file(const fs::path& file, const std::string& text) {
-  std::ofstream out(file);
-  out << text;
-  if (!out) throw fais::Error(file.string() + ": cannot be written");
-}
-
-/// The one run folder `fais run --runs FOLDER` made, if it finished (summary.json).
-std::optional<fs::path> finished_record(const fs::path& folder) {
-  if (!fs::is_directory(folder)) return std::nullopt;
-  std::optional<fs::path> found;
-  for (const auto& entry : fs::directory_iterator(folder)) {
-    if (entry.is_directory() && fs::exists(entry.path() / "summary.json") && fs::exists(entry.path() / "run.sqlite")) {
-      if (!found || entry.path().filename() > found->filename()) found = entry.path();
-    }
-  }
-  return found;
-}
-
-std::string minutes(double seconds) {
-  std::ostringstream out;
-  if (seconds < 90) {
-    out << static_cast<int>(seconds + 0.5) << " s";
-  } else {
-    out << static_cast<int>(seconds / 60 + 0.5) << " min";
-  }
-  return out.str();
-}
-
-}  // namespace
+#include "fais/eval/scheduler.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"fais eval: every team on every map and seed, each the whole system in lockstep; a results table and plots",
                "fais eval"};
-  std::string root = ".";
-  std::string teams_text = "null,b0,b2,fais";
-  std::vector<std::string> map_dirs;
-  std::string seeds_text = "1-5";
-  std::string out_text;
-  int cycles = 200;
-  int agents = -1;
-  bool fresh = false;
-  int run_timeout_s = 900;
-  std::string scenarios = "shipped";
-  app.add_option("--root", root, "the FAIS source tree (set by ./fais)");
-  app.add_option("--teams", teams_text, "comma-separated teams: null, b0, b2, b3, fais, fais-without-MODULE (station, prediction, traffic, critical), each also with -noise (0.2/0.2)")
-      ->capture_default_str();
-  app.add_option("--maps", map_dirs, "map folders (e.g. maps/sakae maps/kobe)")->required()->check(CLI::ExistingDirectory);
-  app.add_option("--seeds", seeds_text, "seeds: A-B, A,B,C or a mix")->capture_default_str();
-  app.add_option("--out", out_text, "results folder (default: runs/eval-TEAMS in the source tree)");
-  app.add_option("--cycles", cycles, "cycles per run")->check(CLI::PositiveNumber)->capture_default_str();
-  app.add_option("--agents", agents, "brigades per run (default: every fire brigade of each map's scenario)")->check(CLI::NonNegativeNumber);
-  app.add_option("--scenarios", scenarios,
-                 "shipped (each map's own scenario), generated (per seed S a scenario made as `fais scenario --map DIR --seed S` "
-                 "makes it; the map is named MAP-gen) or both")
-      ->check(CLI::IsMember({"shipped", "generated", "both"}))
-      ->capture_default_str();
-  app.add_flag("--fresh", fresh, "run again runs whose complete record is already in the results folder");
-  app.add_option("--run-timeout", run_timeout_s, "seconds one run may take before it is stopped and counted as failed")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+  fais::eval::TournamentSettings settings;
+  fais::eval::add_tournament_options(app, settings);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -93,150 +20,7 @@ int main(int argc, char** argv) {
   fais::StopLatch stop;
   fais::StopSignal signals([&](int) { stop.stop(); });
   try {
-    const std::vector<fais::eval::Team> teams = fais::eval::parse_teams(teams_text);
-    const std::vector<std::uint64_t> seeds = fais::eval::parse_seeds(seeds_text);
-    const fs::path out = fs::absolute(out_text.empty() ? fs::path(root) / "runs" / "eval" : fs::path(out_text)).lexically_normal();
-    fs::create_directories(out / "plots");
-
-    struct MapCase {
-      fs::path dir;
-      std::string name;  ///< the folder's name, with "-gen" for made scenarios
-      int agents = 0;
-      bool generated = false;
-    };
-    std::vector<MapCase> maps;
-    std::set<std::string> names;
-    for (const std::string& dir : map_dirs) {
-      const fs::path folder = fs::absolute(dir).lexically_normal();
-      const fais::World shipped = fais::gis::load_map_folder(folder);
-      const int brigades = agents >= 0 ? agents : static_cast<int>(shipped.scenario.count(fais::AgentKind::kFireBrigade));
-      for (const bool generated : {false, true}) {
-        if (generated ? scenarios == "shipped" : scenarios == "generated") continue;
-        MapCase m{folder, folder.filename().string() + (generated ? "-gen" : ""), brigades, generated};
-        if (!names.insert(m.name).second) throw fais::InputError("--maps: two folders named '" + folder.filename().string() + "'");
-        if (generated) {
-          // One scenario per seed, made before any run: the same tournament, the same scenarios.
-          fs::create_directories(out / "scenarios");
-          for (const std::uint64_t seed : seeds) {
-            fais::gis::ScenarioSpec spec;
-            spec.seed = seed;
-            const fais::Scenario made = fais::gis::make_scenario(shipped.map, shipped.scenario, spec);
-            write_file(out / "scenarios" / (m.name + "-seed" + std::to_string(seed) + ".xml"), fais::gis::scenario_xml(made));
-          }
-        }
-        maps.push_back(m);
-      }
-    }
-
-    std::ostringstream command;
-    command << "./fais eval --teams " << teams_text << " --maps";
-    for (const std::string& dir : map_dirs) command << ' ' << fs::relative(fs::absolute(dir), fs::absolute(root)).generic_string();
-    command << " --seeds " << seeds_text << " --cycles " << cycles;
-    if (scenarios != "shipped") command << " --scenarios " << scenarios;
-    if (agents >= 0) command << " --agents " << agents;
-
-    const fs::path fais_run = fais::launch::sibling_executable("fais_run");
-    const std::size_t total = maps.size() * seeds.size() * teams.size();
-    std::cerr << "[eval] " << total << " runs: " << teams.size() << " teams x " << maps.size() << " maps x " << seeds.size()
-              << " seeds, " << cycles << " cycles each; results in " << out.string() << std::endl;
-    std::vector<fais::eval::RunOutcome> outcomes;
-    std::vector<std::string> failures;
-    std::size_t done = 0;
-    double seconds_run = 0;
-    std::size_t runs_timed = 0;
-    // Map, then seed, then team: a tournament cut short still has every team on the seeds it reached.
-    for (const MapCase& m : maps) {
-      for (const std::uint64_t seed : seeds) {
-        for (const fais::eval::Team& team : teams) {
-          if (stop.stopped()) throw fais::Error("interrupted; the complete runs are kept in " + out.string() + " and a new `fais eval` with the same folder goes on from there");
-          ++done;
-          const fs::path folder = fais::eval::run_folder(out, team.name, m.name, seed);
-          std::optional<fs::path> record = fresh ? std::nullopt : finished_record(folder);
-          const std::string what = team.name + " on " + m.name + " seed " + std::to_string(seed);
-          if (!record) {
-            fs::remove_all(folder);
-            fs::create_directories(folder);
-            std::vector<std::string> args = {fais_run.string(), "--root", root, "--runs", folder.string(), "--map", m.dir.string(),
-                                             "--agents", std::to_string(m.agents), "--cycles", std::to_string(cycles),
-                                             "--seed", std::to_string(seed)};
-            if (m.generated) {
-              args.insert(args.end(), {"--scenario", (out / "scenarios" / (m.name + "-seed" + std::to_string(seed) + ".xml")).string()});
-            }
-            args.insert(args.end(), team.run_args.begin(), team.run_args.end());
-            const auto t0 = Clock::now();
-            std::optional<fais::launch::Process> started;
-            try {
-              started.emplace("fais run", args, folder / "fais_run.log");
-            } catch (const fais::Error& e) {
-              // One run that cannot start is one failed run: the tournament goes on.
-              failures.push_back(what + ": " + e.what());
-              std::cerr << "[eval] " << done << "/" << total << " " << what << ": " << e.what() << std::endl;
-              continue;
-            }
-            fais::launch::Process& run = *started;
-            std::optional<fais::launch::ExitStatus> status;
-            const auto deadline = t0 + std::chrono::seconds(run_timeout_s);
-            while (!status && !stop.stopped() && Clock::now() < deadline) status = run.wait_until(std::min(deadline, Clock::now() + 200ms));
-            if (!status) {
-              run.stop();
-              if (stop.stopped()) continue;  // the check at the loop's top says so
-              failures.push_back(what + ": stopped after " + std::to_string(run_timeout_s) + " s (" + (folder / "fais_run.log").string() + ")");
-              std::cerr << "[eval] " << done << "/" << total << " " << what << ": timed out" << std::endl;
-              continue;
-            }
-            const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
-            seconds_run += seconds;
-            ++runs_timed;
-            record = finished_record(folder);
-            if (status->code != 0 || !record) {
-              failures.push_back(what + ": fais run failed (" + (folder / "fais_run.log").string() + ")");
-              std::cerr << "[eval] " << done << "/" << total << " " << what << ": failed, see " << (folder / "fais_run.log").string() << std::endl;
-              continue;
-            }
-          }
-          outcomes.push_back(fais::eval::read_outcome(*record, team.name, m.name, seed));
-          const double per_run = runs_timed > 0 ? seconds_run / static_cast<double>(runs_timed) : 0;
-          std::cerr << "[eval] " << done << "/" << total << " " << what << ": score " << std::fixed << std::setprecision(4)
-                    << outcomes.back().score << std::defaultfloat;
-          if (runs_timed > 0) std::cerr << "; about " << minutes(per_run * static_cast<double>(total - done)) << " left";
-          std::cerr << std::endl;
-        }
-      }
-    }
-
-    std::vector<std::string> map_names;
-    for (const MapCase& m : maps) map_names.push_back(m.name);
-    write_file(out / "runs.csv", fais::eval::runs_csv(outcomes, out));
-    std::string page = fais::eval::results_markdown(outcomes, map_names, teams, seeds, command.str());
-    if (!failures.empty()) {
-      page += "\n## Runs that failed\n\n";
-      for (const std::string& f : failures) page += "- " + f + "\n";
-    }
-    write_file(out / "results.md", page);
-    for (const MapCase& m : maps) {
-      const std::string data = fais::eval::score_curves(outcomes, m.name, teams);
-      std::vector<std::string> columns;
-      std::istringstream header(data.substr(0, data.find('\n')));
-      std::string column;
-      header >> column;  // "cycle"
-      while (header >> column) columns.push_back(column);
-      if (columns.empty()) continue;
-      const fs::path data_file = out / "plots" / (m.name + ".dat");
-      const fs::path script = out / "plots" / (m.name + ".gp");
-      write_file(data_file, data);
-      write_file(script, fais::eval::plot_script(m.name, data_file, out / "plots" / (m.name + ".png"), columns));
-      const std::string gnuplot = "gnuplot '" + script.string() + "' 2>'" + (out / "plots" / (m.name + ".gnuplot.log")).string() + "'";
-      if (std::system(gnuplot.c_str()) != 0) {
-        std::cerr << "[eval] gnuplot failed on " << script.string() << " (its log is beside it); the table is written" << std::endl;
-      }
-    }
-    std::cout << page;
-    std::cerr << "[eval] results: " << (out / "results.md").string() << ", runs: " << (out / "runs.csv").string() << ", plots: "
-              << (out / "plots").string() << std::endl;
-    return failures.empty() ? 0 : 1;
-  } catch (const fais::Error& e) {
-    std::cerr << "fais eval: " << e.what() << std::endl;
-    return 2;
+    return fais::eval::run_tournament(settings, [&] { return stop.stopped(); });
   } catch (const std::exception& e) {
     std::cerr << "fais eval: " << e.what() << std::endl;
     return 2;

@@ -63,6 +63,7 @@ RunContext make_run_context(const World& world, const RunSettings& settings) {
   }
   run.without = settings.without;
   if (!settings.station_config.empty()) run.station_config = std::filesystem::absolute(settings.station_config);
+  if (!settings.brigade_config.empty()) run.brigade_config = std::filesystem::absolute(settings.brigade_config);
   run.drop_data = parse_drops(settings.drops);
   run.team = settings.team;
   // Read once: process_argv needs it for every agent (100 of them at a full team).
@@ -198,6 +199,7 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
       if (module != "station" && module != "prediction") add({"--without", module});
     }
     if (run.team == "fais" && !run.station_config.empty()) add({"--station-config", run.station_config.string()});
+    if (!run.brigade_config.empty()) add({"--config", run.brigade_config.string()});
     const FlowLimit flow = agent_flow_limit(*run.map_config, run.mode);
     add({"--flow-limit", std::to_string(flow.bytes) + "/" + std::to_string(flow.period_ms)});
   } else if (process.starts_with("agent_")) {

@@ -159,6 +159,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
   if (options.cycles) r["options"]["cycles"] = *options.cycles;
   if (!run.without.empty()) r["options"]["without"] = run.without;
   if (has_team_station(run)) r["options"]["station_config"] = run.station_config.string();
+  if (!run.brigade_config.empty()) r["options"]["brigade_config"] = run.brigade_config.string();
   r["faults"] = {{"noise", options.noise}, {"drop", run.drop_data}, {"kill", options.kills}, {"events", json::array()}};
   r["started"] = local_time("%Y-%m-%dT%H:%M:%S%z");
   r["status"] = "running";

@@ -1,5 +1,18 @@
 #include "fais/station/station_node.hpp"
 
+#include <algorithm>
+#include <chrono>
+#include <fstream>
+#include <iostream>
+#include <map>
+
+#include "fais/agent/session.hpp"
+#include "fais/agent/think_times.hpp"
+#include "fais/gis/map_loader.hpp"
+#include "fais/predict/radiation.hpp"
+#include "fais/station/station.hpp"
+#include "fais/teams/teams.hpp"
+
 namespace fais::station {
 
 StationCommand to_command(EntityId me, int cycle, const std::vector<agent::Mission>& missions, const agent::Channels& channels,
@@ -16,6 +29,157 @@ StationCommand to_command(EntityId me, int cycle, const std::vector<agent::Missi
     if (i < missions.size()) out.unsent.push_back(missions[i]);
   }
   return out;
+}
+
+namespace {
+double median_of(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+}  // namespace
+
+void add_station_options(CLI::App& app, StationNodeOptions& o) {
+  app.add_option("--without", o.without, "switch a module off: traffic (traffic control), critical (the critical section), prediction")
+      ->check(CLI::IsMember({"traffic", "critical", "prediction"}));
+  app.add_option("--team", o.team, "the team whose station this is (fais/teams: " + teams::names_text(teams::names(false, true)) + ")")
+      ->check(CLI::IsMember(teams::names(false, true)));
+  app.add_option("--want", o.wanted, "agent id to ask for (default: any free fire station)");
+  app.add_option("--map", o.map_dir, "the run's map folder: its config (extinguishing, tank, comms)")->required();
+  app.add_option("--config", o.config_file, "the station's settings (station/station.cfg)")->required()->check(CLI::ExistingFile);
+  app.add_option("--seed", o.seed, "the run's seed");
+  app.add_option("--report", o.report_file, "JSON report written at the end");
+  app.add_option("--cache", o.cache_dir, "view-factor cache folder, as the fire simulator's (prediction's radiation input; default: none)");
+  app.add_option("--timeout", o.timeout_s, "seconds without a sense before giving up");
+  transport::add_node_flags(app, o.flags);
+}
+
+struct StationNode::State {
+  Config config;
+  std::optional<transport::Participant> participant;
+  std::optional<agent::Session> session;
+  World world;
+  EntityId me = kNoEntity;
+  std::optional<RoadGraph> graph;
+  std::optional<Station> station;
+  std::shared_ptr<const predict::Predictor> predictor;
+  std::filesystem::path networks;
+  agent::Channels channels;
+  int senses = 0;
+  int said = 0;
+  int unsaid = 0;
+  int critical_cycles = 0;
+  int advised = 0;
+  agent::ThinkTimes think_ms;
+  std::vector<double> solve_iterations;
+  std::map<std::string, int> solve_status;
+};
+
+StationNode::StationNode() : state_(std::make_unique<State>()) { keep_solver_memory(); }
+StationNode::~StationNode() = default;
+
+void StationNode::configure(const StationNodeOptions& options) {
+  using namespace std::chrono_literals;
+  using Clock = std::chrono::steady_clock;
+  options_ = options;
+  State& s = *state_;
+  s.config = gis::load_map_config(options_.map_dir, options_.seed);
+  const Config station_config = Config::load(options_.config_file);
+  StationConfig settings = StationConfig::from(s.config, station_config);
+  settings.team = teams::named(options_.team).station;
+  switch_off(settings, options_.without);
+  s.participant.emplace(options_.flags.participant("station"));
+  s.session.emplace(*s.participant, "station", options_.wanted);
+  agent::Joined joined = agent::start_agent(*s.participant, *s.session, nullptr, msg::AGENT_KIND_FIRE_STATION, "station",
+                                            options_.flags.start_deadline(60s), [&] { return stop_.stopped(); });
+  s.world = std::move(joined.world);
+  s.me = joined.me;
+  s.graph.emplace(s.world.map);
+  // The prediction module: loaded before the first cycle, so that a missing or mismatched
+  // network is an error at start that names the file, never a silent fallback.
+  if (settings.prediction && settings.team == teams::StationPolicy::kFais) {
+    s.networks = settings.prediction_networks;
+    if (s.networks.is_relative()) s.networks = options_.config_file.parent_path() / s.networks;
+    s.predictor = std::make_shared<const predict::Predictor>(predict::Predictor::load(s.networks));
+  }
+  std::cout << "station: controls agent " << s.me << " as team " << options_.team << "; prediction: "
+            << (s.predictor ? "FANN networks from " + s.networks.lexically_normal().string() : std::string("off"));
+  for (const auto& module : options_.without) std::cout << "; without " << module;
+  std::cout << std::endl;
+  s.station.emplace(s.world, *s.graph, s.me, settings);
+  if (s.predictor) {
+    // The networks' radiant inputs: the fire simulator's view factors for this map and seed.
+    const auto t0 = Clock::now();
+    s.station->set_predictor(s.predictor, predict::radiation_of(s.world, s.config, options_.seed.value_or(s.world.seed), options_.cache_dir));
+    std::cout << "station: radiation table for prediction in " << std::chrono::duration<double, std::milli>(Clock::now() - t0).count()
+              << " ms" << std::endl;
+  }
+  s.channels = agent::channels_from(s.config, agent::radio_share(s.config, s.world, true, true));
+  std::cout << "station: radio budget " << s.channels.radio.budget.max_total_bytes << " bytes per cycle on channel "
+            << s.channels.radio.channel << std::endl;
+}
+
+void StationNode::run() {
+  State& s = *state_;
+  Station& station = *s.station;
+  s.session->each_sense([&] { return stop_.stopped(); }, std::chrono::seconds(options_.timeout_s), [&](const msg::AgentSense& wire) {
+    ++s.senses;
+    const agent::Sense sense = agent::from_wire(wire);
+    const auto missions = station.think(sense);
+    auto command = to_command(s.me, sense.cycle, missions, s.channels, sense.cycle <= agent::kSubscribeUntilCycle);
+    station.unsent(command.unsent);
+    s.session->send(command.command);
+    const auto& c = station.last_cycle();
+    s.think_ms.add(c.think_ms, c.cycle);
+    s.said += static_cast<int>(missions.size() - command.unsent.size());
+    s.unsaid += static_cast<int>(command.unsent.size());
+    if (c.critical) ++s.critical_cycles;
+    if (!c.assignment.status.empty()) {
+      ++s.solve_status[c.assignment.status];
+      s.solve_iterations.push_back(c.assignment.iterations);
+    }
+    s.advised += c.advised;
+    if (!missions.empty() || c.critical) {
+      std::cout << "station: cycle " << c.cycle << ": " << c.fires << " fires known, " << c.free << " free brigades, " << c.candidates
+                << " candidates, " << missions.size() - command.unsent.size() << " missions said";
+      if (!command.unsent.empty()) std::cout << " (" << command.unsent.size() << " over the budget)";
+      if (c.advised > 0) std::cout << ", " << c.advised << " told where to stand (traffic)";
+      if (c.predicted_ignitions >= 0) std::cout << ", " << c.predicted_ignitions << " predicted to ignite within 3 cycles";
+      if (c.critical) std::cout << ", critical section";
+      if (!c.assignment.status.empty()) {
+        std::cout << ", ipopt " << c.assignment.status << " in " << c.assignment.iterations << " iterations, " << c.assignment.pairs_solved
+                  << " pairs, support " << c.assignment.support;
+      }
+      std::cout << ", " << c.think_ms << " ms" << std::endl;
+    }
+    for (const auto& m : missions) {
+      if (m.stand == kNoEntity) continue;
+      std::cout << "station: cycle " << c.cycle << ": brigade " << m.brigade << " jammed near building " << m.target << ": stand in "
+                << m.stand << " until cycle " << m.until_cycle << std::endl;
+    }
+  });
+  if (!options_.report_file.empty()) std::ofstream(options_.report_file) << report().dump(2) << "\n";
+  std::cout << "station: " << s.senses << " senses, " << s.said << " missions said, " << s.unsaid << " over the budget; prediction "
+            << (s.predictor ? "on" : "off") << std::endl;
+}
+
+nlohmann::json StationNode::report() const {
+  const State& s = *state_;
+  nlohmann::json report;
+  report["agent"] = s.me;
+  report["team"] = options_.team;
+  report["senses"] = s.senses;
+  report["missions_said"] = s.said;
+  report["missions_over_budget"] = s.unsaid;
+  report["critical_cycles"] = s.critical_cycles;
+  report["traffic_advice"] = s.advised;
+  report["solves"] = s.solve_status;
+  report["solve_iterations_median"] = median_of(s.solve_iterations);
+  report["think_ms"] = s.think_ms.to_json();
+  report["messages_decoded"] = s.station ? s.station->beliefs().messages_decoded() : 0;
+  report["messages_dropped"] = s.station ? s.station->beliefs().messages_dropped() : 0;
+  report["prediction"] = s.predictor ? s.networks.lexically_normal().string() : std::string("off");
+  return report;
 }
 
 }  // namespace fais::station

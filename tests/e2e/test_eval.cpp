@@ -78,7 +78,13 @@ TEST_CASE("fais eval runs every team on every seed and tables the records, and r
   CHECK(png.substr(1, 3) == "PNG");
 
   // Again on the same folder: nothing is run (the records stay as they were), the same table.
-  const auto record_time = std::filesystem::last_write_time(out / "runs" / "b0" / "test-seed1");
+  std::map<std::filesystem::path, std::filesystem::file_time_type> record_times;
+  for (const auto& team : {"null", "b0"}) {
+    for (const auto& seed : {"test-seed1", "test-seed2"}) {
+      const auto folder = out / "runs" / team / seed;
+      record_times[folder] = std::filesystem::last_write_time(folder);
+    }
+  }
   {
     Process again("fais_eval", eval_argv(out), dir / "again.log", env);
     const auto exit = again.wait_until(std::chrono::steady_clock::now() + 60s);
@@ -87,8 +93,10 @@ TEST_CASE("fais eval runs every team on every seed and tables the records, and r
     REQUIRE(exit->ok());
   }
   CHECK(read_file(out / "results.md") == md);
-  CHECK(std::filesystem::last_write_time(out / "runs" / "b0" / "test-seed1") == record_time);
-  CHECK_THAT(read_file(dir / "again.log"), !Catch::Contains("left"));  // no run was timed
+  for (const auto& [folder, time] : record_times) {
+    INFO(folder);
+    CHECK(std::filesystem::last_write_time(folder) == time);  // not run again
+  }
 }
 
 TEST_CASE("fais eval refuses a team it does not have, naming it", "[e2e][eval]") {

@@ -267,3 +267,56 @@ TEST_CASE("relay-fires: fires it heard of lately and does not see are said after
     CHECK(fires_said(brigade.feedback(brigade.think(f.at(14, 100)))).empty());
   }
 }
+
+TEST_CASE("brigade/brigade.cfg lists every fais.brigade key with its built-in default, and the map's config wins over it",
+          "[brigade][config]") {
+  const fais::Config file = fais::Config::load(std::filesystem::path(FAIS_SOURCE_DIR) / "brigade" / "brigade.cfg");
+  for (const std::string& key : brigade_keys()) {
+    INFO(key);
+    CHECK(file.contains(key));
+  }
+  CHECK(file.size() == brigade_keys().size());  // no key the brigade does not read
+  const BrigadeConfig built_in = BrigadeConfig::from(fais::Config{});
+  const BrigadeConfig listed = BrigadeConfig::from(fais::Config{}, fais::Config{}, file);
+  CHECK(listed.urges.critical_damage == built_in.urges.critical_damage);
+  CHECK(listed.urges.critical_hp == built_in.urges.critical_hp);
+  CHECK(listed.urges.hydrant_leave_fraction == Approx(built_in.urges.hydrant_leave_fraction));
+  CHECK(listed.planner == built_in.planner);
+  CHECK(listed.collision_detection == built_in.collision_detection);
+  CHECK(listed.collision.strikes == built_in.collision.strikes);
+  CHECK(listed.collision.block_cycles == built_in.collision.block_cycles);
+  CHECK(listed.feedback_interval == built_in.feedback_interval);
+  CHECK(listed.relay_fires_cycles == built_in.relay_fires_cycles);
+  CHECK(listed.infernos_last == built_in.infernos_last);
+  CHECK(listed.local_assignment == built_in.local_assignment);
+  CHECK(listed.station_silence_cycles == built_in.station_silence_cycles);
+  CHECK(listed.road_forget_cycles == built_in.road_forget_cycles);
+  CHECK(listed.rules_off.empty());
+  CHECK(listed.stale_shot_cycles == built_in.stale_shot_cycles);
+
+  fais::Config map;
+  map.set("fais.brigade.collision.strikes", "7", "map.cfg");
+  map.set("fais.brigade.rule.trapped", "false", "map.cfg");
+  const BrigadeConfig mapped = BrigadeConfig::from(map, fais::Config{}, file);
+  CHECK(mapped.collision.strikes == 7);
+  CHECK(mapped.rules_off == std::set<std::string>{"trapped"});
+}
+
+TEST_CASE("a core rule switched off by its key does not fire", "[brigade][core]") {
+  // Trapped: every road out of 100 is closed, and a fire is known beyond them.
+  BrigadeConfig c = config();
+  for (const bool on : {true, false}) {
+    BrigadeConfig with = c;
+    if (!on) with.rules_off.insert("trapped");
+    fais::World world = grid_world();
+    const fais::RoadGraph graph(world.map);
+    Brigade brigade(world, graph, kMe, with);
+    Sense s = fais_test::grid::sense_at(world, kMe, 1, 100, 15000);
+    s.blockades = {{9001, 101}, {9002, 103}};
+    s.buildings.push_back({200, 1, 300});
+    const Decision d = brigade.think(s);
+    INFO("rule on: " << on);
+    CHECK(d.no_path);
+    CHECK((std::find(d.rules.begin(), d.rules.end(), "trapped") != d.rules.end()) == on);
+  }
+}

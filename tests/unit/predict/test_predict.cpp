@@ -120,12 +120,11 @@ TEST_CASE("dataset: every scenario on one side of the split, and the CSV reads b
   options.maps = {std::filesystem::path(FAIS_SOURCE_DIR) / "maps/test"};
   options.scenarios_per_map = 12;
   options.cycles = 30;
-  int calls = 0;
-  const auto rows = fais::predict::generate_dataset(options, [&](int done, int total) {
-    ++calls;
-    CHECK(done <= total);
-  });
-  CHECK(calls == 12);
+  std::vector<std::pair<int, int>> progress;
+  const auto rows = fais::predict::generate_dataset(options, [&](int done, int total) { progress.emplace_back(done, total); });
+  // One report per scenario, counting up to all of them.
+  REQUIRE(progress.size() == 12);
+  for (std::size_t i = 0; i < progress.size(); ++i) CHECK(progress[i] == std::pair<int, int>(static_cast<int>(i) + 1, 12));
   REQUIRE_FALSE(rows.empty());
   for (const std::set<std::string>& holdout : {std::set<std::string>{}, std::set<std::string>{"test"}}) {
     std::map<std::string, std::set<bool>> sides;

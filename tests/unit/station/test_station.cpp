@@ -350,9 +350,18 @@ TEST_CASE("prediction: the shipped networks load and feed each cycle, a missing 
   CHECK(station.last_cycle().predicted_ignitions == -1);  // no predictor yet
   station.set_predictor(predictor);
   const auto missions = station.think(station_hears(6, {FireReport{202, 2, 320, 6}}));
-  // 201 and 203 touch the burning 202; whatever the forecast, it counts them among 2 candidates.
-  CHECK(station.last_cycle().predicted_ignitions >= 0);
-  CHECK(station.last_cycle().predicted_ignitions <= 4);
+  // The count is the networks' own answer for 202's unburnt neighbours, from what the station
+  // knows: 202 reported once since the predictor came (fieryness 2, 320 C at cycle 6).
+  const fais::predict::Layout layout(world.map, {});
+  fais::predict::Knowledge known(world.map.buildings.size());
+  const int fire = static_cast<int>(world.map.building(202) - world.map.buildings.data());
+  known[static_cast<std::size_t>(fire)] = fais::predict::Seen{}.then(6, 2, 320);
+  int expected = 0;
+  for (const auto& n : layout.near(fire)) {
+    if (predictor->forecast(fais::predict::features(layout, known, n.building, 6)).likely[1]) ++expected;
+  }
+  REQUIRE_FALSE(layout.near(fire).empty());
+  CHECK(station.last_cycle().predicted_ignitions == expected);
   CHECK_FALSE(missions.empty());
   CHECK_THROWS_WITH(fais::predict::Predictor::load("/nowhere/networks"), Catch::Contains("/nowhere/networks/ignition.net: no such network file"));
 }

@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -63,17 +64,30 @@ struct BrigadeConfig {
   bool infernos_last = false;
   /// `fais.brigade.planner`: bfs (the paper: fewest hops) or shortest (by length).
   RoadKnowledge::Planner planner = RoadKnowledge::Planner::kBfs;
-  /// The station counts absent when nothing from it decoded for this many cycles.
+  /// `fais.brigade.station-silence`: the station counts absent when nothing from it decoded for
+  /// this many cycles (as long as the station counts a brigade unheard: station.report-max-age).
   int station_silence_cycles = 10;
+  /// `fais.brigade.road-forget`: a road seen closed and not seen again for this many cycles is
+  /// believed open (the scenario opens closed roads at given cycles: traffic.hpp).
+  int road_forget_cycles = 20;
+  /// `fais.brigade.rule.NAME: false` switches that core rule off (core_rules.hpp); listed here:
+  /// the ones switched off.
+  std::set<std::string> rules_off;
+  /// `fais.brigade.rule.stale-shot-cycles`: the no-visible-fire rule's age of someone else's news.
+  int stale_shot_cycles = 2;
   /// Its own planner's settings: the station's (station/station.cfg), its infernos-last rule.
   station::MissionConfig local_missions;
   /// B3 MRL-Hull's constants (the material ones from the map's resq-fire keys).
   MrlConfig mrl;
-  /// From the map's config (resq-fire keys, rcrs-model.md 1.9); the rest keep their defaults.
-  /// `station_config`: the station's settings file (station/station.cfg), for the brigade's own
-  /// assignment when there is no station; empty: the station's built-in defaults.
-  static BrigadeConfig from(const Config& config, const Config& station_config = Config{});
+  /// From the map's config (resq-fire keys, rcrs-model.md 1.9, and any `fais.brigade.*` key),
+  /// else `brigade_file` (brigade/brigade.cfg lists every key with its default), else the
+  /// built-in default. `station_config`: the station's settings file (station/station.cfg), for
+  /// the brigade's own assignment when there is no station; empty: the station's built-in defaults.
+  static BrigadeConfig from(const Config& config, const Config& station_config = Config{}, const Config& brigade_file = Config{});
 };
+
+/// Every `fais.brigade.*` key BrigadeConfig::from reads (brigade/brigade.cfg lists each).
+std::vector<std::string> brigade_keys();
 
 std::string_view to_string(Plan plan);
 
@@ -107,6 +121,7 @@ public:
   std::optional<agent::Mission> mission() const;
   /// It assigns itself this cycle (no station heard lately).
   bool station_absent() const { return station_absent_; }
+  const BrigadeConfig& config() const { return config_; }
 
 private:
   const World& world_;

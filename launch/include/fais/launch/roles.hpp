@@ -55,6 +55,9 @@ struct RunSettings {
   std::set<std::string> without;
   /// The FAIS station's settings file; empty: station/station.cfg in the source tree.
   std::filesystem::path station_config;
+  /// The brigades' settings file (fais.brigade.* keys; the map's config wins); empty:
+  /// brigade/brigade.cfg in the source tree.
+  std::filesystem::path brigade_config;
   std::vector<std::string> drops;                 ///< --drop specs (faults.hpp)
   /// The run's one start-up deadline, from the launcher's start: every process it starts must
   /// have the map and have joined by then (--start-by), and the kernel starts at it with whoever
@@ -92,6 +95,7 @@ struct RunContext {
   std::vector<EntityId> agents;
   std::set<EntityId> stations;                    ///< the run's fire station agents (scripted, or the team's station)
   std::filesystem::path station_config;           ///< RunSettings::station_config, absolute
+  std::filesystem::path brigade_config;           ///< RunSettings::brigade_config, absolute
   /// Transport loss per process group ("gis", "kernel", "firesim", "agents"), percent of DATA.
   std::map<std::string, int> drop_data;
   std::vector<std::filesystem::path> kernel_configs;  ///< cfg overlays for the kernel (--noise)

@@ -68,6 +68,9 @@ inline void add_run_settings_flags(CLI::App& app, RunSettings& s, std::filesyste
                         "(traffic control), critical (the critical section), prediction (the station's FANN forecast)")
       ->check(CLI::IsMember(std::vector<std::string>(teams::modules().begin(), teams::modules().end())));
   app.add_option("--station-config", s.station_config, "the FAIS station's settings (default: station/station.cfg)")->check(CLI::ExistingFile);
+  app.add_option("--brigade-config", s.brigade_config,
+                 "the brigades' settings, fais.brigade.* keys (default: brigade/brigade.cfg; a key in the map's config wins)")
+      ->check(CLI::ExistingFile);
   app.add_option("--start-timeout", s.start_timeout_s,
                  "seconds from now by which every process must have the map and have joined (one deadline for all; default 120)")
       ->check(CLI::PositiveNumber);
@@ -79,6 +82,7 @@ inline void finish_run_settings(const CLI::App& app, RunSettings& s, const std::
   if (app.count("--runs") == 0) s.runs_dir = root / "runs";
   s.cache_dir = root / ".cache" / "view_factors";
   if (s.station_config.empty()) s.station_config = root / "station" / "station.cfg";
+  if (s.brigade_config.empty()) s.brigade_config = root / "brigade" / "brigade.cfg";
 }
 
 }  // namespace fais::launch
