@@ -8,7 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "fais/launch/process.hpp"
+#include "fais/process/process.hpp"
 #include "stats.hpp"
 
 namespace fais::bench {

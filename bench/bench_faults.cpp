@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "fais/kernel/run_record.hpp"
-#include "fais/launch/process.hpp"
+#include "fais/process/process.hpp"
 
 namespace fais::bench {
 

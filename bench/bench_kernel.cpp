@@ -25,7 +25,7 @@
 #include "fais/gis/map_loader.hpp"
 #include "fais/kernel/kernel.hpp"
 #include "fais/kernel/run_record.hpp"
-#include "fais/launch/process.hpp"
+#include "fais/process/process.hpp"
 
 namespace fais::bench {
 namespace {

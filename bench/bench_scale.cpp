@@ -15,7 +15,7 @@
 #include <thread>
 
 #include "fais/kernel/run_record.hpp"
-#include "fais/launch/process.hpp"
+#include "fais/process/process.hpp"
 #include "stats.hpp"
 
 namespace fais::bench {

@@ -5,3 +5,4 @@ fais_add_library(NAME fais_core ALIAS fais::core
   PRIVATE_LIBS spdlog::spdlog)
 
 add_subdirectory(transport)
+add_subdirectory(process)

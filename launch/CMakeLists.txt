@@ -1,8 +1,3 @@
-# Child processes and the agents' fork server, on their own: agent executables serve forks and
-# link nothing else of the launcher.
-fais_add_library(NAME fais_process ALIAS fais::process
-  SOURCES src/process.cpp src/fork_server.cpp
-  PUBLIC_LIBS fais::core)
 # The launcher: fais::launch starts and stops a run's processes and keeps the run folder (used
 # by `./fais run` and the multi-process tests); fais_run is `./fais run`.
 fais_add_library(NAME fais_launch ALIAS fais::launch

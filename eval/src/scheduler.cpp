@@ -14,7 +14,7 @@
 #include "fais/eval/tournament.hpp"
 #include "fais/gis/map_loader.hpp"
 #include "fais/gis/scenario_maker.hpp"
-#include "fais/launch/process.hpp"
+#include "fais/process/process.hpp"
 
 namespace fais::eval {
 

@@ -17,7 +17,7 @@
 #include "fais/core/error.hpp"
 #include "fais/gis/map_loader.hpp"
 #include "fais/launch/faults.hpp"
-#include "fais/launch/process.hpp"
+#include "fais/process/process.hpp"
 #include "fais/launch/record_folder.hpp"
 #include "fais/launch/roles.hpp"
 #include "fais/transport/participant.hpp"

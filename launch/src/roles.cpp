@@ -10,7 +10,7 @@
 #include "fais/kernel/comms_model.hpp"
 #include "fais/kernel/kernel_config.hpp"
 #include "fais/launch/faults.hpp"
-#include "fais/launch/process.hpp"
+#include "fais/process/process.hpp"
 #include "fais/teams/teams.hpp"
 #include "fais/transport/endpoint.hpp"
 #include "fais/transport/participant.hpp"

@@ -12,7 +12,7 @@
 #include <sstream>
 
 #include "e2e.hpp"
-#include "fais/launch/process.hpp"
+#include "fais/process/process.hpp"
 
 namespace {
 

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "fais/launch/process.hpp"
+#include "fais/process/process.hpp"
 
 namespace fais_test {
 

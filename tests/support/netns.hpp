@@ -29,7 +29,7 @@
 #include <vector>
 
 #include "e2e.hpp"
-#include "fais/launch/process.hpp"
+#include "fais/process/process.hpp"
 
 namespace fais_test {
 

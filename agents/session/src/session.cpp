@@ -13,7 +13,7 @@
 
 #include "fais/core/error.hpp"
 #include "fais/gis/map_loader.hpp"
-#include "fais/launch/fork_server.hpp"
+#include "fais/process/fork_server.hpp"
 #include "fais/transport/topics.hpp"
 #include "fais/transport/world_codec.hpp"
 

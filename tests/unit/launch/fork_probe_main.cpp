@@ -7,7 +7,7 @@
 #include <iostream>
 #include <string>
 
-#include "fais/launch/fork_server.hpp"
+#include "fais/process/fork_server.hpp"
 
 int main(int argc, char** argv) {
   std::cerr << "fork_probe: serving" << std::endl;

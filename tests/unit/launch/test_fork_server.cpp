@@ -1,4 +1,4 @@
-// The agents' fork server (fais/launch/fork_server.hpp) with a probe server: children run with
+// The agents' fork server (fais/process/fork_server.hpp) with a probe server: children run with
 // their own argv, log and process group, and once the server has gone they are this process's
 // children, whose exits it sees like those of processes it started itself.
 #include <catch2/catch.hpp>
@@ -12,7 +12,7 @@
 
 #include "../common/temp_dir.hpp"
 #include "fais/core/error.hpp"
-#include "fais/launch/fork_server.hpp"
+#include "fais/process/fork_server.hpp"
 
 namespace {
 

@@ -20,7 +20,7 @@
 
 namespace fais::agent {
 
-/// What a fork server loaded for every agent it forks (fais/launch/fork_server.hpp).
+/// What a fork server loaded for every agent it forks (fais/process/fork_server.hpp).
 struct Preloaded {
   World world;
   std::uint64_t digest = 0;

@@ -1,4 +1,4 @@
-#include "fais/launch/fork_server.hpp"
+#include "fais/process/fork_server.hpp"
 
 #include <fcntl.h>
 #include <poll.h>

@@ -1,4 +1,4 @@
-#include "fais/launch/process.hpp"
+#include "fais/process/process.hpp"
 
 #include <fcntl.h>
 #include <signal.h>

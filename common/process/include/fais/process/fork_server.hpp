@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-#include "fais/launch/process.hpp"
+#include "fais/process/process.hpp"
 
 namespace fais::launch {
 
