@@ -46,6 +46,9 @@ fais_add_unit_test(NAME fais_agent_unit_tests
 fais_add_unit_test(NAME fais_brigade_node_unit_tests
   SOURCES brigade/test_brigade_node.cpp
   LIBS fais::brigade_node)
+fais_add_unit_test(NAME fais_station_node_unit_tests
+  SOURCES station/test_station_node.cpp
+  LIBS fais::station_node)
 
 # fais::station_core: the station's assignment against GLPK as an exact oracle (an LP solver
 # independent of ours: Debian's libglpk-dev), valuation on hand-made layouts (issue 13).
