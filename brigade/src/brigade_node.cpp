@@ -62,6 +62,7 @@ struct BrigadeNode::State {
   std::optional<Brigade> brigade;
   Channels channels;
   int senses = 0;
+  int planned_alone = 0;  ///< cycles it counted the station absent (its own planner's turn)
   std::map<std::string, int> plans;
   // What it headed for, each time its plan or target changed: the viewer draws missions from it
   // (the kernel's record has the commands, not the station's orders inside the messages).
@@ -113,6 +114,7 @@ void BrigadeNode::run() {
     s.think_wall.add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count(), sense.cycle);
     s.think_cpu.add(agent::thread_cpu_ms() - cpu0, sense.cycle);
     s.session->send(command);
+    if (s.brigade->station_absent()) ++s.planned_alone;
     ++s.plans[std::string(to_string(decision.plan))];
     if (std::pair(decision.plan, decision.target) != last_target) {
       last_target = {decision.plan, decision.target};
@@ -132,6 +134,7 @@ nlohmann::json BrigadeNode::report() const {
   report["strategy"] = options_.strategy;
   report["senses"] = s.senses;
   report["plans"] = s.plans;
+  report["station_absent_cycles"] = s.planned_alone;
   report["targets"] = s.targets;
   report["rules"] = s.brigade ? s.brigade->rule_counts() : std::map<std::string, int>{};
   report["messages_decoded"] = s.brigade ? s.brigade->beliefs().messages_decoded() : 0;
