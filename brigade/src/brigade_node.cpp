@@ -54,11 +54,7 @@ void add_brigade_options(CLI::App& app, BrigadeNodeOptions& o) {
 
 struct BrigadeNode::State {
   Config config;
-  std::optional<transport::Participant> participant;
-  std::optional<agent::Session> session;
-  World world;
-  EntityId me = kNoEntity;
-  std::optional<RoadGraph> graph;
+  agent::AgentLink link;
   std::optional<Brigade> brigade;
   Channels channels;
   int senses = 0;
@@ -80,40 +76,33 @@ void BrigadeNode::configure(const BrigadeNodeOptions& options) {
   options_ = options;
   State& s = *state_;
   s.config = gis::load_map_config(options_.map_dir, options_.seed);
-  transport::ParticipantOptions participant_options = options_.flags.participant("brigade");
-  participant_options.kernel_only = preloaded_ != nullptr;  // forked: the map is here already
-  s.participant.emplace(participant_options);
-  s.session.emplace(*s.participant, "brigade", options_.wanted);
-  agent::Joined joined = agent::start_agent(*s.participant, *s.session, preloaded_, msg::AGENT_KIND_FIRE_BRIGADE, "brigade",
-                                            options_.flags.start_deadline(60s), [&] { return stop_.stopped(); });
-  s.world = std::move(joined.world);
-  s.me = joined.me;
-  s.graph.emplace(agent::take_road_graph(preloaded_, s.world));
-  std::cout << "brigade: controls agent " << s.me << std::endl;
+  agent::join_run(s.link, options_.flags, "brigade", options_.wanted, preloaded_, msg::AGENT_KIND_FIRE_BRIGADE,
+                  [&] { return stop_.stopped(); });
+  std::cout << "brigade: controls agent " << s.link.me << std::endl;
   const Config station_config = options_.station_config.empty() ? Config{} : Config::load(options_.station_config);
   const Config brigade_file = options_.config_file.empty() ? Config{} : Config::load(options_.config_file);
   BrigadeConfig brigade_config = BrigadeConfig::from(s.config, station_config, brigade_file);
   brigade_config.team = *teams::named(options_.strategy, "--strategy").brigade;
   station::switch_off(brigade_config.local_missions, options_.without, false);
-  s.brigade.emplace(s.world, *s.graph, s.me, brigade_config);
-  s.channels = agent::channels_from(s.config, agent::radio_share(s.config, s.world, options_.with_station, false));
+  s.brigade.emplace(s.link.world, *s.link.graph, s.link.me, brigade_config);
+  s.channels = agent::channels_from(s.config, agent::radio_share(s.config, s.link.world, options_.with_station, false));
 }
 
 void BrigadeNode::run() {
   using Clock = std::chrono::steady_clock;
   State& s = *state_;
   std::pair<Plan, EntityId> last_target{Plan::kRest, kNoEntity};
-  s.session->each_sense([&] { return stop_.stopped(); }, std::chrono::seconds(options_.timeout_s), [&](const msg::AgentSense& wire) {
+  s.link.session->each_sense([&] { return stop_.stopped(); }, std::chrono::seconds(options_.timeout_s), [&](const msg::AgentSense& wire) {
     ++s.senses;
     const auto t0 = Clock::now();
     const double cpu0 = agent::thread_cpu_ms();
     const agent::Sense sense = agent::from_wire(wire);
     const Decision decision = s.brigade->think(sense);
-    const auto command = to_command(s.me, sense.cycle, decision, s.brigade->feedback(decision), s.channels,
+    const auto command = to_command(s.link.me, sense.cycle, decision, s.brigade->feedback(decision), s.channels,
                                     sense.cycle <= agent::kSubscribeUntilCycle);
     s.think_wall.add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count(), sense.cycle);
     s.think_cpu.add(agent::thread_cpu_ms() - cpu0, sense.cycle);
-    s.session->send(command);
+    s.link.session->send(command);
     if (s.brigade->station_absent()) ++s.planned_alone;
     ++s.plans[std::string(to_string(decision.plan))];
     if (std::pair(decision.plan, decision.target) != last_target) {
@@ -130,7 +119,7 @@ void BrigadeNode::run() {
 nlohmann::json BrigadeNode::report() const {
   const State& s = *state_;
   nlohmann::json report;
-  report["agent"] = s.me;
+  report["agent"] = s.link.me;
   report["strategy"] = options_.strategy;
   report["senses"] = s.senses;
   report["plans"] = s.plans;
@@ -141,7 +130,7 @@ nlohmann::json BrigadeNode::report() const {
   report["messages_dropped"] = s.brigade ? s.brigade->beliefs().messages_dropped() : 0;
   report["think_ms"] = s.think_wall.to_json();
   report["think_cpu_ms"] = s.think_cpu.to_json();
-  report["foreign_senses"] = s.session ? s.session->foreign_senses() : 0;
+  report["foreign_senses"] = s.link.session ? s.link.session->foreign_senses() : 0;
   return report;
 }
 

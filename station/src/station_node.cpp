@@ -56,11 +56,7 @@ void add_station_options(CLI::App& app, StationNodeOptions& o) {
 
 struct StationNode::State {
   Config config;
-  std::optional<transport::Participant> participant;
-  std::optional<agent::Session> session;
-  World world;
-  EntityId me = kNoEntity;
-  std::optional<RoadGraph> graph;
+  agent::AgentLink link;
   std::optional<Station> station;
   std::shared_ptr<const predict::Predictor> predictor;
   std::filesystem::path networks;
@@ -88,13 +84,7 @@ void StationNode::configure(const StationNodeOptions& options) {
   StationConfig settings = StationConfig::from(s.config, station_config);
   settings.team = teams::named(options_.team).station;
   switch_off(settings, options_.without);
-  s.participant.emplace(options_.flags.participant("station"));
-  s.session.emplace(*s.participant, "station", options_.wanted);
-  agent::Joined joined = agent::start_agent(*s.participant, *s.session, nullptr, msg::AGENT_KIND_FIRE_STATION, "station",
-                                            options_.flags.start_deadline(60s), [&] { return stop_.stopped(); });
-  s.world = std::move(joined.world);
-  s.me = joined.me;
-  s.graph.emplace(s.world.map);
+  agent::join_run(s.link, options_.flags, "station", options_.wanted, nullptr, msg::AGENT_KIND_FIRE_STATION, [&] { return stop_.stopped(); });
   // The prediction module: loaded before the first cycle, so that a missing or mismatched
   // network is an error at start that names the file, never a silent fallback.
   if (settings.prediction && settings.team == teams::StationPolicy::kFais) {
@@ -102,19 +92,19 @@ void StationNode::configure(const StationNodeOptions& options) {
     if (s.networks.is_relative()) s.networks = options_.config_file.parent_path() / s.networks;
     s.predictor = std::make_shared<const predict::Predictor>(predict::Predictor::load(s.networks));
   }
-  std::cout << "station: controls agent " << s.me << " as team " << options_.team << "; prediction: "
+  std::cout << "station: controls agent " << s.link.me << " as team " << options_.team << "; prediction: "
             << (s.predictor ? "FANN networks from " + s.networks.lexically_normal().string() : std::string("off"));
   for (const auto& module : options_.without) std::cout << "; without " << module;
   std::cout << std::endl;
-  s.station.emplace(s.world, *s.graph, s.me, settings);
+  s.station.emplace(s.link.world, *s.link.graph, s.link.me, settings);
   if (s.predictor) {
     // The networks' radiant inputs: the fire simulator's view factors for this map and seed.
     const auto t0 = Clock::now();
-    s.station->set_predictor(s.predictor, predict::radiation_of(s.world, s.config, options_.seed.value_or(s.world.seed), options_.cache_dir));
+    s.station->set_predictor(s.predictor, predict::radiation_of(s.link.world, s.config, options_.seed.value_or(s.link.world.seed), options_.cache_dir));
     std::cout << "station: radiation table for prediction in " << std::chrono::duration<double, std::milli>(Clock::now() - t0).count()
               << " ms" << std::endl;
   }
-  s.channels = agent::channels_from(s.config, agent::radio_share(s.config, s.world, true, true));
+  s.channels = agent::channels_from(s.config, agent::radio_share(s.config, s.link.world, true, true));
   std::cout << "station: radio budget " << s.channels.radio.budget.max_total_bytes << " bytes per cycle on channel "
             << s.channels.radio.channel << std::endl;
 }
@@ -122,13 +112,13 @@ void StationNode::configure(const StationNodeOptions& options) {
 void StationNode::run() {
   State& s = *state_;
   Station& station = *s.station;
-  s.session->each_sense([&] { return stop_.stopped(); }, std::chrono::seconds(options_.timeout_s), [&](const msg::AgentSense& wire) {
+  s.link.session->each_sense([&] { return stop_.stopped(); }, std::chrono::seconds(options_.timeout_s), [&](const msg::AgentSense& wire) {
     ++s.senses;
     const agent::Sense sense = agent::from_wire(wire);
     const auto missions = station.think(sense);
-    auto command = to_command(s.me, sense.cycle, missions, s.channels, sense.cycle <= agent::kSubscribeUntilCycle);
+    auto command = to_command(s.link.me, sense.cycle, missions, s.channels, sense.cycle <= agent::kSubscribeUntilCycle);
     station.unsent(command.unsent);
-    s.session->send(command.command);
+    s.link.session->send(command.command);
     const auto& c = station.last_cycle();
     s.think_ms.add(c.think_ms, c.cycle);
     s.said += static_cast<int>(missions.size() - command.unsent.size());
@@ -166,7 +156,7 @@ void StationNode::run() {
 nlohmann::json StationNode::report() const {
   const State& s = *state_;
   nlohmann::json report;
-  report["agent"] = s.me;
+  report["agent"] = s.link.me;
   report["team"] = options_.team;
   report["senses"] = s.senses;
   report["missions_said"] = s.said;

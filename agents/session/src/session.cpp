@@ -189,6 +189,18 @@ Joined start_agent(transport::Participant& participant, Session& session, Preloa
   return joined;
 }
 
+void join_run(AgentLink& link, const transport::NodeFlags& flags, const std::string& program, EntityId wanted, Preloaded* preloaded,
+              msg::AgentKind kind, const std::function<bool()>& stopped) {
+  transport::ParticipantOptions options = flags.participant(program);
+  options.kernel_only = preloaded != nullptr;
+  link.participant.emplace(options);
+  link.session.emplace(*link.participant, program, wanted);
+  Joined joined = start_agent(*link.participant, *link.session, preloaded, kind, program, flags.start_deadline(60s), stopped);
+  link.world = std::move(joined.world);
+  link.me = joined.me;
+  link.graph.emplace(take_road_graph(preloaded, link.world));
+}
+
 void Session::each_sense(const std::function<bool()>& stopped, std::chrono::seconds timeout,
                          const std::function<void(const msg::AgentSense&)>& on_sense) {
   auto last_sense = Clock::now();

@@ -17,6 +17,7 @@
 #include "fais/core/world.hpp"
 #include "fais/gis/world_subscriber.hpp"
 #include "fais/transport/endpoint.hpp"
+#include "fais/transport/node_flags.hpp"
 
 namespace fais::agent {
 
@@ -117,5 +118,22 @@ private:
   transport::Writer<msg::AgentConnect> connect_;
   transport::Writer<msg::AgentCommand> commands_;
 };
+
+/// What an agent node holds once it started: its participant and session, the world and the
+/// agent it joined as, and the road graph of that world.
+struct AgentLink {
+  std::optional<transport::Participant> participant;
+  std::optional<Session> session;
+  World world;
+  EntityId me = kNoEntity;
+  std::optional<RoadGraph> graph;
+};
+
+/// A node's start (start_agent with what every node sets up around it): the participant of
+/// `flags` (kernel-only when forked: the map is here already), the session asking for `wanted`,
+/// the map and the join as `kind` within the launcher's start deadline (60 s without one), the
+/// road graph (the preloaded one when forked).
+void join_run(AgentLink& link, const transport::NodeFlags& flags, const std::string& program, EntityId wanted, Preloaded* preloaded,
+              msg::AgentKind kind, const std::function<bool()>& stopped);
 
 }  // namespace fais::agent
