@@ -12,12 +12,7 @@ BrigadeConfig BrigadeConfig::from(const Config& map_config, const Config& statio
   // A fais.brigade.* key in the map's config wins over the brigade's file (README: switches are
   // set per map); the fire and perception keys are the map's own.
   Config config = brigade_file;
-  for (const std::string& key : brigade_keys()) {
-    if (const auto value = map_config.find(key)) {
-      const auto where = map_config.origin(key);
-      config.set(key, *value, where ? where->file + ":" + std::to_string(where->line) : std::string("map config"));
-    }
-  }
+  config.overlay(map_config);
   BrigadeConfig c;
   c.extinguish_max_l = map_config.get_int("fire.extinguish.max-sum", c.extinguish_max_l);
   c.extinguish_range_mm = map_config.get_int("fire.extinguish.max-distance", c.extinguish_range_mm);
@@ -97,13 +92,13 @@ MoveLimits limits_of(const BrigadeConfig& config) {
 
 Brigade::Brigade(const World& world, const RoadGraph& graph, EntityId me, BrigadeConfig config)
     : world_(world),
-      graph_(graph),
       me_(me),
       config_(config),
       beliefs_(world, me),
       roads_(graph, config.road_forget_cycles),
       moves_(world, graph, beliefs_, roads_, limits_of(config_)),
       policy_(make_policy(config_.team, world, me, config_)),
+      has_station_(world.scenario.count(AgentKind::kFireStation) > 0),
       collisions_(config.collision) {
   roads_.set_planner(config_.planner);
   if (config_.team == teams::BrigadePolicy::kFais && config_.local_assignment) {
@@ -123,12 +118,10 @@ Decision Brigade::think(const agent::Sense& sense) {
   beliefs_.update(sense);
   const int cycle = sense.cycle;
   roads_.follow(beliefs_);
-  visited_[beliefs_.self().position] = cycle;
   if (planner_) {
     // The station is absent when the scenario has none, or nothing from it decoded lately.
-    const bool has_station = world_.scenario.count(AgentKind::kFireStation) > 0;
     const int heard = beliefs_.station_heard_cycle();
-    station_absent_ = !has_station || (heard < 0 ? cycle > config_.station_silence_cycles : cycle - heard > config_.station_silence_cycles);
+    station_absent_ = !has_station_ || (heard < 0 ? cycle > config_.station_silence_cycles : cycle - heard > config_.station_silence_cycles);
     // Its own assignment only when it may need a mission (none still in time when the cycle
     // began): the rest of the time it just listens.
     const auto mine = planner_->missions().find(me_);

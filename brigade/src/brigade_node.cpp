@@ -6,6 +6,7 @@
 #include <map>
 
 #include "fais/agent/think_times.hpp"
+#include "fais/core/error.hpp"
 #include "fais/gis/map_loader.hpp"
 #include "fais/teams/teams.hpp"
 
@@ -42,7 +43,15 @@ void add_brigade_options(CLI::App& app, BrigadeNodeOptions& o) {
       ->check(CLI::ExistingFile);
   app.add_option("--config", o.config_file, "the brigade's settings (brigade/brigade.cfg; a fais.brigade.* key in the map's config wins)")
       ->check(CLI::ExistingFile);
-  app.add_option("--without", o.without, "switch a module of its own assignment off (when there is no station): traffic, critical");
+  app.add_option("--without", o.without, "switch a module of its own assignment off (when there is no station): traffic, critical")
+      ->check(CLI::Validator(
+          [](std::string& module) -> std::string {
+            if (module == "prediction") {
+              return "a brigade's own assignment has no prediction (only the station runs the network); switch it off on the station";
+            }
+            return module == "traffic" || module == "critical" ? "" : "no module '" + module + "' of its own assignment (traffic, critical)";
+          },
+          "MODULE"));
   app.add_flag("--with-station", o.with_station, "a FAIS station runs: it keeps its share of the radio (fais.station.radio-share)");
   app.add_option("--want", o.wanted, "agent id to ask for (default: any free fire brigade)");
   app.add_option("--map", o.map_dir, "the run's map folder: its config (extinguishing, tank, comms)")->required();
@@ -75,15 +84,18 @@ void BrigadeNode::configure(const BrigadeNodeOptions& options) {
   using namespace std::chrono_literals;
   options_ = options;
   State& s = *state_;
+  // Every setting before the join: a bad file or key is an error at once, holding no agent.
   s.config = gis::load_map_config(options_.map_dir, options_.seed);
-  agent::join_run(s.link, options_.flags, "brigade", options_.wanted, preloaded_, msg::AGENT_KIND_FIRE_BRIGADE,
-                  [&] { return stop_.stopped(); });
-  std::cout << "brigade: controls agent " << s.link.me << std::endl;
   const Config station_config = options_.station_config.empty() ? Config{} : Config::load(options_.station_config);
   const Config brigade_file = options_.config_file.empty() ? Config{} : Config::load(options_.config_file);
   BrigadeConfig brigade_config = BrigadeConfig::from(s.config, station_config, brigade_file);
-  brigade_config.team = *teams::named(options_.strategy, "--strategy").brigade;
-  station::switch_off(brigade_config.local_missions, options_.without, false);
+  const teams::Team& team = teams::named(options_.strategy, "--strategy");
+  if (!team.brigade) throw InputError("--strategy " + options_.strategy + ": its brigades are not brigade processes");
+  brigade_config.team = *team.brigade;
+  station::switch_off(brigade_config.local_missions, options_.without);
+  agent::join_run(s.link, options_.flags, "brigade", options_.wanted, preloaded_, msg::AGENT_KIND_FIRE_BRIGADE,
+                  [&] { return stop_.stopped(); });
+  std::cout << "brigade: controls agent " << s.link.me << std::endl;
   s.brigade.emplace(s.link.world, *s.link.graph, s.link.me, brigade_config);
   s.channels = agent::channels_from(s.config, agent::radio_share(s.config, s.link.world, options_.with_station, false));
 }

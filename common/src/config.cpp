@@ -83,6 +83,11 @@ void Config::read(const std::filesystem::path& file, std::vector<std::filesystem
   stack.pop_back();
 }
 
+void Config::overlay(const Config& other) {
+  for (const auto& [key, entry] : other.values_) values_[key] = entry;
+  files_.insert(files_.end(), other.files_.begin(), other.files_.end());
+}
+
 void Config::set(const std::string& key, const std::string& value, const std::string& origin) {
   values_[key] = Entry{value, Origin{origin, 0}};
 }

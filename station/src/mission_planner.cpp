@@ -43,19 +43,14 @@ MissionConfig MissionConfig::from(const Config& map_config, const Config& statio
   return c;
 }
 
-void switch_off(MissionConfig& config, const std::vector<std::string>& modules, bool prediction_allowed) {
+void switch_off(MissionConfig& config, const std::vector<std::string>& modules) {
   for (const std::string& m : modules) {
     if (m == "traffic") {
       config.traffic = false;
     } else if (m == "critical") {
       config.critical_cycles = 0;
-    } else if (m == "prediction" && prediction_allowed) {
-      // The caller owns the forecast (station.hpp).
-    } else if (m == "prediction") {
-      throw InputError("--without prediction: a brigade's own assignment has no prediction (only the station runs the "
-                       "network); switch it off on the station");
     } else {
-      throw InputError("--without: no station module '" + m + "' (traffic, critical" + (prediction_allowed ? ", prediction)" : ")"));
+      throw InputError("--without: no planner module '" + m + "' (traffic, critical)");
     }
   }
 }
@@ -81,7 +76,6 @@ MissionPlanner::MissionPlanner(const World& world, const RoadGraph& graph, const
 }
 
 MissionPlanner::~MissionPlanner() = default;
-MissionPlanner::MissionPlanner(MissionPlanner&&) noexcept = default;
 
 std::map<EntityId, BrigadeView> MissionPlanner::know_brigades() const {
   std::map<EntityId, BrigadeView> out;
@@ -196,7 +190,7 @@ void MissionPlanner::observe(const Forecast* forecast) {
   }
 }
 
-std::vector<agent::Mission> MissionPlanner::control_traffic() {
+std::vector<agent::Mission> MissionPlanner::control_traffic(const RoadGraph::ArcMask& closures) {
   std::vector<agent::Mission> out;
   if (!config_.traffic) return out;
   const int cycle = beliefs_.cycle();
@@ -228,7 +222,7 @@ std::vector<agent::Mission> MissionPlanner::control_traffic() {
     // target (where a brigade can spray it from; the paper's figure 5), that it can reach and
     // nobody else was sent to stand in. Not only the valuation's neighbours (30 m): a stand 30-50
     // m away across a street is as good, and often the one a queue need not pass to reach.
-    const auto reach = roads_.shared_reach_from(v.position, cycle);
+    const auto reach = graph_.bfs_reach(v.position, closures);
     std::optional<EntityId> best;
     double best_m = 0;
     for (const Building& b : world_.map.buildings) {
@@ -260,10 +254,11 @@ std::vector<agent::Mission> MissionPlanner::plan() {
   const std::vector<EntityId> free = free_brigades();
   last_.free = static_cast<int>(free.size());
   std::vector<agent::Mission> out;
+  // Domains: what each brigade can reach, and how far, over the roads believed open.
+  const RoadGraph::ArcMask closures = roads_.closures(cycle);
   if (!free.empty() && last_.fires > 0) {
-    // Domains: what each free brigade can reach, and how far, over the roads believed open.
     std::vector<RoadGraph::Reach> reach;
-    for (const EntityId id : free) reach.push_back(roads_.shared_reach_from(brigades_.at(id).position, cycle));
+    for (const EntityId id : free) reach.push_back(graph_.bfs_reach(brigades_.at(id).position, closures));
     Allocation allocation = allocator_->allocate(*this, free, reach);
     last_.candidates = allocation.candidates;
     last_.critical = allocation.critical;
@@ -272,7 +267,7 @@ std::vector<agent::Mission> MissionPlanner::plan() {
     out = std::move(allocation.missions);
   }
   if (allocator_->controls_traffic()) {
-    const auto advice = control_traffic();
+    const auto advice = control_traffic(closures);
     last_.advised = static_cast<int>(advice.size());
     out.insert(out.end(), advice.begin(), advice.end());
   }

@@ -16,8 +16,16 @@ StationConfig StationConfig::from(const Config& map_config, const Config& statio
 }
 
 void switch_off(StationConfig& config, const std::vector<std::string>& modules) {
-  switch_off(static_cast<MissionConfig&>(config), modules, true);
-  if (std::find(modules.begin(), modules.end(), "prediction") != modules.end()) config.prediction = false;
+  // The forecast is the station's; the rest are its planner's.
+  std::vector<std::string> planner_modules;
+  for (const std::string& m : modules) {
+    if (m == "prediction") {
+      config.prediction = false;
+    } else {
+      planner_modules.push_back(m);
+    }
+  }
+  switch_off(static_cast<MissionConfig&>(config), planner_modules);
 }
 
 Station::Station(const World& world, const RoadGraph& graph, EntityId me, StationConfig config)

@@ -31,14 +31,6 @@ StationCommand to_command(EntityId me, int cycle, const std::vector<agent::Missi
   return out;
 }
 
-namespace {
-double median_of(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[v.size() / 2];
-}
-}  // namespace
-
 void add_station_options(CLI::App& app, StationNodeOptions& o) {
   app.add_option("--without", o.without, "switch a module off: traffic (traffic control), critical (the critical section), prediction")
       ->check(CLI::IsMember({"traffic", "critical", "prediction"}));
@@ -164,7 +156,7 @@ nlohmann::json StationNode::report() const {
   report["critical_cycles"] = s.critical_cycles;
   report["traffic_advice"] = s.advised;
   report["solves"] = s.solve_status;
-  report["solve_iterations_median"] = median_of(s.solve_iterations);
+  report["solve_iterations_median"] = agent::median_of(s.solve_iterations);
   report["think_ms"] = s.think_ms.to_json();
   report["messages_decoded"] = s.station ? s.station->beliefs().messages_decoded() : 0;
   report["messages_dropped"] = s.station ? s.station->beliefs().messages_dropped() : 0;

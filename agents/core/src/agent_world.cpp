@@ -14,12 +14,16 @@ const BuildingBelief* AgentWorld::building(EntityId id) const {
   return it == buildings_.end() ? nullptr : &it->second;
 }
 
-std::vector<EntityId> AgentWorld::fires() const {
-  std::vector<EntityId> out;
-  for (const auto& [id, b] : buildings_) {
-    if (is_burning(b.fieryness)) out.push_back(id);
+const std::vector<EntityId>& AgentWorld::fires() const {
+  // Asked several times a cycle (the layers, the planner, the feedback): listed once per change.
+  if (fires_stale_) {
+    fires_.clear();
+    for (const auto& [id, b] : buildings_) {
+      if (is_burning(b.fieryness)) fires_.push_back(id);
+    }
+    fires_stale_ = false;
   }
-  return out;
+  return fires_;
 }
 
 void AgentWorld::update(const Sense& sense) {
@@ -28,6 +32,7 @@ void AgentWorld::update(const Sense& sense) {
   news_.clear();
   for (const SeenBuilding& seen : sense.buildings) {
     if (world_.map.building(seen.id) == nullptr) continue;
+    fires_stale_ = true;
     BuildingBelief& b = buildings_[seen.id];
     if (b.seen_cycle < 0 || b.fieryness != seen.fieryness) {
       news_.emplace_back(FireReport{seen.id, seen.fieryness, static_cast<int>(seen.temperature_c + 0.5), sense.cycle});
@@ -66,6 +71,7 @@ void AgentWorld::apply(const Record& record, EntityId from) {
         using T = std::decay_t<decltype(r)>;
         if constexpr (std::is_same_v<T, FireReport>) {
           if (world_.map.building(r.building) == nullptr) return;
+          fires_stale_ = true;
           BuildingBelief& b = buildings_[r.building];
           // Only newer news replaces: what this agent saw itself in the same cycle wins.
           if (r.seen_cycle > b.seen_cycle) b = BuildingBelief{r.fieryness, static_cast<double>(r.temperature_c), r.seen_cycle, false};

@@ -36,10 +36,7 @@ bool RoadKnowledge::is_blocked(EntityId from, EntityId to, int cycle) const {
   return it != blocked_until_.end() && cycle < it->second;
 }
 
-RoadGraph::ArcMask RoadKnowledge::mask(int cycle, std::span<const EntityId> exempt, bool with_blocked_edges) const {
-  RoadGraph::ArcMask blocked;
-  if (closed_.empty() && (blocked_until_.empty() || !with_blocked_edges)) return blocked;  // nothing known: every arc
-  blocked.assign(graph_.arc_count(), false);
+void RoadKnowledge::close_arcs_into_closed(RoadGraph::ArcMask& blocked, int cycle, std::span<const EntityId> exempt) const {
   // An arc into a closed area is closed; leaving one is allowed (the agent may stand in it).
   for (const auto& [area, seen] : closed_) {
     if (cycle - seen >= closed_memory_) continue;  // not seen closed for a while: try it again
@@ -52,10 +49,24 @@ RoadGraph::ArcMask RoadKnowledge::mask(int cycle, std::span<const EntityId> exem
       if (const auto in = graph_.arc_between(neighbour, area)) blocked[*in] = true;
     }
   }
-  if (!with_blocked_edges) return blocked;
+}
+
+RoadGraph::ArcMask RoadKnowledge::mask(int cycle, std::span<const EntityId> exempt) const {
+  RoadGraph::ArcMask blocked;
+  if (closed_.empty() && blocked_until_.empty()) return blocked;  // nothing known: every arc
+  blocked.assign(graph_.arc_count(), false);
+  close_arcs_into_closed(blocked, cycle, exempt);
   for (const auto& [arc, until] : blocked_until_) {
     if (cycle < until) blocked[arc] = true;
   }
+  return blocked;
+}
+
+RoadGraph::ArcMask RoadKnowledge::closures(int cycle) const {
+  RoadGraph::ArcMask blocked;
+  if (closed_.empty()) return blocked;
+  blocked.assign(graph_.arc_count(), false);
+  close_arcs_into_closed(blocked, cycle, {});
   return blocked;
 }
 
@@ -89,16 +100,6 @@ std::optional<RoadGraph::Path> RoadKnowledge::plan_to_nearest(EntityId from, std
 std::vector<int> RoadKnowledge::hops_from(EntityId from, int cycle) const {
   const EntityId exempt[] = {from};
   return graph_.bfs_hops(from, mask(cycle, exempt));
-}
-
-RoadGraph::Reach RoadKnowledge::reach_from(EntityId from, int cycle) const {
-  const EntityId exempt[] = {from};
-  return graph_.bfs_reach(from, mask(cycle, exempt));
-}
-
-RoadGraph::Reach RoadKnowledge::shared_reach_from(EntityId from, int cycle) const {
-  const EntityId exempt[] = {from};
-  return graph_.bfs_reach(from, mask(cycle, exempt, false));
 }
 
 void RoadKnowledge::follow(const AgentWorld& beliefs) {

@@ -169,13 +169,16 @@ pid_t ForkClient::fork(const std::vector<std::string>& argv, const std::filesyst
       std::count(line.begin(), line.end(), '\t') != static_cast<std::ptrdiff_t>(argv.size())) {
     throw Error("fork server: an argument of " + (argv.empty() ? std::string("?") : argv[0]) + " holds a tab or a newline");
   }
+  // A server that is gone closes its end of the pipe: the write fails (EPIPE) or the answer
+  // never comes (below), by timing. Either way, say that it ended and how.
+  const auto ended = [&]() -> Error {
+    const auto status = server_.wait_until(std::chrono::steady_clock::now() + std::chrono::seconds(1));
+    return Error("fork server ended (" + (status ? status->describe() : std::string("still running")) + ") before forking " + argv[0]);
+  };
   try {
     write_all(requests_, line + "\n");
   } catch (const Error&) {
-    // A server that is gone closes its end of the pipe: the write fails (EPIPE) or the answer
-    // never comes (below), by timing. Either way, say that it ended and how.
-    const auto status = server_.wait_until(std::chrono::steady_clock::now() + std::chrono::seconds(1));
-    throw Error("fork server ended (" + (status ? status->describe() : std::string("still running")) + ") before forking " + argv[0]);
+    throw ended();
   }
   for (;;) {
     if (const auto eol = pending_.find('\n'); eol != std::string::npos) {
@@ -191,10 +194,7 @@ pid_t ForkClient::fork(const std::vector<std::string>& argv, const std::filesyst
     char chunk[256];
     const ssize_t n = ::read(answers_, chunk, sizeof chunk);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const auto status = server_.wait_until(std::chrono::steady_clock::now() + std::chrono::seconds(1));
-      throw Error("fork server ended (" + (status ? status->describe() : std::string("still running")) + ") before forking " + argv[0]);
-    }
+    if (n <= 0) throw ended();
     pending_.append(chunk, static_cast<std::size_t>(n));
   }
 }

@@ -95,6 +95,9 @@ class Brigade {
 public:
   /// `world` and `graph` (of world.map) must outlive the brigade.
   Brigade(const World& world, const RoadGraph& graph, EntityId me, BrigadeConfig config = {});
+  // Its layers hold references to its own beliefs and roads: it stays where it was made.
+  Brigade(const Brigade&) = delete;
+  Brigade& operator=(const Brigade&) = delete;
 
   Decision think(const agent::Sense& sense);
 
@@ -125,16 +128,15 @@ public:
 
 private:
   const World& world_;
-  const RoadGraph& graph_;
   EntityId me_;
   BrigadeConfig config_;
   agent::AgentWorld beliefs_;
   RoadKnowledge roads_;
   Moves moves_;                          ///< the heuristic layer's options, over beliefs_ and roads_
   std::unique_ptr<Policy> policy_;       ///< a baseline team's decision layer; null: FAIS's own (decide)
+  bool has_station_;                     ///< the scenario has a fire station
   CollisionDetector collisions_;
   std::vector<EntityId> last_path_;      ///< the move sent last cycle
-  std::map<EntityId, int> visited_;      ///< area -> last cycle the brigade stood there
   std::map<std::string, int> rule_counts_;
   std::optional<agent::Mission> dropped_;  ///< a mission the core layer dropped
   /// FAIS: the station's planner over its own beliefs and roads, run when there is no station.

@@ -29,6 +29,10 @@ public:
   /// Reads more files on top of this one, as the server does when given several.
   void merge_file(const std::filesystem::path& file);
 
+  /// Every value of `other` on top of this one, with its origin (a map's config over a
+  /// process's settings file: the map's keys win).
+  void overlay(const Config& other);
+
   /// Sets a value from code (command-line overrides); origin names who set it.
   void set(const std::string& key, const std::string& value, const std::string& origin = "override");
 

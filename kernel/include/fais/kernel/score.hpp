@@ -14,9 +14,9 @@ namespace fais::kernel {
 /// Fieryness 0..8 (rcrs-model.md 1.10): 0 unburnt, 1-3 on fire, 4 water damage, 5-7 extinguished
 /// after burning, 8 burnt out.
 using Fieryness = std::uint8_t;
-inline bool on_fire(Fieryness f) { return f >= 1 && f <= 3; }
+inline bool on_fire(Fieryness f) { return is_burning(f); }
 /// Burnt at least in part: on fire now, or extinguished or out after burning.
-inline bool has_burnt(Fieryness f) { return (f >= 1 && f <= 3) || (f >= 5 && f <= 8); }
+inline bool has_burnt(Fieryness f) { return is_burning(f) || (f >= 5 && f <= 8); }
 
 struct ScoreConfig {
   /// factor[f] for fieryness f; UNBURNT's 1.0 is hard-coded in the server.

@@ -20,11 +20,11 @@
 
 namespace fais::launch {
 
-/// The options a run's processes are built from, the same for `fais run` and for every `fais node`
-/// of that run: a node given other values plays a different run.
 /// RunSettings::agents for every fire brigade of the scenario.
 inline constexpr int kEveryBrigade = -1;
 
+/// The options a run's processes are built from, the same for `fais run` and for every `fais node`
+/// of that run: a node given other values plays a different run.
 struct RunSettings {
   std::filesystem::path map_dir;                  ///< a RoboCup Rescue map folder
   std::optional<std::filesystem::path> scenario;  ///< replaces map/scenario.xml

@@ -78,8 +78,8 @@ struct MissionConfig {
 int useful_shot_of(const Config& map_config);
 
 /// Switches the planner's modules off by name (the --without options): "traffic", "critical".
-/// InputError for another name; "prediction" only where the caller allows it (the station).
-void switch_off(MissionConfig& config, const std::vector<std::string>& modules, bool prediction_allowed);
+/// InputError for another name (the station's own "prediction" is its switch_off's).
+void switch_off(MissionConfig& config, const std::vector<std::string>& modules);
 
 /// What the prediction module expects this cycle (the station's forecast, station.hpp), for
 /// the valuation and the need.
@@ -152,7 +152,8 @@ public:
   MissionPlanner(const World& world, const RoadGraph& graph, const agent::AgentWorld& beliefs,
                  const agent::RoadKnowledge& roads, EntityId me, MissionConfig config, AssignmentSolver solve = {});
   ~MissionPlanner();
-  MissionPlanner(MissionPlanner&&) noexcept;
+  MissionPlanner(const MissionPlanner&) = delete;
+  MissionPlanner& operator=(const MissionPlanner&) = delete;
 
   /// What the beliefs hold now: each brigade's state, missions ended, jams tracked. `forecast`
   /// (may be null: no prediction) must live until plan().
@@ -187,7 +188,7 @@ public:
 private:
   std::map<EntityId, BrigadeView> know_brigades() const;
   void end_missions();
-  std::vector<agent::Mission> control_traffic();
+  std::vector<agent::Mission> control_traffic(const RoadGraph::ArcMask& closures);
 
   const World& world_;
   const RoadGraph& graph_;

@@ -89,7 +89,7 @@ public:
   const BuildingBelief* building(EntityId id) const;
   const std::map<EntityId, RoadBelief>& roads() const { return roads_; }
   /// Buildings believed burning (fieryness 1-3), by id.
-  std::vector<EntityId> fires() const;
+  const std::vector<EntityId>& fires() const;
   /// Other agents' last reported state, by id.
   const std::map<EntityId, AgentReport>& agents() const { return agents_; }
   /// Missions heard for this agent, the latest last.
@@ -112,6 +112,8 @@ private:
   int cycle_ = 0;
   BodyState self_;
   std::map<EntityId, BuildingBelief> buildings_;
+  mutable std::vector<EntityId> fires_;  ///< fires() of buildings_, listed again when stale
+  mutable bool fires_stale_ = true;
   std::map<EntityId, RoadBelief> roads_;
   std::map<EntityId, AgentReport> agents_;
   std::optional<Mission> mission_;

@@ -53,14 +53,13 @@ public:
   /// Hops to every area over what may be open (-1: unreachable), e.g. for a brigade's domain.
   std::vector<int> hops_from(EntityId from, int cycle) const;
 
-  /// What one breadth-first search from `from` reaches over what may be open at `cycle`
-  /// (RoadGraph::bfs_reach): the station's domain of a brigade (issue 13, item 3).
-  RoadGraph::Reach reach_from(EntityId from, int cycle) const;
-  /// The same over the closures alone, without the edges this agent's collision detection took
-  /// out: what every agent that heard the same news believes. The mission planner's domains use
-  /// it, so a brigade planning alone agrees with the others (and with a station) on who reaches
-  /// what; its own jam guesses only shape its own paths.
-  RoadGraph::Reach shared_reach_from(EntityId from, int cycle) const;
+  /// The arcs into areas believed closed at `cycle`, without the edges this agent's collision
+  /// detection took out: what every agent that heard the same news believes. The mission
+  /// planner's domains are breadth-first searches over it (RoadGraph::bfs_reach; a search never
+  /// re-enters its start, so a brigade standing in a closed area still leaves it), so a brigade
+  /// planning alone agrees with the others and with a station on who reaches what; its own jam
+  /// guesses only shape its own paths.
+  RoadGraph::ArcMask closures(int cycle) const;
 
   /// Takes the road beliefs of `beliefs` (what the agent saw and heard): closed roads leave the
   /// graph at the cycle they were seen closed, open ones come back. Once per cycle, after the
@@ -71,7 +70,8 @@ public:
 
 private:
   /// Arcs to leave out at `cycle`; arcs into the `exempt` areas stay (where the agent is, its goals).
-  RoadGraph::ArcMask mask(int cycle, std::span<const EntityId> exempt, bool with_blocked_edges = true) const;
+  RoadGraph::ArcMask mask(int cycle, std::span<const EntityId> exempt) const;
+  void close_arcs_into_closed(RoadGraph::ArcMask& blocked, int cycle, std::span<const EntityId> exempt) const;
 
   const RoadGraph& graph_;
   int closed_memory_;

@@ -23,6 +23,13 @@ inline double thread_cpu_ms() {
   return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
 }
 
+/// The upper median (the middle value; of an even count the higher of the two); 0 for none.
+inline double median_of(std::vector<double> values) {
+  if (values.empty()) return 0;
+  std::sort(values.begin(), values.end());
+  return values[values.size() / 2];
+}
+
 /// Median and worst of one agent's think times, with the cycle of the worst.
 struct ThinkTimes {
   std::vector<double> ms;
@@ -37,9 +44,7 @@ struct ThinkTimes {
   }
   /// {"median", "max", "max_cycle"}, for the report.
   nlohmann::json to_json() const {
-    std::vector<double> sorted = ms;
-    std::sort(sorted.begin(), sorted.end());
-    return {{"median", sorted.empty() ? 0.0 : sorted[sorted.size() / 2]}, {"max", worst_ms}, {"max_cycle", worst_cycle}};
+    return {{"median", median_of(ms)}, {"max", worst_ms}, {"max_cycle", worst_cycle}};
   }
 };
 
