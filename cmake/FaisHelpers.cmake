@@ -96,3 +96,14 @@ function(fais_generate_idl)
   target_link_libraries(${A_LIBRARY} PUBLIC fastrtps fastcdr)
   set_target_properties(${A_LIBRARY} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
+
+# A part of the build that needs tools a run does not (the viewer, the interop tests) skips itself
+# when they are missing, and leaves in the build tree the shell test that says they have come:
+# launch/bootstrap.sh configures again when one passes, however they came (its own install, the
+# user's apt-get or sudo, another Node.js). fais_part_built removes the part's test.
+function(fais_part_skipped PART TEST)
+  file(WRITE "${CMAKE_BINARY_DIR}/fais-skipped/${PART}.sh" "${TEST}\n")
+endfunction()
+function(fais_part_built PART)
+  file(REMOVE "${CMAKE_BINARY_DIR}/fais-skipped/${PART}.sh")
+endfunction()

@@ -94,9 +94,17 @@ fais_install() {
   fi
   rm -f "$log"
   fais_log "installed in $((SECONDS - t0)) s"
-  # What CMake found missing before is there now: configure again, so the parts that need it
-  # (the viewer, the tests) join the build.
-  FAIS_RECONFIGURE=1
+}
+
+# A part CMake skipped for want of its tools (fais_part_skipped in cmake/FaisHelpers.cmake) whose
+# tools are there now, by our install or anyone else's: the build must be configured again.
+fais_skipped_parts_ready() {
+  local test
+  for test in "$FAIS_BUILD_DIR"/fais-skipped/*.sh; do
+    [ -f "$test" ] || continue
+    if bash "$test" >/dev/null 2>&1; then return 0; fi
+  done
+  return 1
 }
 
 # Builds the given targets (default: everything). Each command builds only what it runs, so a
@@ -107,7 +115,7 @@ fais_build() {
     mkdir -p "$FAIS_BUILD_DIR"
     cmake -S "$FAIS_ROOT" -B "$FAIS_BUILD_DIR" -G Ninja ${FAIS_CMAKE_ARGS:-} >"$FAIS_BUILD_DIR/fais-configure.log" 2>&1 \
       || { cat "$FAIS_BUILD_DIR/fais-configure.log" >&2; fais_log "configure failed"; return 1; }
-  elif [ -n "${FAIS_CMAKE_ARGS:-}" ] || [ -n "${FAIS_RECONFIGURE:-}" ]; then
+  elif [ -n "${FAIS_CMAKE_ARGS:-}" ] || fais_skipped_parts_ready; then
     cmake "$FAIS_BUILD_DIR" ${FAIS_CMAKE_ARGS:-} >"$FAIS_BUILD_DIR/fais-configure.log" 2>&1 \
       || { cat "$FAIS_BUILD_DIR/fais-configure.log" >&2; fais_log "configure failed"; return 1; }
   fi

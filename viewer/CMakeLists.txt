@@ -9,12 +9,14 @@ pkg_check_modules(HTTPLIB IMPORTED_TARGET cpp-httplib)  # Debian's libcpp-httpli
 find_program(FAIS_NPM npm)
 find_program(FAIS_NODE node)
 if(NOT FAIS_NPM OR NOT FAIS_NODE OR NOT HTTPLIB_FOUND)
-  # A run needs none of it: `./fais run` installs only what a run needs, and `./fais view` and
-  # `./fais test` install these and configure again (launch/bootstrap.sh).
+  # A run needs none of it: `./fais run` installs only what a run needs; once they are there
+  # (`./fais view` and `./fais test` install them) the bootstrap configures again.
   message(STATUS "viewer: not built: it needs node, npm and cpp-httplib (Debian: apt-get install nodejs npm libcpp-httplib-dev; "
                  "./fais view installs them). Found node='${FAIS_NODE}', npm='${FAIS_NPM}', cpp-httplib: ${HTTPLIB_FOUND}.")
+  fais_part_skipped(viewer "command -v node && command -v npm && pkg-config --exists cpp-httplib")
   return()
 endif()
+fais_part_built(viewer)
 
 fais_add_library(NAME fais_view_core ALIAS fais::view_core
   SOURCES src/replay.cpp src/live_state.cpp

@@ -5,8 +5,10 @@ find_package(CycloneDDS QUIET)
 if(NOT CycloneDDS_FOUND)
   # ./fais test installs it (cyclonedds-dev); a build made for a run alone has no other vendor.
   message(STATUS "interop tests: not built: Cyclone DDS is missing (Debian: apt-get install cyclonedds-dev; ./fais test installs it)")
+  fais_part_skipped(interop "dpkg-query -W -f='\${db:Status-Status}' cyclonedds-dev | grep -qx installed")
   return()
 endif()
+fais_part_built(interop)
 # NO_TYPE_INFO: match on type names as our Fast DDS writers do (they announce no TypeInformation).
 idlc_generate(TARGET fais_cyclone_types NO_TYPE_INFO
   FILES ${PROJECT_SOURCE_DIR}/idl/common.idl ${PROJECT_SOURCE_DIR}/idl/gis.idl ${PROJECT_SOURCE_DIR}/idl/kernel.idl
