@@ -32,7 +32,9 @@ endfunction()
 function(fais_add_unit_test)
   cmake_parse_arguments(A "SERIAL" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
   # catch_discover_tests keeps each test's name in a CMake list: a ';' in a TEST_CASE name cuts it,
-  # and ctest then runs a spec that matches no test case and passes (11 tests never ran so).
+  # and ctest then runs a spec that matches no test case and passes (11 tests never ran so). Every
+  # test runs with --warn NoTests, so a spec that matches nothing fails whatever cut it; this scan
+  # names the culprit at configure time.
   foreach(source ${A_SOURCES})
     file(STRINGS ${source} bad REGEX "TEST_CASE\\(\"[^\"]*;")
     if(bad)
@@ -46,9 +48,9 @@ function(fais_add_unit_test)
     set(A_LABELS unit)
   endif()
   if(A_SERIAL)
-    catch_discover_tests(${A_NAME} PROPERTIES LABELS "${A_LABELS}" TIMEOUT 300 RUN_SERIAL TRUE)
+    catch_discover_tests(${A_NAME} EXTRA_ARGS --warn NoTests PROPERTIES LABELS "${A_LABELS}" TIMEOUT 300 RUN_SERIAL TRUE)
   else()
-    catch_discover_tests(${A_NAME} PROPERTIES LABELS "${A_LABELS}" TIMEOUT 300)
+    catch_discover_tests(${A_NAME} EXTRA_ARGS --warn NoTests PROPERTIES LABELS "${A_LABELS}" TIMEOUT 300)
   endif()
 endfunction()
 
