@@ -35,11 +35,9 @@ ParticipantImpl::ParticipantImpl(const ParticipantOptions& options) : domain_(op
     // Agents announce to this hub's seat by port: moved on to another id, it would leave them
     // waiting for a reply that never comes. Say so now, naming the seat.
     const int id = qos.wire_protocol().participant_id;
-    for (const bool discovery : {true, false}) {
-      const std::uint32_t port = unicast_port(qos, domain_, id, discovery);
-      if (udp_port_free(port)) continue;
+    if (const auto port = taken_port(qos, domain_, id)) {
       throw TransportError("the " + name_ + " cannot take its discovery seat: participant id " + std::to_string(id) + " on DDS domain " +
-                           std::to_string(domain_) + " (UDP port " + std::to_string(port) +
+                           std::to_string(domain_) + " (UDP port " + std::to_string(*port) +
                            ") was taken by another program after fais run chose the run's seats (--seats " + seats_text(*options.seats) +
                            "); agents would announce themselves to that program. Start the run again, or on another --domain");
     }

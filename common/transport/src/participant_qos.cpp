@@ -169,7 +169,13 @@ int claim_participant_id(int wanted) {
 
 }  // namespace
 
-HubSeats default_seats() { return {{"gis", 0}, {"kernel", 1}, {"firesim", 2}, {"fais_run", 3}}; }
+HubSeats default_seats() {
+  // Seat i for the i-th hub, in kHubs' order (the order pick_seats takes them).
+  HubSeats seats;
+  int id = 0;
+  for (const std::string_view hub : kHubs) seats.emplace(std::string(hub), id++);
+  return seats;
+}
 
 std::string seats_text(const HubSeats& seats) {
   std::string out;
@@ -252,15 +258,20 @@ bool udp_port_free(std::uint32_t port) {
   return free;
 }
 
+std::optional<std::uint32_t> taken_port(const dds::DomainParticipantQos& qos, int domain, int participant_id) {
+  for (const bool discovery : {true, false}) {
+    const std::uint32_t port = unicast_port(qos, domain, participant_id, discovery);
+    if (!udp_port_free(port)) return port;
+  }
+  return std::nullopt;
+}
+
 HubSeats pick_seats(const ParticipantOptions& options) {
   const dds::DomainParticipantQos qos = profile_qos(options);
   HubSeats seats;
   int id = 0;
   for (const std::string_view hub : kHubs) {
-    while (id <= kMaxParticipantId &&
-           !(udp_port_free(unicast_port(qos, options.domain, id, true)) && udp_port_free(unicast_port(qos, options.domain, id, false)))) {
-      ++id;
-    }
+    while (id <= kMaxParticipantId && taken_port(qos, options.domain, id)) ++id;
     if (id > kMaxParticipantId) {
       throw TransportError("no free participant id left on DDS domain " + std::to_string(options.domain) +
                            " on this host for the run's " + std::string(hub) + "; choose another --domain");

@@ -8,6 +8,7 @@
 #include <fastdds/dds/domain/qos/DomainParticipantQos.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <memory>
 
 #include "fais/transport/participant.hpp"
@@ -39,6 +40,9 @@ std::uint32_t unicast_port(const eprosima::fastdds::dds::DomainParticipantQos& q
 /// participant whose port is taken on to the next id (port mutation) without telling, so a hub
 /// looks before it sits.
 bool udp_port_free(std::uint32_t port);
+/// The first of participant `participant_id`'s unicast ports (discovery, then user data) that
+/// another socket on this host holds; nullopt: the seat is free.
+std::optional<std::uint32_t> taken_port(const eprosima::fastdds::dds::DomainParticipantQos& qos, int domain, int participant_id);
 
 eprosima::fastdds::dds::DomainParticipantQos participant_qos(const ParticipantOptions& options,
                                                              std::shared_ptr<TransportFaults>* faults = nullptr);
