@@ -145,7 +145,7 @@ int run_node(const NodeOptions& options, StopLatch& stop, std::ostream& out) {
           continue;
         }
         note_exit(p, *status);
-        if (!status->ok()) throw Error(p.name() + " failed (" + status->describe() + "); see " + (record.dir() / (p.name() + ".log")).string());
+        if (!status->ok()) throw Error(record.child_failure(p.name(), "failed", status->describe()));
       }
       if (!running) break;
       if (stop.wait_until(Clock::now() + std::chrono::milliseconds(100))) throw Error("interrupted");

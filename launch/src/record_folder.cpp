@@ -65,4 +65,13 @@ std::optional<nlohmann::json> RecordFolder::transport_drops() const {
   return drops;
 }
 
+std::string RecordFolder::child_failure(const std::string& name, const std::string& how, const std::string& status) const {
+  std::ifstream in(dir_ / (name + ".log"));
+  std::string why;
+  for (std::string line; std::getline(in, line);) {
+    if (line.find("error:") != std::string::npos) why = line;
+  }
+  return name + " " + how + " (" + status + ")" + (why.empty() ? "" : ": " + why) + "; see its log in " + dir_.string();
+}
+
 }  // namespace fais::launch

@@ -53,23 +53,6 @@ int free_udp_port() {
   return ntohs(address.sin_port);
 }
 
-/// The last line of a process's log that says "error:", if any: why it ended, for the launcher's
-/// own message (a hub that could not take its seat says so there, issue 24).
-std::string error_line_of(const std::filesystem::path& log) {
-  std::ifstream in(log);
-  std::string last;
-  for (std::string line; std::getline(in, line);) {
-    if (line.find("error:") != std::string::npos) last = line;
-  }
-  return last;
-}
-
-/// "NAME ended early (STATUS): ITS ERROR LINE; see its log in DIR".
-std::string ended_early(const std::string& name, const std::string& status, const std::filesystem::path& dir) {
-  const std::string why = error_line_of(dir / (name + ".log"));
-  return name + " ended early (" + status + ")" + (why.empty() ? "" : ": " + why) + "; see its log in " + dir.string();
-}
-
 /// The run's start-up deadline (RunContext::start_by_ms) on the steady clock.
 Clock::time_point start_deadline(const RunContext& run) { return transport::deadline_at_unix_ms(run.start_by_ms); }
 
@@ -260,7 +243,7 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
     hooks.keep_going = [&] {
       if (stop.stopped()) return false;
       for (Process& p : processes) {
-        if (auto status = p.poll()) throw Error(ended_early(p.name(), status->describe(), record.dir()));
+        if (auto status = p.poll()) throw Error(record.child_failure(p.name(), "ended early", status->describe()));
       }
       return true;
     };
@@ -385,13 +368,13 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
         // it reaches us: then the kernel ends within moments too. Any other end is a failure.
         if (status->ok()) kernel_exit = kernel.wait_until(Clock::now() + std::chrono::seconds(5));
         if (!kernel_exit) {
-          throw Error(ended_early(p.name(), status->describe(), record.dir()));
+          throw Error(record.child_failure(p.name(), "ended early", status->describe()));
         }
       }
       if (!kernel_exit) kernel_exit = kernel.poll();
     }
     note_exit(kernel, *kernel_exit);
-    if (!kernel_exit->ok()) throw Error("the kernel failed (" + kernel_exit->describe() + "); see kernel.log in " + record.dir().string());
+    if (!kernel_exit->ok()) throw Error(record.child_failure("kernel", "failed", kernel_exit->describe()));
     // Agents and simulators end on the kernel's shutdown; their reports (drop counts) follow.
     for (Process& p : processes) {
       if (p.name() == "gis") continue;  // serves until stopped

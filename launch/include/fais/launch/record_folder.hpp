@@ -23,6 +23,10 @@ public:
   /// The end of a launcher's record: the transport drops, status, exit code, duration and end
   /// time, saved; returns the end line "<what> finished|FAILED in S s: <outcome>; record <dir>".
   std::string finish(const std::string& what, const std::string& outcome, int exit_code, double seconds);
+  /// "NAME HOW (STATUS): ITS LAST ERROR LINE; see its log in DIR": a child process of this folder
+  /// that ended or failed (its log NAME.log here), with why, from the last line of its log that
+  /// says "error:" (a hub that could not take its seat says so there, issue 24).
+  std::string child_failure(const std::string& name, const std::string& how, const std::string& status) const;
   /// Reads the --drop-report files of the folder's drops/ into one object by process (an
   /// unreadable one says so), or nullopt when there is no drops/ folder.
   std::optional<nlohmann::json> transport_drops() const;
