@@ -27,7 +27,7 @@ FAIS_TEST_PACKAGES=(
   "${FAIS_RUN_PACKAGES[@]}" "${FAIS_VIEW_PACKAGES[@]}" "${FAIS_EVAL_PACKAGES[@]}"
   sqlite3 strace iproute2 tshark cyclonedds-dev cyclonedds-tools chromium
 )
-# The packages of the command being run (fais_bootstrap_for sets it); all by default.
+# The packages of the command being run (fais_packages_for sets it); all by default.
 FAIS_PACKAGES=("${FAIS_TEST_PACKAGES[@]}")
 
 fais_log() { printf '[fais] %s\n' "$*" >&2; }
@@ -161,13 +161,14 @@ fais_check_node() {
   fi
 }
 
-# Chooses the packages of one command: run (also map, firesim, bench, ...), view, eval or test.
+# Chooses the packages of one ./fais command: test, view and eval have their own; every other
+# command (run, map, firesim, bench, ...) needs what a run needs.
 fais_packages_for() {
   case "$1" in
-    run) FAIS_PACKAGES=("${FAIS_RUN_PACKAGES[@]}") ;;
+    test) FAIS_PACKAGES=("${FAIS_TEST_PACKAGES[@]}") ;;
     view) FAIS_PACKAGES=("${FAIS_RUN_PACKAGES[@]}" "${FAIS_VIEW_PACKAGES[@]}") ;;
     eval) FAIS_PACKAGES=("${FAIS_RUN_PACKAGES[@]}" "${FAIS_EVAL_PACKAGES[@]}") ;;
-    *) FAIS_PACKAGES=("${FAIS_TEST_PACKAGES[@]}") ;;
+    *) FAIS_PACKAGES=("${FAIS_RUN_PACKAGES[@]}") ;;
   esac
 }
 
