@@ -14,7 +14,10 @@
  * is a foreign participant on a running team's domain (issue 24): four readers in one participant,
  * kernel/score RELIABLE VOLATILE and BEST_EFFORT VOLATILE, gis/building RELIABLE TRANSIENT_LOCAL and
  * BEST_EFFORT VOLATILE. It prints each reliable score as a line (with "reader": "score_reliable"),
- * then one line per reader with its sample count, and exits 0 after COUNT reliable scores. */
+ * then one line per reader with its sample count and the writers it matched, and exits 0 after
+ * COUNT reliable scores; stopped (SIGTERM) or at the timeout it prints the counts too, so a test
+ * that gives up on it learns whether it ever matched our writers. */
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -49,6 +52,12 @@ static dds_entity_t make_reader(dds_entity_t participant, dds_entity_t topic, dd
   return reader;
 }
 
+static volatile sig_atomic_t stop_requested = 0;
+static void on_stop(int signal_number) {
+  (void)signal_number;
+  stop_requested = 1;
+}
+
 /* The several-readers mode: see the top of the file. */
 static int several(dds_entity_t participant, int count, dds_time_t deadline) {
   const dds_entity_t score_topic = dds_create_topic(participant, &fais_msg_Score_desc, "kernel/score", NULL, NULL);
@@ -69,7 +78,8 @@ static int several(dds_entity_t participant, int count, dds_time_t deadline) {
       return 1;
     }
   }
-  while (got[0] < count && dds_time() < deadline) {
+  signal(SIGTERM, on_stop);
+  while (got[0] < count && dds_time() < deadline && !stop_requested) {
     int any = 0;
     for (int i = 0; i < 4; ++i) {
       void* samples[1] = {NULL};
@@ -83,9 +93,15 @@ static int several(dds_entity_t participant, int count, dds_time_t deadline) {
       }
       dds_return_loan(readers[i], samples, n);
     }
-    if (!any) dds_waitset_wait_until(waitset, NULL, 0, deadline);
+    /* A tenth of a second at most: a stop request is seen soon. */
+    const dds_time_t soon = dds_time() + DDS_MSECS(100);
+    if (!any) dds_waitset_wait_until(waitset, NULL, 0, soon < deadline ? soon : deadline);
   }
-  for (int i = 0; i < 4; ++i) printf("{\"reader\": \"%s\", \"samples\": %d}\n", names[i], got[i]);
+  for (int i = 0; i < 4; ++i) {
+    dds_subscription_matched_status_t matched;
+    if (dds_get_subscription_matched_status(readers[i], &matched) != DDS_RETCODE_OK) matched.total_count = 0;
+    printf("{\"reader\": \"%s\", \"samples\": %d, \"writers_matched\": %u}\n", names[i], got[i], matched.total_count);
+  }
   fflush(stdout);
   if (got[0] < count) {
     fprintf(stderr, "cyclone_reader: %d of %d reliable kernel/score samples before the timeout\n", got[0], count);

@@ -159,6 +159,9 @@ TEST_CASE("agents join with a Cyclone DDS participant and a Fast DDS spy on the 
   const auto crowded = fais_test::fais_run_to_end(dir, "crowded", args);
   const auto cyclone_exit = cyclone.wait_until(std::chrono::steady_clock::now() + 20s);
   const auto spy_exit = spy.wait_until(std::chrono::steady_clock::now() + 20s);
+  // One that did not finish is stopped now, so that it prints its counts (samples, writers
+  // matched) for the message below.
+  if (!cyclone_exit) cyclone.stop();
   INFO("run:\n" << read_file(dir / "crowded.log") << "\nCyclone:\n" << read_file(dir / "cyclone.jsonl") << "\nspy:\n"
                 << read_file(dir / "spy.jsonl"));
 
