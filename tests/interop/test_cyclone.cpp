@@ -133,7 +133,12 @@ TEST_CASE("agents join with a Cyclone DDS participant and a Fast DDS spy on the 
   const fais_test::DomainLease lease;
   const fais_test::ScratchDir dir("cyclone_team");
   const int domain = lease.domain();
-  constexpr int kCycles = 60;
+  // Long enough that a stranger that missed the hubs' first announcements learns of them from
+  // the next (every second, launch/qos/localhost.xml) and still reads kStrangerReads scores in
+  // order: 60 cycles (1.4 s) left the Cyclone participant without the kernel's writer in about
+  // one run of six.
+  constexpr int kCycles = 200;
+  constexpr int kStrangerReads = 50;
   const std::vector<std::string> args = {"--map", fais_test::bundled_map("sakae").string(), "--agents", "3", "--cycles",
                                          std::to_string(kCycles), "--seed", "2", "--domain", std::to_string(domain)};
   const auto clean = fais_test::fais_run_to_end(dir, "clean", args);
@@ -141,9 +146,9 @@ TEST_CASE("agents join with a Cyclone DDS participant and a Fast DDS spy on the 
   // The strangers first, each holding its participant id for the whole run: Cyclone with four
   // readers (it takes id 0 of the domain), then the spy echoing kernel/score (a tool, from id 4).
   REQUIRE_FALSE(udp_port_bound(discovery_port(domain, 0)));
-  Process cyclone("cyclone_several", {FAIS_CYCLONE_READER_EXE, std::to_string(domain), "several", std::to_string(kCycles - 10), "120"},
+  Process cyclone("cyclone_several", {FAIS_CYCLONE_READER_EXE, std::to_string(domain), "several", std::to_string(kStrangerReads), "120"},
                   dir / "cyclone.jsonl", {cyclone_uri()});
-  Process spy("fais_spy", {FAIS_SPY_EXE, "echo", "kernel/score", "--domain", std::to_string(domain), "--count", std::to_string(kCycles - 10),
+  Process spy("fais_spy", {FAIS_SPY_EXE, "echo", "kernel/score", "--domain", std::to_string(domain), "--count", std::to_string(kStrangerReads),
                            "--wait", "120"},
               dir / "spy.jsonl");
   const auto seated = std::chrono::steady_clock::now() + 20s;
@@ -203,6 +208,6 @@ TEST_CASE("agents join with a Cyclone DDS participant and a Fast DDS spy on the 
     previous = cycle;
     ++cyclone_scores;
   }
-  CHECK(cyclone_scores == kCycles - 10);
-  CHECK(fais_test::lines_of(read_file(dir / "spy.jsonl")).size() >= static_cast<std::size_t>(kCycles - 10));
+  CHECK(cyclone_scores == kStrangerReads);
+  CHECK(fais_test::lines_of(read_file(dir / "spy.jsonl")).size() >= static_cast<std::size_t>(kStrangerReads));
 }
