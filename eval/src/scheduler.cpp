@@ -12,6 +12,7 @@
 #include "fais/core/error.hpp"
 #include "fais/core/world.hpp"
 #include "fais/eval/tournament.hpp"
+#include "fais/teams/teams.hpp"
 #include "fais/gis/map_loader.hpp"
 #include "fais/gis/scenario_maker.hpp"
 #include "fais/process/process.hpp"
@@ -56,7 +57,8 @@ std::string minutes(double seconds) {
 
 void add_tournament_options(CLI::App& app, TournamentSettings& settings) {
   app.add_option("--root", settings.root, "the FAIS source tree (set by ./fais)");
-  app.add_option("--teams", settings.teams, "comma-separated teams: null, b0, b2, b3, fais, fais-without-MODULE (station, prediction, traffic, critical), each also with -noise (0.2/0.2)")
+  app.add_option("--teams", settings.teams, "comma-separated teams: " + teams::names_text(teams::names(true)) + ", fais-without-MODULE (MODULE " + teams::modules_text() +
+                     "), each also with -noise (0.2/0.2)")
       ->capture_default_str();
   app.add_option("--maps", settings.maps, "map folders (e.g. maps/sakae maps/kobe)")->required()->check(CLI::ExistingDirectory);
   app.add_option("--seeds", settings.seeds, "seeds: A-B, A,B,C or a mix")->capture_default_str();

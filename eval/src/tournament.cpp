@@ -75,7 +75,7 @@ Team parse_team(std::string_view name_view) {
     team.description = "FAIS with its " + module + " module switched off";
   } else {
     throw InputError("no team '" + name + "': teams are " + teams::names_text(teams::names(true)) +
-                     ", fais-without-MODULE (station, prediction, traffic, critical), each also with -noise");
+                     ", fais-without-MODULE (MODULE " + teams::modules_text() + "), each also with -noise");
   }
   if (noise) {
     team.run_args.insert(team.run_args.end(), {"--noise", "0.2/0.2"});

@@ -17,19 +17,6 @@
 
 namespace fais::launch {
 
-namespace {
-
-/// The teams whose modules can be switched off, for a message.
-std::string names_with_modules() {
-  std::vector<std::string> out;
-  for (const teams::Team& t : teams::all()) {
-    if (t.has_modules) out.emplace_back(t.name);
-  }
-  return teams::names_text(out);
-}
-
-}  // namespace
-
 RunContext make_run_context(const World& world, const RunSettings& settings) {
   if (settings.mode != "lockstep" && settings.mode != "realtime") {
     throw InputError("--mode: '" + settings.mode + "' is neither lockstep nor realtime");
@@ -55,10 +42,10 @@ RunContext make_run_context(const World& world, const RunSettings& settings) {
   const teams::Team& team = teams::named(settings.team);
   for (const std::string& module : settings.without) {
     if (std::find(teams::modules().begin(), teams::modules().end(), module) == teams::modules().end()) {
-      throw InputError("--without: '" + module + "' is not a module that can be switched off (station, traffic, critical, prediction)");
+      throw InputError("--without: '" + module + "' is not a module that can be switched off (" + teams::modules_text() + ")");
     }
     if (!team.has_modules) {
-      throw InputError("--without " + module + ": only team " + names_with_modules() + " has it (this run's team is " + settings.team + ")");
+      throw InputError("--without " + module + ": only team " + teams::names_text(teams::names_with_modules()) + " has it (this run's team is " + settings.team + ")");
     }
   }
   run.without = settings.without;

@@ -59,4 +59,14 @@ std::string names_text(const std::vector<std::string>& names) {
 
 std::span<const std::string_view> modules() { return kModules; }
 
+std::string modules_text() { return names_text(std::vector<std::string>(kModules.begin(), kModules.end())); }
+
+std::vector<std::string> names_with_modules() {
+  std::vector<std::string> out;
+  for (const Team& t : all()) {
+    if (t.has_modules) out.emplace_back(t.name);
+  }
+  return out;
+}
+
 }  // namespace fais::teams

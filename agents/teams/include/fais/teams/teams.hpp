@@ -52,5 +52,9 @@ std::string names_text(const std::vector<std::string>& names);
 
 /// The modules a team with has_modules can go without (--without).
 std::span<const std::string_view> modules();
+/// "station, traffic, critical or prediction": modules() for a message or a help text.
+std::string modules_text();
+/// The teams whose modules can be switched off (has_modules).
+std::vector<std::string> names_with_modules();
 
 }  // namespace fais::teams
