@@ -185,7 +185,10 @@ std::vector<std::string> process_argv(const RunContext& run, const std::string& 
     for (const std::string& module : run.without) {
       if (module != "station" && module != "prediction") add({"--without", module});
     }
-    if (run.team == "fais" && !run.station_config.empty()) add({"--station-config", run.station_config.string()});
+    // Its own planner reads the station's settings (a FAIS brigade plans alone without a station).
+    if (teams::named(run.team).brigade == teams::BrigadePolicy::kFais && !run.station_config.empty()) {
+      add({"--station-config", run.station_config.string()});
+    }
     if (!run.brigade_config.empty()) add({"--config", run.brigade_config.string()});
     const FlowLimit flow = agent_flow_limit(*run.map_config, run.mode);
     add({"--flow-limit", std::to_string(flow.bytes) + "/" + std::to_string(flow.period_ms)});
