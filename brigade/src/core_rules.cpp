@@ -15,8 +15,8 @@ const std::array<CoreRule, 3> kRules = {{
      [](CoreRuleContext& c) {
        // Removed edges are guesses about jams that may have cleared: forget them and plan again;
        // if it is still trapped it rests and says so (Activity::kTrapped).
-       c.brigade.forget_blocked_edges();
-       Decision again = c.brigade.decide();
+       c.policy.forget_blocked_edges();
+       Decision again = c.policy.choose();
        again.rules = c.decision.rules;
        c.decision = again;
      }},
@@ -24,13 +24,13 @@ const std::array<CoreRule, 3> kRules = {{
      "the station's target is no longer burning (put out, or burnt out) before the mission's time is up",
      [](const CoreRuleContext& c) {
        if (c.decision.plan != Plan::kMission) return false;
-       const agent::BuildingBelief* b = c.brigade.beliefs().building(c.decision.target);
+       const agent::BuildingBelief* b = c.policy.beliefs().building(c.decision.target);
        return b != nullptr && b->seen_cycle >= 0 && (b->fieryness < 1 || b->fieryness > 3);
      },
      [](CoreRuleContext& c) {
        // Drop the mission (the station counts the brigade free after its time anyway) and choose.
-       c.brigade.drop_mission();
-       Decision again = c.brigade.decide();
+       c.policy.drop_mission();
+       Decision again = c.policy.choose();
        again.rules = c.decision.rules;
        c.decision = again;
      }},
@@ -39,12 +39,12 @@ const std::array<CoreRule, 3> kRules = {{
      "out of sight: extinguishing reaches farther than line of sight), so the fire may be out",
      [](const CoreRuleContext& c) {
        if (c.decision.action != Decision::Action::kExtinguish) return false;
-       const agent::BuildingBelief* b = c.brigade.beliefs().building(c.decision.target);
-       return b != nullptr && !b->seen_by_me && c.brigade.beliefs().cycle() - b->seen_cycle > c.brigade.config().stale_shot_cycles;
+       const agent::BuildingBelief* b = c.policy.beliefs().building(c.decision.target);
+       return b != nullptr && !b->seen_by_me && c.policy.beliefs().cycle() - b->seen_cycle > c.policy.config().stale_shot_cycles;
      },
      [](CoreRuleContext& c) {
        // Go and look instead of wasting a shot; if it cannot get closer, spray on the report.
-       Decision closer = c.brigade.look_closer(c.decision);
+       Decision closer = c.policy.look_closer(c.decision);
        if (closer.action != Decision::Action::kMove) return;
        closer.rules = c.decision.rules;
        c.decision = closer;

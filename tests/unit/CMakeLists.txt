@@ -36,12 +36,12 @@ target_compile_definitions(fais_transport_unit_tests PRIVATE FAIS_SOURCE_DIR="${
 
 # fais::brigade_core: the FAIS brigade's heuristic layer on hand-made graphs (issue 12).
 fais_add_unit_test(NAME fais_brigade_unit_tests
-  SOURCES brigade/test_heuristic_layer.cpp brigade/test_brigade.cpp brigade/test_mrl_hull.cpp brigade/test_policies.cpp
+  SOURCES brigade/test_heuristic_layer.cpp brigade/test_brigade.cpp brigade/test_mrl_hull.cpp brigade/test_policies.cpp brigade/test_own_choice.cpp
   LIBS fais::brigade_core)
 
 # fais::agent_core: the agents' message codec and packer (issue 12).
 fais_add_unit_test(NAME fais_agent_unit_tests
-  SOURCES agent/test_codec.cpp agent/test_agent_world.cpp
+  SOURCES agent/test_codec.cpp agent/test_agent_world.cpp agent/test_road_knowledge.cpp
   LIBS fais::agent_core)
 fais_add_unit_test(NAME fais_brigade_node_unit_tests
   SOURCES brigade/test_brigade_node.cpp
@@ -55,7 +55,7 @@ fais_add_unit_test(NAME fais_station_node_unit_tests
 find_library(GLPK_LIBRARY glpk REQUIRED)  # Debian's glpk ships no .pc file
 fais_add_unit_test(NAME fais_station_unit_tests
   SOURCES station/test_assignment.cpp station/test_valuation.cpp station/test_station.cpp
-  LIBS fais::station_core fais::brigade_core ${GLPK_LIBRARY})
+  LIBS fais::station_core ${GLPK_LIBRARY})
 
 # fais::predict: features, the dataset and its split, the FANN networks, the metrics (issue 14).
 fais_add_unit_test(NAME fais_predict_unit_tests

@@ -6,7 +6,6 @@
 //   500             501
 #include <catch2/catch.hpp>
 
-#include "fais/brigade/brigade.hpp"
 #include "fais/station/station.hpp"
 
 #include <filesystem>
@@ -91,7 +90,7 @@ TEST_CASE("agent domains: a building behind a road the station knows closed is o
   }
 }
 
-TEST_CASE("mission time-out frees the brigade on both sides: the station counts it free, the brigade stops obeying",
+TEST_CASE("mission time-out frees the brigade: the station counts it free after the mission's last cycle and sends it again",
           "[station][mission]") {
   const fais::World world = street_with_brigades();
   const fais::RoadGraph graph(world.map);
@@ -110,29 +109,6 @@ TEST_CASE("mission time-out frees the brigade on both sides: the station counts 
   CHECK(targets(missions) == std::map<EntityId, EntityId>{{500, 201}, {501, 203}});
   CHECK(missions.front().until_cycle == 26);
 
-  // The brigade's side: it obeys the mission up to its last cycle, then chooses for itself.
-  fais::brigade::BrigadeConfig bc;
-  bc.extinguish_range_mm = 15'000;
-  bc.local_assignment = false;  // the station is silent after cycle 5: here it stays in charge
-  fais::brigade::Brigade brigade(world, graph, 500, bc);
-  auto brigade_sense = [&](int cycle, const std::vector<Record>& heard) {
-    Sense s;
-    s.cycle = cycle;
-    s.self.id = 500;
-    s.self.position = 100;
-    s.self.location = world.map.area(100)->centroid;
-    s.self.water_l = 15000;
-    if (!heard.empty()) s.heard.push_back({kStation, 1, fais::agent::encode(heard)});
-    return s;
-  };
-  // The station sends it to 203 (not its nearest) until cycle 15; it knows both fires.
-  auto d = brigade.think(brigade_sense(5, {FireReport{201, 1, 200, 5}, FireReport{203, 1, 200, 5}, Mission{500, 203, fais::kNoEntity, 15}}));
-  CHECK(d.plan == fais::brigade::Plan::kMission);
-  CHECK(d.target == 203);
-  CHECK(brigade.think(brigade_sense(15, {})).plan == fais::brigade::Plan::kMission);
-  d = brigade.think(brigade_sense(16, {}));
-  CHECK(d.plan == fais::brigade::Plan::kOwnFire);
-  CHECK(d.target == 201);  // its own choice: the nearest
 }
 
 TEST_CASE("the critical section sends every free brigade to the best building, then the assignment spreads them", "[station][critical]") {
@@ -165,44 +141,6 @@ TEST_CASE("B2 Sample-Station: each reported fire, by id, to the nearest free bri
   const auto missions = station.think(station_hears(5, {FireReport{202, 1, 200, 5}, FireReport{203, 1, 200, 5}, FireReport{204, 1, 200, 5}}));
   CHECK(targets(missions) == std::map<EntityId, EntityId>{{500, 202}, {501, 203}});
   CHECK_FALSE(station.last_cycle().critical);
-}
-
-TEST_CASE("without a station each brigade runs the station's assignment on what it knows, and brigades that know the same agree",
-          "[station][stationless]") {
-  fais::World world = street_with_brigades();
-  world.scenario.agents.erase(world.scenario.agents.begin());  // no fire station in this scenario
-  const fais::RoadGraph graph(world.map);
-  fais::brigade::BrigadeConfig bc;
-  bc.extinguish_range_mm = 5'000;  // from a road it reaches only the building above it
-  bc.local_missions.critical_cycles = 0;
-  fais::brigade::Brigade west(world, graph, 500, bc);
-  fais::brigade::Brigade east(world, graph, 501, bc);
-  // Both hear the same: the two fires, and each other's state.
-  const std::vector<Record> said = {FireReport{201, 1, 200, 3}, FireReport{203, 1, 200, 3},
-                                    AgentReport{500, 100, 15000, 10000, 0, Activity::kIdle, fais::kNoEntity, 3},
-                                    AgentReport{501, 104, 15000, 10000, 0, Activity::kIdle, fais::kNoEntity, 3}};
-  auto sense = [&](EntityId me, EntityId at) {
-    Sense s;
-    s.cycle = 3;
-    s.self.id = me;
-    s.self.position = at;
-    s.self.location = world.map.area(at)->centroid;
-    s.self.water_l = 15000;
-    s.heard.push_back({me == 500 ? 501 : 500, 1, fais::agent::encode(said)});
-    return s;
-  };
-  const auto w = west.think(sense(500, 100));
-  const auto e = east.think(sense(501, 104));
-  CHECK(west.station_absent());
-  CHECK(w.plan == fais::brigade::Plan::kMission);
-  CHECK(e.plan == fais::brigade::Plan::kMission);
-  // The assignment each ran: 500 -> 201, 501 -> 203 (20 m each); each knows the other's mission.
-  REQUIRE(west.mission().has_value());
-  REQUIRE(east.mission().has_value());
-  CHECK(west.mission()->target == 201);
-  CHECK(east.mission()->target == 203);
-  CHECK(w.target == 201);
-  CHECK(e.target == 203);
 }
 
 TEST_CASE("traffic control: a brigade stuck on its way near its target is told to stand in a building beside it", "[station][traffic]") {
@@ -310,30 +248,17 @@ TEST_CASE("a station that joins late (restarted) skips the critical section", "[
   CHECK(targets(missions) == std::map<EntityId, EntityId>{{500, 201}, {501, 203}});
 }
 
-TEST_CASE("infernos last (a switch, off by default): a fieryness-3 building only after every younger fire", "[station][brigade][inferno]") {
-  fais::World world = street_with_brigades();
+TEST_CASE("infernos last (a switch, off by default): the station offers a fieryness-3 building only after every younger fire",
+          "[station][inferno]") {
+  const fais::World world = street_with_brigades();
   const fais::RoadGraph graph(world.map);
   for (const bool last : {false, true}) {
     INFO("infernos last " << last);
-    fais::brigade::BrigadeConfig bc;
-    bc.extinguish_range_mm = 5'000;
-    bc.local_assignment = false;
-    bc.infernos_last = last;
-    fais::brigade::Brigade brigade(world, graph, 500, bc);
-    Sense s;
-    s.cycle = 5;
-    s.self.id = 500;
-    s.self.position = 100;
-    s.self.location = world.map.area(100)->centroid;
-    s.self.water_l = 15000;
-    // 201 an inferno 20 m away, 203 a young fire 40 m away.
-    s.heard.push_back({501, 1, fais::agent::encode(std::vector<Record>{FireReport{201, 3, 900, 5}, FireReport{203, 1, 200, 5}})});
-    CHECK(brigade.think(s).target == (last ? 203 : 201));
-
     StationConfig c = config(0, 10);
     c.infernos_last = last;
     c.candidates = 1;  // only the first candidate is offered
     Station station(world, graph, kStation, c);
+    // 201 an inferno 20 m from brigade 500, 203 a young fire 40 m away.
     const auto missions = station.think(station_hears(5, {FireReport{201, 3, 900, 5}, FireReport{203, 1, 200, 5}}));
     REQUIRE_FALSE(missions.empty());
     CHECK(missions.front().target == (last ? 203 : 201));

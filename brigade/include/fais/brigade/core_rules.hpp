@@ -7,13 +7,13 @@
 #include <span>
 #include <string_view>
 
-#include "fais/brigade/brigade.hpp"
+#include "fais/brigade/fais_policy.hpp"
 
 namespace fais::brigade {
 
 /// What a rule may look at and change.
 struct CoreRuleContext {
-  Brigade& brigade;
+  FaisPolicy& policy;
   Decision& decision;
 };
 

@@ -1,0 +1,78 @@
+#pragma once
+// Every setting of a brigade process, from the map's config, brigade/brigade.cfg (every
+// `fais.brigade.*` key with its default) and the station's file (for its own assignment).
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "fais/agent/road_knowledge.hpp"
+#include "fais/brigade/collision_detector.hpp"
+#include "fais/brigade/mrl_hull.hpp"
+#include "fais/brigade/urges.hpp"
+#include "fais/core/config.hpp"
+#include "fais/station/mission_planner.hpp"
+#include "fais/teams/teams.hpp"
+
+namespace fais::brigade {
+
+using agent::RoadKnowledge;  // shared with the station (agents/core)
+
+struct BrigadeConfig {
+  /// Who decides (teams.hpp; B3's state is mrl_hull.hpp).
+  teams::BrigadePolicy team = teams::BrigadePolicy::kFais;
+  int extinguish_max_l = 1000;      ///< fire.extinguish.max-sum: water per brigade per cycle
+  int extinguish_range_mm = 50000;  ///< fire.extinguish.max-distance
+  int tank_max_l = 15000;           ///< fire.tank.maximum
+  int sight_range_mm = 30000;       ///< perception.los.max-distance: what it sees of a building
+  UrgeConfig urges;
+  /// `fais.brigade.collision-detection` (on: the paper's heuristic layer), `.collision.strikes`,
+  /// `.collision.block-cycles`.
+  bool collision_detection = true;
+  CollisionConfig collision;
+  /// Without a station (none in the scenario, killed, or out of earshot: no radio), each FAIS
+  /// brigade runs the station's mission planner (valuation, domains, the exact assignment) on its
+  /// own world model and obeys its own answer (issue 13, item 8). Deterministic: brigades that
+  /// know the same agree.
+  bool local_assignment = true;
+  /// Feedback at set intervals (paper, section 4.1): its own state and the fires it sees are said
+  /// every this many cycles, and at once when what it does changes; news (what changed) always
+  /// at once. `fais.brigade.feedback-interval` in the map's config; 1: every cycle.
+  int feedback_interval = 1;
+  /// `fais.brigade.relay-fires`: after its own news and state, the fires it believes burning on
+  /// news at most this many cycles old that it does not see itself, freshest first, in what is
+  /// left of its share (a brigade spraying from 30-50 m does not see its fire: line of sight is
+  /// 30 m, the hose 50 m, so nobody repeats it and the station forgets nothing but learns little).
+  /// 0: off.
+  int relay_fires_cycles = 0;
+  /// `fais.brigade.infernos-last`: its own choice (and its own assignment's) takes fieryness-3
+  /// buildings only after every younger fire (B0's rule).
+  bool infernos_last = false;
+  /// `fais.brigade.planner`: bfs (the paper: fewest hops) or shortest (by length).
+  RoadKnowledge::Planner planner = RoadKnowledge::Planner::kBfs;
+  /// `fais.brigade.station-silence`: the station counts absent when nothing from it decoded for
+  /// this many cycles (as long as the station counts a brigade unheard: station.report-max-age).
+  int station_silence_cycles = 10;
+  /// `fais.brigade.road-forget`: a road seen closed and not seen again for this many cycles is
+  /// believed open (the scenario opens closed roads at given cycles: traffic.hpp).
+  int road_forget_cycles = 20;
+  /// `fais.brigade.rule.NAME: false` switches that core rule off (core_rules.hpp); listed here:
+  /// the ones switched off.
+  std::set<std::string> rules_off;
+  /// `fais.brigade.rule.stale-shot-cycles`: the no-visible-fire rule's age of someone else's news.
+  int stale_shot_cycles = 2;
+  /// Its own planner's settings: the station's (station/station.cfg), its infernos-last rule.
+  station::MissionConfig local_missions;
+  /// B3 MRL-Hull's constants (the material ones from the map's resq-fire keys).
+  MrlConfig mrl;
+  /// From the map's config (resq-fire keys, rcrs-model.md 1.9, and any `fais.brigade.*` key),
+  /// else `brigade_file` (brigade/brigade.cfg lists every key with its default), else the
+  /// built-in default. `station_config`: the station's settings file (station/station.cfg), for
+  /// the brigade's own assignment when there is no station; empty: the station's built-in defaults.
+  static BrigadeConfig from(const Config& config, const Config& station_config = Config{}, const Config& brigade_file = Config{});
+};
+
+/// Every `fais.brigade.*` key BrigadeConfig::from reads (brigade/brigade.cfg lists each).
+std::vector<std::string> brigade_keys();
+
+}  // namespace fais::brigade

@@ -1,0 +1,121 @@
+#include "fais/brigade/fais_policy.hpp"
+
+#include <algorithm>
+
+#include "fais/brigade/core_rules.hpp"
+
+namespace fais::brigade {
+
+FaisPolicy::FaisPolicy(Moves& moves, EntityId me, const BrigadeConfig& config)
+    : moves_(moves),
+      me_(me),
+      config_(config),
+      has_station_(moves.world().scenario.count(AgentKind::kFireStation) > 0),
+      collisions_(config.collision) {
+  if (config_.local_assignment) {
+    // The exact min-cost flow (the planner's default solver): the LP's optimum, ~20x faster.
+    planner_.emplace(moves.world(), moves.graph(), moves.beliefs(), moves.roads(), me, config_.local_missions);
+  }
+}
+
+std::optional<agent::Mission> FaisPolicy::mission() const {
+  if (!station_absent_ || !planner_) return beliefs().mission();
+  const auto it = planner_->missions().find(me_);
+  if (it == planner_->missions().end()) return std::nullopt;
+  return it->second;
+}
+
+Decision FaisPolicy::decide(const agent::Sense& sense, Moves&) {
+  const int cycle = sense.cycle;
+  if (planner_) {
+    // The station is absent when the scenario has none, or nothing from it decoded lately.
+    const int heard = beliefs().station_heard_cycle();
+    station_absent_ = !has_station_ || (heard < 0 ? cycle > config_.station_silence_cycles : cycle - heard > config_.station_silence_cycles);
+    // Its own assignment only when it may need a mission (none still in time when the cycle
+    // began): the rest of the time it just listens.
+    const auto mine = planner_->missions().find(me_);
+    const bool busy = mine != planner_->missions().end() && cycle <= mine->second.until_cycle;
+    planner_->observe();
+    if (station_absent_ && !busy) planner_->plan();
+  }
+  if (config_.collision_detection) {
+    if (const auto hit = collisions_.observe(last_path_, beliefs().self().position, cycle)) moves_.roads().block_edge(hit->from, hit->to, hit->until);
+  }
+
+  Decision decision = choose();
+  CoreRuleContext context{*this, decision};
+  for (const CoreRule& rule : core_rules()) {
+    if (config_.rules_off.contains(std::string(rule.name))) continue;
+    if (rule.applies(context)) {
+      rule.apply(context);
+      decision.rules.emplace_back(rule.name);
+      ++rule_counts_[std::string(rule.name)];
+    }
+  }
+  last_path_ = decision.action == Decision::Action::kMove ? decision.path : std::vector<EntityId>{};
+  return decision;
+}
+
+Decision FaisPolicy::choose() {
+  const agent::BodyState& self = beliefs().self();
+  // Heuristic layer first: its pre-emptions leave no other plan.
+  BrigadeState state;
+  state.hp = self.hp;
+  state.damage = self.damage;
+  state.water_l = self.water_l;
+  state.tank_max_l = config_.tank_max_l;
+  state.at_refill_point = moves_.at_refill_point();
+  state.at_hydrant = state.at_refill_point && std::find(moves_.refuges().begin(), moves_.refuges().end(), self.position) == moves_.refuges().end();
+  switch (urge_of(state, config_.urges)) {
+    case Urge::kRefugeForInjury:
+      return moves_.go_to_nearest(Plan::kRefuge, moves_.refuges());
+    case Urge::kRefill: {
+      if (state.at_refill_point) return moves_.go_to_nearest(Plan::kRefill, moves_.refill_points());  // stays: rest
+      return moves_.go_refill();
+    }
+    case Urge::kNone:
+      break;
+  }
+
+  // Decision layer: the station's advice while it lasts, else its own choice.
+  const auto mission = this->mission();
+  std::optional<EntityId> target;
+  Plan plan = Plan::kOwnFire;
+  EntityId stand = kNoEntity;
+  if (mission && mission != dropped_ && beliefs().cycle() <= mission->until_cycle && moves_.world().map.building(mission->target) != nullptr) {
+    target = mission->target;
+    stand = mission->stand;
+    plan = Plan::kMission;
+  }
+  const auto hops = moves_.roads().hops_from(self.position, beliefs().cycle());
+  if (!target) target = moves_.nearest_fire(hops);
+  if (target) {
+    const agent::BuildingBelief* belief = beliefs().building(*target);
+    const bool burning = belief != nullptr && is_burning(belief->fieryness);
+    if (burning && moves_.in_range(*target) && self.water_l > 0) return moves_.shoot(plan, *target);
+    // Toward it: to where the station said to stand, else to the nearest road within range of
+    // it (spraying works from outside; burning buildings are no place to stand).
+    if (stand != kNoEntity) return moves_.go_to(plan, stand, *target);
+    // Not where it stands: it is out of range here (agents stop at an area's centre, where they
+    // arrive, but may stand anywhere on an area they were placed or stopped in).
+    std::vector<EntityId> stands = moves_.roads_in_range(*target);
+    std::erase(stands, self.position);
+    Decision d = moves_.go_to_nearest(plan, stands);
+    d.target = *target;
+    return d;
+  }
+  if (!beliefs().fires().empty()) {
+    // Fires known, none reachable: trapped (the core layer decides).
+    Decision d;
+    d.plan = Plan::kOwnFire;
+    d.no_path = true;
+    return d;
+  }
+  if (const auto goal = moves_.wander_goal(hops)) return moves_.go_to(Plan::kWander, *goal, kNoEntity);
+  Decision d;
+  d.plan = Plan::kWander;
+  d.no_path = !moves_.world().map.buildings.empty();  // nothing left to explore that it can reach
+  return d;
+}
+
+}  // namespace fais::brigade
