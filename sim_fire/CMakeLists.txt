@@ -3,7 +3,7 @@
 # fais::sim_fire_node binds it to the kernel's topics; `firesim` is the process (also standalone).
 fais_add_library(NAME fais_sim_fire_radiation ALIAS fais::sim_fire_radiation SOURCES src/view_factors.cpp
   PUBLIC_LIBS fais::core)
-fais_add_library(NAME fais_sim_fire_core ALIAS fais::sim_fire_core SOURCES src/fire_model.cpp src/fire_standalone.cpp
+fais_add_library(NAME fais_sim_fire_core ALIAS fais::sim_fire_core SOURCES src/fire_model.cpp src/fire_standalone.cpp src/ignition.cpp
   PUBLIC_LIBS fais::sim_fire_radiation)
 
 fais_add_library(NAME fais_sim_fire_standalone ALIAS fais::sim_fire_standalone SOURCES src/standalone.cpp

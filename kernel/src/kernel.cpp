@@ -316,6 +316,12 @@ CycleReport Kernel::end_cycle(const SimulatorUpdates& updates, const PhaseTimes&
                                       x.accepted, x.reason});
     }
   }
+  if (record_ != nullptr) {
+    for (const IgnitionReport& g : updates.ignitions) {
+      // A cycle later than this one is a faulty simulator's; the record keeps what it said, at now.
+      record_->add_ignition(std::clamp(g.cycle, 0, report.cycle), IgnitionRow{g.building, g.cause, g.source});
+    }
+  }
 
   // 2. Movement: every agent takes room; extinguishing and dead agents are immobile (traffic3).
   std::vector<MoveRequest> moves;

@@ -24,7 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // Bumped whenever a table or column changes; readable as `pragma user_version`.
-constexpr int kSchemaVersion = 1;
+constexpr int kSchemaVersion = 2;  // 2: table ignition
 // 'FAIS' in `pragma application_id`, so `file` and tools can tell a run record from other SQLite files.
 constexpr int kApplicationId = 0x46414953;
 // A reader (the sqlite3 shell) can hold a lock briefly; wait rather than fail the cycle.
@@ -56,6 +56,9 @@ CREATE TABLE message(
 CREATE INDEX message_by_cycle ON message(cycle);
 CREATE TABLE event(cycle INTEGER NOT NULL, kind TEXT NOT NULL, subject INTEGER NOT NULL, detail TEXT NOT NULL);
 CREATE INDEX event_by_cycle ON event(cycle);
+CREATE TABLE ignition(
+  cycle INTEGER NOT NULL, building INTEGER NOT NULL, cause TEXT NOT NULL, source INTEGER NOT NULL);
+CREATE INDEX ignition_by_cycle ON ignition(cycle);
 )sql";
 
 // The per-cycle tables and the columns dump_cycle_tables() compares: everything but timings and
@@ -64,7 +67,7 @@ struct DumpedTable {
   const char* name;
   const char* columns;
 };
-constexpr std::array<DumpedTable, 6> kDumpedTables{{
+constexpr std::array<DumpedTable, 7> kDumpedTables{{
     {"cycle", "cycle, building_damage_score, burnt_ratio, buildings_on_fire, buildings_burnt_out, "
               "agents_answered, agents_idle, commands_late"},
     {"building_change", "cycle, building, fieryness, temperature_c"},
@@ -72,6 +75,7 @@ constexpr std::array<DumpedTable, 6> kDumpedTables{{
     {"command", "cycle, agent, kind, detail, accepted, reason"},
     {"message", "cycle, sender, channel, bytes, fate, receivers, delivered, dropped_output"},
     {"event", "cycle, kind, subject, detail"},
+    {"ignition", "cycle, building, cause, source"},
 }};
 
 [[noreturn]] void fail(const fs::path& file, const std::string& what) {
@@ -206,7 +210,7 @@ void append_value(std::string& out, sqlite3_stmt* stmt, int at) {
 struct RunRecord::Impl {
   fs::path file;
   Db db; // declared before the statements so that they are finalised first
-  Stmt begin, commit, run, cycle, building_change, agent_state, command, message, event;
+  Stmt begin, commit, run, cycle, building_change, agent_state, command, message, event, ignition;
   std::optional<int> open_cycle;
 
   ~Impl() {
@@ -254,7 +258,7 @@ struct RunRecord::Impl {
         failure = e.what();
       }
     }
-    for (Stmt* stmt : {&begin, &commit, &run, &cycle, &building_change, &agent_state, &command, &message, &event}) {
+    for (Stmt* stmt : {&begin, &commit, &run, &cycle, &building_change, &agent_state, &command, &message, &event, &ignition}) {
       stmt->reset();
     }
     // Back to a rollback journal: the finished record is one self-contained file. This needs the
@@ -324,6 +328,7 @@ RunRecord RunRecord::create(const fs::path& file) {
     impl->command = prepare(db, file, "INSERT INTO command VALUES(?, ?, ?, ?, ?, ?, ?)");
     impl->message = prepare(db, file, "INSERT INTO message VALUES(?, ?, ?, ?, ?, ?, ?, ?)");
     impl->event = prepare(db, file, "INSERT INTO event VALUES(?, ?, ?, ?)");
+    impl->ignition = prepare(db, file, "INSERT INTO ignition VALUES(?, ?, ?, ?)");
   } catch (...) {
     impl.reset();
     // Only what this call created: the leftovers were checked absent above.
@@ -405,6 +410,16 @@ void RunRecord::add_event(const EventRow& row) {
   self.execute(self.event.get(), "add_event", *self.open_cycle, row.kind, row.subject, row.detail);
 }
 
+void RunRecord::add_ignition(int cycle, const IgnitionRow& row) {
+  Impl& self = impl("add_ignition");
+  self.require_open_cycle("add_ignition");
+  if (cycle < 0 || cycle > *self.open_cycle) {
+    fail(self.file, "add_ignition for cycle " + std::to_string(cycle) + " while cycle " +
+                        std::to_string(*self.open_cycle) + " is open");
+  }
+  self.execute(self.ignition.get(), "add_ignition", cycle, row.building, row.cause, row.source);
+}
+
 void RunRecord::commit_cycle() {
   Impl& self = impl("commit_cycle");
   self.require_open_cycle("commit_cycle");
@@ -470,6 +485,11 @@ std::vector<Recorded<EventRow>> RunRecord::read_events(const fs::path& file) {
                               [](Columns& c) { return EventRow{c.text(), c.i32(), c.text()}; });
 }
 
+std::vector<Recorded<IgnitionRow>> RunRecord::read_ignitions(const fs::path& file) {
+  return read_table<IgnitionRow>(file, "ignition", "building, cause, source",
+                                 [](Columns& c) { return IgnitionRow{c.i32(), c.text(), c.i32()}; });
+}
+
 RecordCounts RunRecord::count_rows(const fs::path& file) {
   const Db db = open_read_only(file);
   RecordCounts counts;
@@ -477,10 +497,11 @@ RecordCounts RunRecord::count_rows(const fs::path& file) {
   for_each_row(db.get(), file,
                "SELECT (SELECT count(*) FROM run), (SELECT count(*) FROM cycle), "
                "(SELECT count(*) FROM building_change), (SELECT count(*) FROM agent_state), "
-               "(SELECT count(*) FROM command), (SELECT count(*) FROM message), (SELECT count(*) FROM event)",
+               "(SELECT count(*) FROM command), (SELECT count(*) FROM message), (SELECT count(*) FROM event), "
+               "(SELECT count(*) FROM ignition)",
                [&](sqlite3_stmt* stmt) {
                  Columns c(stmt);
-                 counts = RecordCounts{c.i64(), c.i64(), c.i64(), c.i64(), c.i64(), c.i64(), c.i64()};
+                 counts = RecordCounts{c.i64(), c.i64(), c.i64(), c.i64(), c.i64(), c.i64(), c.i64(), c.i64()};
                });
   return counts;
 }

@@ -112,6 +112,16 @@ void merge(const msg::SimUpdate& update, SimulatorUpdates& into) {
   for (const msg::ExtinguishResult& x : update.extinguish()) {
     into.extinguish.push_back(ExtinguishCheck{x.agent(), x.target(), x.water_l(), x.accepted(), x.reason()});
   }
+  for (const msg::IgnitionEvent& g : update.ignitions()) {
+    const char* cause = "unknown";  // a simulator of a later IDL: recorded, not dropped
+    switch (g.cause()) {
+      case msg::IGNITION_SCENARIO: cause = "scenario"; break;
+      case msg::IGNITION_RANDOM: cause = "random"; break;
+      case msg::IGNITION_GAS_STATION: cause = "gas_station"; break;
+      case msg::IGNITION_SPREAD: cause = "spread"; break;
+    }
+    into.ignitions.push_back(IgnitionReport{g.cycle(), g.building(), cause, g.source()});
+  }
 }
 
 msg::KernelCycle cycle_message(int cycle, msg::CyclePhase phase, const KernelConfig& config, const std::string& sender) {

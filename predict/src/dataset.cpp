@@ -180,7 +180,10 @@ std::vector<Example> generate_dataset(const DatasetOptions& options, const std::
     // spraying and sight.
     const World city = gis::load_map_folder(options.maps[m], gis::LoadOptions{});
     const Config config = gis::load_map_config(options.maps[m], std::nullopt);
-    const sim_fire::FireConfig fire_config = sim_fire::FireConfig::from(config);
+    sim_fire::FireConfig fire_config = sim_fire::FireConfig::from(config);
+    // The networks learn how fire spreads between buildings; new fires from nowhere (1.12) are
+    // not theirs to predict, and would only be noise in the labels.
+    fire_config.ignition.enabled = false;
     const sim_fire::ViewFactors factors =
         sim_fire::load_or_compute(city.map, sim_fire::RadiationConfig::from(config), city.seed, options.cache_dir);
     const Layout layout(city.map, radiation_into(city.map, fire_config, factors));

@@ -13,6 +13,7 @@
 #include <utility>
 
 #include "checkpoint_io.hpp"
+#include "fais/sim_fire/java_random.hpp"
 #include "fais/core/error.hpp"
 
 namespace fais::sim_fire {
@@ -42,21 +43,19 @@ struct BurnStream {
   double cached = 0;
   bool has_cached = false;
 };
-constexpr std::uint64_t kJavaMultiplier = 0x5DEECE66Dull;
-constexpr std::uint64_t kJavaMask = (1ull << 48) - 1;
-
-BurnStream java_stream(std::uint64_t seed) { return {(seed ^ kJavaMultiplier) & kJavaMask, 0, false}; }
+BurnStream java_stream(std::uint64_t seed) { return {JavaRandom(static_cast<std::int64_t>(seed)).state(), 0, false}; }
 BurnStream fais_stream(std::uint64_t seed, EntityId id) {
   return {mix64(seed ^ mix64(0x6A09E667F3BCC909ull + static_cast<std::uint32_t>(id))), 0, false};
 }
 
-std::uint64_t java_next(BurnStream& s, int bits) {
-  s.state = (s.state * kJavaMultiplier + 0xBull) & kJavaMask;
-  return s.state >> (48 - bits);
-}
-
 double uniform(BurnStream& s, bool java) {
-  if (java) return static_cast<double>((java_next(s, 26) << 27) + java_next(s, 27)) * 0x1.0p-53;
+  if (java) {
+    JavaRandom r;
+    r.set_state(s.state);
+    const double u = r.next_double();
+    s.state = r.state();
+    return u;
+  }
   s.state += 0x9E3779B97F4A7C15ull;
   return static_cast<double>(mix64(s.state) >> 11) * 0x1.0p-53;
 }
@@ -110,7 +109,7 @@ bool inflammable(const Building& b, const FireConfig& c) {
 }
 
 constexpr std::string_view kMagic = "FAISFIRE";
-constexpr std::uint64_t kVersion = 2;  // 2: word_checksum
+constexpr std::uint64_t kVersion = 3;  // 2: word_checksum; 3: the ignition simulator
 
 }  // namespace
 
@@ -135,6 +134,10 @@ struct FireModel::Impl {
   std::array<std::uint64_t, kExtinguishVerdicts> counts{};
   int cycle = 0;
   std::optional<double> fixed_g;
+  std::optional<IgnitionModel> ignition;    // absent when fais.fire.ignition is false
+  std::vector<Ignition> ignition_queue;     // drawn last step, ignite at the start of the next
+  std::vector<EntityId> scenario_fires;     // reported in the first step's report
+  std::vector<char> was_on_fire;            // per building, at the start of the running step
 
   std::size_t cell(std::uint32_t x, std::uint32_t y) const { return (y + 1) * stride + (x + 1); }
   double cell_energy_factor() const { return config.air_cell_heat_capacity * config.cell_size_mm; }
@@ -155,7 +158,44 @@ struct FireModel::Impl {
   void diffuse();
   void exchange(EnergyAccount& account);
   void report_changes(StepReport& report);
+  bool ignite(BuildingState& b) const;
+  void ignite_step(StepReport& report);
+  void report_spread(StepReport& report);
 };
+
+// 1.3, FireModel::ignite: only an inflammable building, unburnt or water-damaged, takes fire.
+bool FireModel::Impl::ignite(BuildingState& b) const {
+  const Fieryness f = b.fieryness();
+  if (!b.inflammable || (f != Fieryness::kUnburnt && f != Fieryness::kWaterDamage)) return false;
+  b.energy = b.capacity * b.ignition_c * kIgnitionFactor;
+  return true;
+}
+
+// 1.12: the ignition simulator of this cycle sees the state the last step left; what it drew
+// last cycle reaches the fire now (FireSimulatorWrapper.handleUpdate before the step).
+void FireModel::Impl::ignite_step(StepReport& report) {
+  if (cycle == 1)
+    for (const EntityId id : scenario_fires) report.ignitions.push_back({0, id, IgnitionCause::kScenario, kNoEntity});
+  std::vector<Ignition> drawn;
+  if (ignition)
+    drawn = ignition->next_cycle([this](std::size_t i) { return static_cast<int>(buildings[i].fieryness()); });
+  for (Ignition& g : ignition_queue) {
+    const auto it = index.find(g.building);
+    if (it == index.end() || !ignite(buildings[it->second])) continue;
+    g.cycle = cycle;
+    report.ignitions.push_back(g);
+  }
+  ignition_queue = std::move(drawn);
+  was_on_fire.resize(buildings.size());
+  for (std::size_t i = 0; i < buildings.size(); ++i) was_on_fire[i] = on_fire(buildings[i].fieryness());
+}
+
+// A building that was not on fire as the step began and is now: the fire reached it.
+void FireModel::Impl::report_spread(StepReport& report) {
+  for (std::size_t i = 0; i < buildings.size(); ++i)
+    if (!was_on_fire[i] && on_fire(buildings[i].fieryness()))
+      report.ignitions.push_back({cycle, buildings[i].id, IgnitionCause::kSpread, kNoEntity});
+}
 
 void FireModel::Impl::init_air(const Map& map) {
   // 1.7: the grid spans the bounding box of all building apexes, 1 + extent / cell cells per axis.
@@ -401,7 +441,11 @@ FireModel::FireModel(const Map& map, const Scenario& scenario, const FireConfig&
     if (auto it = m.index.find(id); it != m.index.end()) {
       BuildingState& b = m.buildings[it->second];
       b.energy = b.capacity * b.ignition_c * kIgnitionFactor;
+      m.scenario_fires.push_back(id);
     }
+  std::sort(m.scenario_fires.begin(), m.scenario_fires.end());
+  m.scenario_fires.erase(std::unique(m.scenario_fires.begin(), m.scenario_fires.end()), m.scenario_fires.end());
+  if (config.ignition.enabled) m.ignition.emplace(map, scenario, config.ignition, seed);
   m.reported_temp.assign(n, 0);
   m.reported_fieryness.assign(n, Fieryness::kUnburnt);
   for (const BrigadeTank& t : m.brigades) m.reported_water.push_back(t.water_l);
@@ -415,6 +459,7 @@ FireModel::FireModel(const Map& map, const Scenario& scenario, const FireConfig&
   for (const BuildingState& b : m.buildings)
     w.io(b.id), w.io(b.init_fuel), w.io(b.capacity), w.io(b.total_wall_area_m2), w.word(b.cells.size());
   for (const BrigadeTank& t : m.brigades) w.io(t.id);
+  w.word(config.ignition.enabled), w.io(config.ignition.random_lambda), w.io(config.ignition.gas_station_range_mm);
   m.fingerprint = fnv1a(w.out);
 }
 
@@ -431,12 +476,7 @@ FireModel::~FireModel() = default;
 
 bool FireModel::ignite(EntityId id) {
   const auto it = impl_->index.find(id);
-  if (it == impl_->index.end()) return false;
-  BuildingState& b = impl_->buildings[it->second];
-  const Fieryness f = b.fieryness();
-  if (!b.inflammable || (f != Fieryness::kUnburnt && f != Fieryness::kWaterDamage)) return false;
-  b.energy = b.capacity * b.ignition_c * kIgnitionFactor;
-  return true;
+  return it != impl_->index.end() && impl_->ignite(impl_->buildings[it->second]);
 }
 
 bool FireModel::assume(EntityId id, double temperature_c, double fuel_share) {
@@ -467,6 +507,7 @@ StepReport FireModel::step() {
   account.buildings.resize(m.buildings.size());
   for (std::size_t i = 0; i < m.buildings.size(); ++i) account.buildings[i].before = m.buildings[i].energy;
   account.air_before = m.air_energy();
+  m.ignite_step(report);
   m.refill();
   m.extinguish(report);
   m.burn(account);
@@ -478,8 +519,12 @@ StepReport FireModel::step() {
   account.air_after = m.air_energy();
   for (std::size_t i = 0; i < m.buildings.size(); ++i) account.buildings[i].after = m.buildings[i].energy;
   m.report_changes(report);
+  m.report_spread(report);
   return report;
 }
+
+const IgnitionModel* FireModel::ignition_model() const { return impl_->ignition ? &*impl_->ignition : nullptr; }
+std::span<const Ignition> FireModel::pending_ignitions() const { return impl_->ignition_queue; }
 
 void FireModel::fix_burn_rate(std::optional<double> g) { impl_->fixed_g = g; }
 int FireModel::cycle() const { return impl_->cycle; }
@@ -535,6 +580,12 @@ std::string FireModel::save() const {
   w.out.append(kMagic);
   w.word(kVersion), w.word(impl_->fingerprint);
   transfer(w, std::as_const(*impl_));
+  const std::vector<std::uint64_t> words = impl_->ignition ? impl_->ignition->save() : std::vector<std::uint64_t>{};
+  w.word(words.size());
+  for (const std::uint64_t v : words) w.word(v);
+  w.word(impl_->ignition_queue.size());
+  for (const Ignition& g : impl_->ignition_queue)
+    w.io(g.building), w.word(static_cast<std::uint64_t>(g.cause)), w.io(g.source);
   w.word(word_checksum(w.out));
   return std::move(w.out);
 }
@@ -549,6 +600,22 @@ void FireModel::restore(std::string_view bytes) {
   if (r.word() != impl_->fingerprint) throw InputError("checkpoint: made for another map, config or seed");
   Impl m = *impl_;  // parse into a copy, so a bad checkpoint leaves the model as it was
   transfer(r, m);
+  const std::uint64_t word_count = r.word();
+  if (word_count > (r.in.size() - r.at) / 8) throw InputError("checkpoint: truncated");
+  std::vector<std::uint64_t> words(static_cast<std::size_t>(word_count));
+  for (auto& v : words) v = r.word();
+  if (m.ignition) m.ignition->restore(words);
+  else if (!words.empty()) throw InputError("checkpoint: has an ignition state, the model runs none");
+  const std::uint64_t queued = r.word();
+  if (queued > (r.in.size() - r.at) / 24) throw InputError("checkpoint: truncated");
+  m.ignition_queue.assign(static_cast<std::size_t>(queued), Ignition{});
+  for (Ignition& g : m.ignition_queue) {
+    r.io(g.building);
+    const std::uint64_t cause = r.word();
+    if (cause > static_cast<std::uint64_t>(IgnitionCause::kSpread)) throw InputError("checkpoint: corrupt ignition state");
+    g.cause = static_cast<IgnitionCause>(cause);
+    r.io(g.source);
+  }
   if (r.at != r.in.size()) throw InputError("checkpoint: trailing bytes");
   *impl_ = std::move(m);
 }

@@ -101,6 +101,15 @@ FireConfig FireConfig::from(const Config& config) {
                      "and fais.fire.independent-burn-rates: true gives each building its own");
   }
   c.independent_burn_rates = config.get_bool("fais.fire.independent-burn-rates", c.independent_burn_rates);
+  c.ignition = IgnitionConfig::from(config);
+  return c;
+}
+
+IgnitionConfig IgnitionConfig::from(const Config& config) {
+  IgnitionConfig c;
+  c.random_lambda = number(config, "ignition.random.lambda", c.random_lambda, 0);
+  c.gas_station_range_mm = integer(config, "ignition.gas_station.explosion.range", c.gas_station_range_mm, 0);
+  c.enabled = config.get_bool("fais.fire.ignition", c.enabled);
   return c;
 }
 
@@ -183,18 +192,20 @@ std::vector<CycleRow> run_standalone(const World& world, const Config& config, s
   std::vector<CycleRow> rows;
   rows.reserve(static_cast<std::size_t>(std::max(cycles, 0)));
   for (int c = 0; c < cycles; ++c) {
-    model.step();
+    const StepReport report = model.step();
     rows.push_back(summarise(model, world.map));
+    for (const Ignition& g : report.ignitions) ++rows.back().ignitions[static_cast<std::size_t>(g.cause)];
   }
   return rows;
 }
 
 void write_csv(std::ostream& out, std::span<const CycleRow> rows) {
-  out << "cycle,burning,burnt_out,burnt_area_ratio,damage_score\n";
-  char line[128];
+  out << "cycle,burning,burnt_out,burnt_area_ratio,damage_score,ignited_scenario,ignited_random,ignited_gas_station,"
+         "ignited_spread\n";
+  char line[160];
   for (const CycleRow& r : rows) {
-    std::snprintf(line, sizeof line, "%d,%u,%u,%.6f,%.6f\n", r.cycle, r.burning, r.burnt_out, r.burnt_area_ratio,
-                  r.damage_score);
+    std::snprintf(line, sizeof line, "%d,%u,%u,%.6f,%.6f,%u,%u,%u,%u\n", r.cycle, r.burning, r.burnt_out,
+                  r.burnt_area_ratio, r.damage_score, r.ignitions[0], r.ignitions[1], r.ignitions[2], r.ignitions[3]);
     out << line;
   }
 }

@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   app.add_option("--crash-after-update", options.crash_after_update,
                  "fault injection: exit (code 70) right after this cycle's update is acknowledged, before its checkpoint");
   app.add_flag("--standalone", alone, "run the model alone from the scenario's fires, no DDS");
-  app.add_option("--cycles", standalone.cycles, "--standalone: cycles to run")->check(CLI::PositiveNumber);
+  app.add_option("--cycles", standalone.cycles, "--standalone: cycles to run (default: the map's kernel.timesteps)")->check(CLI::PositiveNumber);
   app.add_option("--csv", standalone.csv, "--standalone: write the per-cycle rows here");
   std::string seeds;
   app.add_option("--seeds", seeds, "--standalone: seeds A-B, one city and one run each; mean and sd per cycle")

@@ -176,7 +176,11 @@ int SimFireNode::run() {
         n.log->warn("cycle {}: {} cycle(s) behind after cycle {}; catching up without their actions", cycle, cycle - model.cycle(),
                     model.cycle());
       }
-      while (model.cycle() < cycle) report = model.step();
+      std::vector<Ignition> ignitions = std::move(report.ignitions);  // the caught-up cycles' too
+      while (model.cycle() < cycle) {
+        report = model.step();
+        ignitions.insert(ignitions.end(), report.ignitions.begin(), report.ignitions.end());
+      }
       msg::SimUpdate update;
       update.header(header(cycle));
       for (const BuildingChange& b : report.buildings) {
@@ -203,6 +207,14 @@ int SimFireNode::run() {
         r.accepted(x.verdict == ExtinguishVerdict::kAccepted);
         r.reason(x.verdict == ExtinguishVerdict::kAccepted ? "" : to_string(x.verdict));
         update.extinguish().push_back(r);
+      }
+      for (const Ignition& g : ignitions) {
+        msg::IgnitionEvent e;
+        e.cycle(g.cycle);
+        e.building(g.building);
+        e.cause(static_cast<msg::IgnitionCause>(g.cause));  // the same order (fire.idl, ignition.hpp)
+        e.source(g.source);
+        update.ignitions().push_back(e);
       }
       // The kernel waits for the update, not for the checkpoint: send first (the checkpoint took
       // 2.7 ms a cycle on sakae, more than the step). A kill between the two leaves the previous

@@ -1,5 +1,6 @@
 #include "fais/sim_fire/standalone.hpp"
 
+#include <array>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -16,6 +17,26 @@
 namespace fais::sim_fire {
 
 namespace {
+
+/// --cycles, or the map's own length (kernel.timesteps), as `fais run` plays it.
+int cycles_of(const StandaloneOptions& options, const Config& config) {
+  if (options.cycles > 0) return options.cycles;
+  const std::int64_t n = config.get_int("kernel.timesteps", 300);
+  if (n <= 0 || n > 100000) {
+    const auto at = config.origin("kernel.timesteps");
+    throw InputError((at ? at->file + ":" + std::to_string(at->line) + ": " : std::string()) +
+                     "kernel.timesteps: must be 1-100000, got " + std::to_string(n));
+  }
+  return static_cast<int>(n);
+}
+
+/// Buildings set alight over a run, by cause.
+std::array<std::uint32_t, kIgnitionCauses> ignitions_of(const std::vector<CycleRow>& run) {
+  std::array<std::uint32_t, kIgnitionCauses> total{};
+  for (const CycleRow& r : run)
+    for (std::size_t k = 0; k < kIgnitionCauses; ++k) total[k] += r.ignitions[k];
+  return total;
+}
 
 /// Mean and sample standard deviation of one figure across the seeds' runs.
 struct Spread {
@@ -47,7 +68,8 @@ int run_seed_range(const StandaloneOptions& options, StopLatch& stop, std::ostre
   const World first_city = gis::load_map_folder(options.map_dir, load);
   const Config first_config = gis::load_map_config(options.map_dir, first);
   const std::string& map_name = first_city.map.name;
-  char line[200];
+  const int run_cycles = cycles_of(options, first_config);
+  char line[256];
   for (std::uint64_t seed = first; seed <= last && !stop.stopped(); ++seed) {
     World world = first_city;
     Config config = first_config;
@@ -55,13 +77,17 @@ int run_seed_range(const StandaloneOptions& options, StopLatch& stop, std::ostre
     world.seed = seed;
     gis::place_floors_and_materials(world.map, config, seed);
     ViewFactors factors = load_or_compute(world.map, RadiationConfig::from(config), seed, options.cache_dir);
-    runs.push_back(run_standalone(world, config, seed, options.cycles, std::move(factors)));
+    runs.push_back(run_standalone(world, config, seed, run_cycles, std::move(factors)));
+    const auto ignited = ignitions_of(runs.back());
     const double elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
     const double left = elapsed / static_cast<double>(runs.size()) * static_cast<double>(count - runs.size());
-    std::snprintf(line, sizeof line, "firesim: seed %llu (%zu/%llu): final score %.4f, %u burning, %u burnt out; %.1f s, about %.0f s left",
+    std::snprintf(line, sizeof line,
+                  "firesim: seed %llu (%zu/%llu): final score %.4f, %u burning, %u burnt out; ignited: %u scenario, %u "
+                  "random, %u gas station, %u spread; %.1f s, about %.0f s left",
                   static_cast<unsigned long long>(seed), runs.size(), static_cast<unsigned long long>(count),
                   runs.back().empty() ? 1.0 : runs.back().back().damage_score, runs.back().empty() ? 0U : runs.back().back().burning,
-                  runs.back().empty() ? 0U : runs.back().back().burnt_out, elapsed, left);
+                  runs.back().empty() ? 0U : runs.back().back().burnt_out, ignited[0], ignited[1], ignited[2], ignited[3],
+                  elapsed, left);
     out << line << std::endl;
   }
   if (runs.size() < count) out << "firesim: interrupted after " << runs.size() << " of " << count << " seeds" << std::endl;
@@ -86,12 +112,24 @@ int run_seed_range(const StandaloneOptions& options, StopLatch& stop, std::ostre
       << ", mean and standard deviation over " << runs.size() << " cities\n"
       << "cycle   burning         burnt out       score" << std::endl;
   const int step = std::max(1, cycles / 10);
+  std::array<Spread, kIgnitionCauses> ignited;
+  for (std::size_t k = 0; k < kIgnitionCauses; ++k) {
+    std::vector<double> v;
+    for (const auto& run : runs) v.push_back(ignitions_of(run)[k]);
+    ignited[k] = spread(v);
+  }
   for (const Row& r : rows) {
     if (r.cycle % step != 0 && r.cycle != 50 && r.cycle != 100 && r.cycle != cycles) continue;
     std::snprintf(line, sizeof line, "%5d   %6.1f +- %-5.1f  %6.1f +- %-5.1f  %.4f +- %.4f", r.cycle, r.burning.mean,
                   r.burning.sd, r.burnt_out.mean, r.burnt_out.sd, r.score.mean, r.score.sd);
     out << line << std::endl;
   }
+  std::snprintf(line, sizeof line,
+                "buildings ignited per run: scenario %.1f +- %.1f, random %.1f +- %.1f, gas station %.1f +- %.1f, "
+                "spread %.1f +- %.1f",
+                ignited[0].mean, ignited[0].sd, ignited[1].mean, ignited[1].sd, ignited[2].mean, ignited[2].sd,
+                ignited[3].mean, ignited[3].sd);
+  out << line << std::endl;
   if (!options.csv.empty()) {
     std::ofstream csv(options.csv, std::ios::trunc);
     csv << "cycle,seeds,burning_mean,burning_sd,burnt_out_mean,burnt_out_sd,score_mean,score_sd\n";
@@ -148,16 +186,18 @@ int run_standalone_command(const StandaloneOptions& options, StopLatch& stop, st
 
   FireModel model(world, fire_config, std::move(factors), seed);
   std::vector<CycleRow> rows;
-  char line[160];
-  for (int c = 1; c <= options.cycles; ++c) {
+  char line[200];
+  const int cycles = cycles_of(options, config);
+  for (int c = 1; c <= cycles; ++c) {
     if (stop.stopped()) {
       out << "firesim: interrupted after cycle " << (c - 1) << std::endl;
       break;
     }
-    model.step();
+    const StepReport report = model.step();
     rows.push_back(summarise(model, world.map));
+    for (const Ignition& g : report.ignitions) ++rows.back().ignitions[static_cast<std::size_t>(g.cause)];
     const CycleRow& r = rows.back();
-    if (c % std::max(1, options.cycles / 10) == 0 || c == options.cycles) {
+    if (c % std::max(1, cycles / 10) == 0 || c == cycles) {
       std::snprintf(line, sizeof line, "cycle %4d  burning %4u  burnt out %4u  burnt area %6.2f%%  score %.4f", r.cycle,
                     r.burning, r.burnt_out, 100 * r.burnt_area_ratio, r.damage_score);
       out << line << std::endl;
@@ -170,6 +210,10 @@ int run_standalone_command(const StandaloneOptions& options, StopLatch& stop, st
   const double s = std::chrono::duration<double>(Clock::now() - t0).count();
   std::snprintf(line, sizeof line, "firesim: %zu cycles in %.2f s; final score %.4f, burnt area %.2f%%", rows.size(), s,
                 rows.empty() ? 1.0 : rows.back().damage_score, rows.empty() ? 0.0 : 100 * rows.back().burnt_area_ratio);
+  out << line << std::endl;
+  const auto ignited = ignitions_of(rows);
+  std::snprintf(line, sizeof line, "firesim: buildings ignited: %u scenario, %u random, %u gas station, %u spread",
+                ignited[0], ignited[1], ignited[2], ignited[3]);
   out << line << std::endl;
   return kExitOk;
 }

@@ -104,7 +104,7 @@ TEST_CASE("standalone firesim spreads sakae's seven fires with a monotone burnt 
   REQUIRE(exit->ok());
   const auto lines = fais_test::lines_of(read_file(dir / "curve.csv"));
   REQUIRE(lines.size() == 301);
-  REQUIRE(lines[0] == "cycle,burning,burnt_out,burnt_area_ratio,damage_score");
+  REQUIRE(lines[0].starts_with("cycle,burning,burnt_out,burnt_area_ratio,damage_score,ignited_scenario"));
   double previous = 0;
   int first_spread = 0, burning_at_10 = 0;
   for (std::size_t i = 1; i < lines.size(); ++i) {

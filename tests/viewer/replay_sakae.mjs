@@ -48,6 +48,9 @@ try {
     if (last && last.target >= 0) expectedLines.push(`${report.agent} ${last.plan} ${last.target}`);
   }
   expectedLines.sort();
+  // Spread is counted in the readout, not marked on the map.
+  const expectedIgnitions = sql(db, `SELECT cycle, building, cause FROM ignition WHERE cycle <= ${CYCLE} AND cause != 'spread'`)
+    .map((r) => `${r.cycle} ${r.building} ${r.cause}`).sort();
 
   view = spawn(path.join(BIN, 'fais_view'), ['--root', ROOT, runDir, '--port', '0'], { stdio: ['ignore', 'pipe', 'pipe'] });
   const url = (await waitForOutput(view, 'fais_view', /fais view: (http:\/\/127\.0\.0\.1:\d+\/)/, 30_000))[1];
@@ -72,6 +75,10 @@ try {
 
     const lines = (await page.$$eval('#missions line', (els) => els.map((el) => `${el.dataset.agent} ${el.dataset.plan} ${el.dataset.target}`))).sort();
     assert.deepEqual(lines, expectedLines, `${how}: mission lines unlike the brigades' reports`);
+
+    const marked = (await page.$$eval('#ignitions polygon', (els) => els.map((el) => `${el.dataset.cycle} ${el.dataset.building} ${el.dataset.cause}`))).sort();
+    assert.ok(marked.length > 0, `${how}: no fire marked where it started (the scenario's at least)`);
+    assert.deepEqual(marked, expectedIgnitions, `${how}: fire starts unlike the record's ignition table`);
     return { burning, brigades: agents.length, lines: lines.length, missions: lines.filter((l) => l.includes(' mission ')).length };
   }
 

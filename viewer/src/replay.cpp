@@ -121,6 +121,7 @@ Replay read_replay(const fs::path& run_folder, const fs::path& root) {
     replay.cycles = kernel::RunRecord::read_cycles(record);
     replay.building_changes = kernel::RunRecord::read_building_changes(record);
     replay.agent_states = kernel::RunRecord::read_agent_states(record);
+    replay.ignitions = kernel::RunRecord::read_ignitions(record);
   } catch (const Error& e) {
     throw InputError(e.what());  // already "<file>: ..."
   }
@@ -199,6 +200,9 @@ json replay_json(const Replay& replay) {
     fieryness.push_back({change.cycle, change.row.building, change.row.fieryness});
   }
   out["fieryness"] = std::move(fieryness);
+  json ignitions = json::array();
+  for (const auto& g : replay.ignitions) ignitions.push_back({g.cycle, g.row.building, g.row.cause, g.row.source});
+  out["ignitions"] = std::move(ignitions);
 
   std::set<EntityId> controlled;
   for (const json& id : options.value("agents", json::array())) controlled.insert(id.get<EntityId>());

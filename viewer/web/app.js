@@ -6,7 +6,7 @@
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
 import './style.css';
-import { FIERYNESS, ROAD, CLOSED_ROAD, MISSION, OTHER_PLAN, waterColour } from './palette.js';
+import { FIERYNESS, ROAD, CLOSED_ROAD, MISSION, OTHER_PLAN, IGNITION, waterColour } from './palette.js';
 
 const SVG = 'http://www.w3.org/2000/svg';
 const POLL_MS = 500;
@@ -61,6 +61,8 @@ function buildLegend(box, maxWater) {
     [`<svg width="22" height="12"><rect x="6" y="1" width="10" height="10" fill="#fff" stroke="#111"/></svg>fire station`],
     [`<svg width="22" height="12"><line x1="0" y1="6" x2="22" y2="6" stroke="${MISSION}" stroke-width="2.5"/></svg>mission (station's order)`],
     [`<svg width="22" height="12"><line x1="0" y1="6" x2="22" y2="6" stroke="${OTHER_PLAN}" stroke-width="1.2" stroke-dasharray="6 4" opacity=".6"/></svg>other plan's target`],
+    ...Object.entries(IGNITION).map(([cause, colour]) =>
+      [`<svg width="22" height="12"><polygon points="11,0 22,6 11,12 0,6" fill="none" stroke="${colour}" stroke-width="2"/></svg>fire started: ${cause.replace('_', ' ')}`]),
   ];
   for (const [html] of items) {
     const li = document.createElement('li');
@@ -86,6 +88,7 @@ function start(data) {
   const world = svg('g', { transform: `translate(0 ${height}) scale(1 -1)` }, map);
   const roadLayer = svg('g', { id: 'roads' }, world);
   const buildingLayer = svg('g', { id: 'buildings' }, world);
+  const ignitionLayer = svg('g', { id: 'ignitions' }, world);
   const missionLayer = svg('g', { id: 'missions' }, world);
   const agentLayer = svg('g', { id: 'agents' }, world);
 
@@ -176,6 +179,21 @@ function start(data) {
       el.setAttribute('fill', closed ? CLOSED_ROAD : ROAD);
       el.classList.toggle('closed', closed);
     }
+    // Where fires started by the cycle shown, and how many by each cause (the record's ignition table).
+    ignitionLayer.replaceChildren();
+    const ignited = { scenario: 0, random: 0, gas_station: 0, spread: 0 };
+    for (const [c, building, cause, source] of data.ignitions ?? []) {
+      if (c > cycle) break;
+      ignited[cause] = (ignited[cause] ?? 0) + 1;
+      if (!IGNITION[cause] || !centroids.has(building)) continue;
+      const [bx, by] = centroids.get(building);
+      const r = 1.6 * radius;
+      svg('polygon', {
+        points: `${bx},${by - r} ${bx + r},${by} ${bx},${by + r} ${bx - r},${by}`,
+        class: 'ignition', fill: 'none', stroke: IGNITION[cause], 'stroke-width': radius / 3,
+        'data-building': building, 'data-cause': cause, 'data-cycle': c, 'data-source': source,
+      }, ignitionLayer);
+    }
     missionLayer.replaceChildren();
     for (const a of agents) {
       const s = lastAtOrBefore(a.states, cycle);
@@ -210,7 +228,8 @@ function start(data) {
     const onFire = i >= 0 ? data.on_fire[i] : '-';
     slider.value = cycle;
     label.textContent = `${cycle} / ${last}`;
-    readout.textContent = `score ${score}, ${onFire} buildings on fire`;
+    readout.textContent = `score ${score}, ${onFire} buildings on fire; fires started: ${ignited.scenario} scenario, `
+      + `${ignited.random} random, ${ignited.gas_station} gas station, ${ignited.spread} spread`;
     plot.redraw(false);
     if (live) showLive();
     const url = new URL(window.location.href);

@@ -15,6 +15,8 @@ export const ROAD = '#b0b0b0';
 export const CLOSED_ROAD = '#8e24aa';
 export const MISSION = '#c2185b';
 export const OTHER_PLAN = '#37474f';
+// Where a fire started, by cause (the record's ignition.cause); spread is not marked, it is most fires.
+export const IGNITION = { scenario: '#000000', random: '#ff6f00', gas_station: '#d500f9' };
 // Brigade dots go from empty (white) to a full tank (deep blue).
 export const WATER_EMPTY = [255, 255, 255];
 export const WATER_FULL = [13, 71, 161];

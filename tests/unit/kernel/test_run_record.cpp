@@ -83,7 +83,9 @@ TEST_CASE("RunRecord reads back every table as it was written", "[unit][kernel][
   const TempDir dir("record_round_trip");
   const auto file = dir / "run.sqlite";
   const std::map<std::string, std::string> kRun{{"seed", "42"}, {"map", "test"}, {"status", "finished"}};
-  const RecordCounts kCounts{3, 1, 1, 1, 2, 1, 2};
+  const RecordCounts kCounts{3, 1, 1, 1, 2, 1, 2, 2};
+  const fais::kernel::IgnitionRow kScenarioFire{250, "scenario", -1};
+  const fais::kernel::IgnitionRow kExplosion{251, "gas_station", 248};
 
   {
     RunRecord sut = RunRecord::create(file);
@@ -93,6 +95,9 @@ TEST_CASE("RunRecord reads back every table as it was written", "[unit][kernel][
     record_cycles(sut, 1);
     sut.begin_cycle(2);
     sut.add_event(kTimeout);
+    sut.add_ignition(2, kExplosion);
+    sut.add_ignition(0, kScenarioFire);  // the scenario's fires come with a later update
+    REQUIRE_THROWS_WITH(sut.add_ignition(3, kExplosion), Contains("add_ignition for cycle 3 while cycle 2 is open"));
     sut.commit_cycle();
     sut.set_run("status", "finished");
   }
@@ -104,6 +109,8 @@ TEST_CASE("RunRecord reads back every table as it was written", "[unit][kernel][
   REQUIRE(RunRecord::read_commands(file) == std::vector<Recorded<CommandRow>>{{1, kAccepted}, {1, kRejected}});
   REQUIRE(RunRecord::read_messages(file) == std::vector<Recorded<MessageRow>>{{1, kMessage}});
   REQUIRE(RunRecord::read_events(file) == std::vector<Recorded<EventRow>>{{0, kJoin}, {2, kTimeout}});
+  REQUIRE(RunRecord::read_ignitions(file) ==
+          std::vector<Recorded<fais::kernel::IgnitionRow>>{{0, kScenarioFire}, {2, kExplosion}});
   REQUIRE(RunRecord::count_rows(file) == kCounts);
 }
 
@@ -161,7 +168,7 @@ TEST_CASE("RunRecord::create fails naming the file when a journal of it is left 
 TEST_CASE("RunRecord shows a committed cycle to a second connection before it is closed", "[unit][kernel][record]") {
   const TempDir dir("record_live");
   const auto file = dir / "run.sqlite";
-  const RecordCounts kCounts{1, 2, 2, 2, 4, 2, 1};
+  const RecordCounts kCounts{1, 2, 2, 2, 4, 2, 1, 0};
   RunRecord sut = RunRecord::create(file);
   sut.set_run("seed", "7");
 
@@ -255,7 +262,7 @@ TEST_CASE("RunRecord commits the open cycle when destroyed and leaves one self-c
           "[unit][kernel][record]") {
   const TempDir dir("record_destroy");
   const auto file = dir / "run.sqlite";
-  const std::string kUserVersion = "1\n";
+  const std::string kUserVersion = "2\n";
   const std::string kJournalMode = "delete\n";
 
   {

@@ -443,13 +443,14 @@ TEST_CASE("summarise scores fieryness by floor area and importance", "[unit][sim
 }
 
 TEST_CASE("write_csv writes a header and one line per cycle", "[unit][sim_fire]") {
-  const std::vector<CycleRow> rows = {{1, 2, 0, 0.25, 0.915}, {2, 3, 1, 0.5, 0.5}};
+  const std::vector<CycleRow> rows = {{1, 2, 0, 0.25, 0.915, {7, 0, 0, 1}}, {2, 3, 1, 0.5, 0.5, {0, 1, 2, 3}}};
   std::ostringstream out;
 
   write_csv(out, rows);
 
   REQUIRE(out.str() ==
-          "cycle,burning,burnt_out,burnt_area_ratio,damage_score\n1,2,0,0.250000,0.915000\n2,3,1,0.500000,0.500000\n");
+          "cycle,burning,burnt_out,burnt_area_ratio,damage_score,ignited_scenario,ignited_random,ignited_gas_station,"
+          "ignited_spread\n1,2,0,0.250000,0.915000,7,0,0,1\n2,3,1,0.500000,0.500000,0,1,2,3\n");
 }
 
 // ---- Properties over whole runs ----------------------------------------------------------

@@ -109,11 +109,20 @@ struct ExtinguishCheck {
   std::string reason;
 };
 
+/// A building that caught fire, as the fire simulator reports it (it runs the ignition simulator).
+struct IgnitionReport {
+  int cycle = 0;                 ///< when it caught fire; 0 for the scenario's fires
+  EntityId building = kNoEntity;
+  std::string cause;             ///< "scenario", "random", "gas_station" or "spread"
+  EntityId source = kNoEntity;   ///< the exploding gas station, for "gas_station"
+};
+
 /// Everything the simulators report for one cycle, merged.
 struct SimulatorUpdates {
   std::vector<BuildingUpdate> buildings;
   std::map<EntityId, int> water_l;  ///< brigades whose tank changed
   std::vector<ExtinguishCheck> extinguish;
+  std::vector<IgnitionReport> ignitions;
 };
 
 /// What the simulators get for one cycle.

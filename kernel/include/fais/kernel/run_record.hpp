@@ -85,6 +85,14 @@ struct EventRow {
   friend bool operator==(const EventRow&, const EventRow&) = default;
 };
 
+/// One row of table `ignition`: a building that caught fire, and why (rcrs-model.md 1.3, 1.12).
+struct IgnitionRow {
+  EntityId building = kNoEntity;
+  std::string cause;             ///< "scenario", "random", "gas_station", "spread"
+  EntityId source = kNoEntity;   ///< the exploding gas station; kNoEntity (-1) otherwise
+  friend bool operator==(const IgnitionRow&, const IgnitionRow&) = default;
+};
+
 /// A row read back, with the cycle it was recorded in.
 template <class Row>
 struct Recorded {
@@ -102,6 +110,7 @@ struct RecordCounts {
   std::int64_t command = 0;
   std::int64_t message = 0;
   std::int64_t event = 0;
+  std::int64_t ignition = 0;
   friend bool operator==(const RecordCounts&, const RecordCounts&) = default;
 };
 
@@ -150,6 +159,9 @@ public:
   void add_command(const CommandRow& row);
   void add_message(const MessageRow& row);
   void add_event(const EventRow& row);
+  /// A building that caught fire at `cycle`, which may be before the open cycle (the scenario's
+  /// fires, cycle 0, come with cycle 1's update) but not after it.
+  void add_ignition(int cycle, const IgnitionRow& row);
 
   /// Commits the open cycle; from now on it survives a crash and readers see it.
   void commit_cycle();
@@ -171,6 +183,7 @@ public:
   static std::vector<Recorded<CommandRow>> read_commands(const std::filesystem::path& file);
   static std::vector<Recorded<MessageRow>> read_messages(const std::filesystem::path& file);
   static std::vector<Recorded<EventRow>> read_events(const std::filesystem::path& file);
+  static std::vector<Recorded<IgnitionRow>> read_ignitions(const std::filesystem::path& file);
   /// Rows per table.
   static RecordCounts count_rows(const std::filesystem::path& file);
 

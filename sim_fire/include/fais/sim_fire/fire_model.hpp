@@ -19,6 +19,7 @@
 
 #include "fais/core/config.hpp"
 #include "fais/core/world.hpp"
+#include "fais/sim_fire/ignition.hpp"
 #include "fais/sim_fire/view_factors.hpp"
 
 namespace fais::sim_fire {
@@ -67,6 +68,9 @@ struct FireConfig {
   /// building has the same g. true (FAIS's switch): each building draws g from its own stream
   /// seeded from (seed, building id), so buildings burn independently.
   bool independent_burn_rates = false;
+  /// The ignition simulator's keys (ignition.*, fais.fire.ignition): random ignitions and gas-station
+  /// explosions, run by the model at the start of every step.
+  IgnitionConfig ignition;
 
   /// Reads every key above; absent keys keep the defaults.
   static FireConfig from(const Config& config);
@@ -255,6 +259,10 @@ struct StepReport {
   std::vector<BuildingChange> buildings;  ///< ascending id
   std::vector<BrigadeChange> brigades;    ///< ascending id
   std::vector<ExtinguishOutcome> extinguish;  ///< in the order added
+  /// Buildings that caught fire in this step and why: the ignition simulator's (random, gas station)
+  /// first, then those the fire reached (spread), ascending id. The first step's report also lists
+  /// the scenario's fires, with cycle 0.
+  std::vector<Ignition> ignitions;
   EnergyAccount energy;
 };
 
@@ -297,8 +305,15 @@ public:
   /// Queues an extinguish request; it is validated and executed in the next step, in order.
   void add_extinguish(const ExtinguishRequest& request);
   /// Runs one cycle (rcrs-model.md 1.4): refill, extinguish, burn, cool, air grid, building-air
-  /// exchange then radiation, cool.
+  /// exchange then radiation, cool. Before it, the ignition simulator (1.12), as the server's runs
+  /// beside the fire simulator: it draws this cycle's IGNITIONs from the state the last step left,
+  /// and the last cycle's IGNITIONs ignite now, so one reaches the fire a cycle after it is drawn,
+  /// as the kernel's update delivers the ignition simulator's output to the fire simulator.
   StepReport step();
+  /// The ignition simulator the model runs; nullptr when fais.fire.ignition is false.
+  const IgnitionModel* ignition_model() const;
+  /// Ignitions drawn in the last step that ignite (or fail to) at the start of the next.
+  std::span<const Ignition> pending_ignitions() const;
 
   /// Replaces the burn-rate draw by a fixed g (tests and what-if runs); nullopt restores the draw.
   /// Not part of a checkpoint.
@@ -344,6 +359,8 @@ struct CycleRow {
   std::uint32_t burnt_out = 0;  ///< fieryness 8
   double burnt_area_ratio = 0;
   double damage_score = 1;
+  /// Buildings that caught fire in this cycle, by IgnitionCause (the scenario's count at cycle 1).
+  std::array<std::uint32_t, kIgnitionCauses> ignitions{};
 };
 
 /// The row of the model's current state (cycle = model.cycle()).
@@ -354,7 +371,8 @@ CycleRow summarise(const FireModel& model, const Map& map);
 std::vector<CycleRow> run_standalone(const World& world, const Config& config, std::uint64_t seed, int cycles,
                                      ViewFactors view_factors);
 
-/// CSV with header "cycle,burning,burnt_out,burnt_area_ratio,damage_score".
+/// CSV with header "cycle,burning,burnt_out,burnt_area_ratio,damage_score,ignited_scenario,ignited_random,
+/// ignited_gas_station,ignited_spread".
 void write_csv(std::ostream& out, std::span<const CycleRow> rows);
 void write_csv(const std::filesystem::path& file, std::span<const CycleRow> rows);
 

@@ -18,7 +18,7 @@ namespace fais::sim_fire {
 
 struct StandaloneOptions {
   std::filesystem::path map_dir;
-  int cycles = 300;
+  int cycles = 0;  ///< 0: the map's kernel.timesteps (300 when it sets none)
   std::optional<std::uint64_t> seed;
   /// --seeds A-B: every seed from first to last, inclusive; replaces `seed`.
   std::optional<std::pair<std::uint64_t, std::uint64_t>> seeds;

@@ -35,6 +35,8 @@ struct Replay {
   std::vector<kernel::CycleRow> cycles;
   std::vector<kernel::Recorded<kernel::BuildingChangeRow>> building_changes;
   std::vector<kernel::Recorded<kernel::AgentStateRow>> agent_states;
+  /// Table ignition: every building that caught fire, with its cycle and cause.
+  std::vector<kernel::Recorded<kernel::IgnitionRow>> ignitions;
   /// The kernel's fais.traffic.closures (the record has no closure events: closures are config).
   std::vector<kernel::RoadClosure> closures;
   /// Per brigade, from its report; brigades whose report has no "targets" (scripted, B0) are absent.
