@@ -63,7 +63,7 @@ void add_tournament_options(CLI::App& app, TournamentSettings& settings) {
   app.add_option("--maps", settings.maps, "map folders (e.g. maps/sakae maps/kobe)")->required()->check(CLI::ExistingDirectory);
   app.add_option("--seeds", settings.seeds, "seeds: A-B, A,B,C or a mix")->capture_default_str();
   app.add_option("--out", settings.out, "results folder (default: runs/eval-TEAMS in the source tree)");
-  app.add_option("--cycles", settings.cycles, "cycles per run")->check(CLI::PositiveNumber)->capture_default_str();
+  app.add_option("--cycles", settings.cycles, "cycles per run (default: each map's kernel.timesteps)")->check(CLI::PositiveNumber);
   app.add_option("--agents", settings.agents, "brigades per run (default: every fire brigade of each map's scenario)")->check(CLI::NonNegativeNumber);
   app.add_option("--scenarios", settings.scenarios,
                  "shipped (each map's own scenario), generated (per seed S a scenario made as `fais scenario --map DIR --seed S` "
@@ -86,6 +86,7 @@ int run_tournament(const TournamentSettings& settings, const std::function<bool(
     std::string name;  ///< the folder's name, with "-gen" for made scenarios
     int agents = 0;
     bool generated = false;
+    int cycles = 0;    ///< --cycles, or the map's kernel.timesteps (300 when it has none, as the kernel)
   };
   std::vector<MapCase> maps;
   std::set<std::string> names;
@@ -93,9 +94,17 @@ int run_tournament(const TournamentSettings& settings, const std::function<bool(
     const fs::path folder = fs::absolute(dir).lexically_normal();
     const fais::World shipped = fais::gis::load_map_folder(folder);
     const int brigades = settings.agents >= 0 ? settings.agents : static_cast<int>(shipped.scenario.count(fais::AgentKind::kFireBrigade));
+    int cycles = settings.cycles;
+    if (cycles <= 0) {
+      const fais::Config config = fais::gis::load_map_config(folder, std::nullopt);
+      const std::int64_t timesteps = config.get_int("kernel.timesteps", 300);
+      if (timesteps < 1 || timesteps > 100000)
+        throw fais::InputError(folder.string() + ": kernel.timesteps " + std::to_string(timesteps) + " is not 1-100000");
+      cycles = static_cast<int>(timesteps);
+    }
     for (const bool generated : {false, true}) {
       if (generated ? settings.scenarios == "shipped" : settings.scenarios == "generated") continue;
-      MapCase m{folder, folder.filename().string() + (generated ? "-gen" : ""), brigades, generated};
+      MapCase m{folder, folder.filename().string() + (generated ? "-gen" : ""), brigades, generated, cycles};
       if (!names.insert(m.name).second) throw fais::InputError("--maps: two folders named '" + folder.filename().string() + "'");
       if (generated) {
         // One scenario per seed, made before any run: the same tournament, the same scenarios.
@@ -114,14 +123,20 @@ int run_tournament(const TournamentSettings& settings, const std::function<bool(
   std::ostringstream command;
   command << "./fais eval --teams " << settings.teams << " --maps";
   for (const std::string& dir : settings.maps) command << ' ' << fs::relative(fs::absolute(dir), fs::absolute(settings.root)).generic_string();
-  command << " --seeds " << settings.seeds << " --cycles " << settings.cycles;
+  command << " --seeds " << settings.seeds;
+  if (settings.cycles > 0) command << " --cycles " << settings.cycles;
   if (settings.scenarios != "shipped") command << " --scenarios " << settings.scenarios;
   if (settings.agents >= 0) command << " --agents " << settings.agents;
 
+  std::string cycles_text;
+  for (const MapCase& m : maps) {
+    if (!cycles_text.empty()) cycles_text += ", ";
+    cycles_text += std::to_string(m.cycles) + " cycles on " + m.name;
+  }
   const fs::path fais_run = fais::launch::sibling_executable("fais_run");
   const std::size_t total = maps.size() * seeds.size() * teams.size();
   std::cerr << "[eval] " << total << " runs: " << teams.size() << " teams x " << maps.size() << " maps x " << seeds.size()
-            << " seeds, " << settings.cycles << " cycles each; results in " << out.string() << std::endl;
+            << " seeds, " << cycles_text << "; results in " << out.string() << std::endl;
   std::vector<RunOutcome> outcomes;
   std::vector<std::string> failures;
   std::size_t done = 0;
@@ -140,7 +155,7 @@ int run_tournament(const TournamentSettings& settings, const std::function<bool(
           fs::remove_all(folder);
           fs::create_directories(folder);
           std::vector<std::string> args = {fais_run.string(), "--root", settings.root, "--runs", folder.string(), "--map", m.dir.string(),
-                                           "--agents", std::to_string(m.agents), "--cycles", std::to_string(settings.cycles),
+                                           "--agents", std::to_string(m.agents), "--cycles", std::to_string(m.cycles),
                                            "--seed", std::to_string(seed)};
           if (m.generated) {
             args.insert(args.end(), {"--scenario", (out / "scenarios" / (m.name + "-seed" + std::to_string(seed) + ".xml")).string()});

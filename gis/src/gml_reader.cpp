@@ -114,10 +114,13 @@ struct GmlEdge {
 /// start node, then every edge's end node but the last (which closes the ring), as the server's
 /// GML reader builds it. A gap between consecutive edges therefore never stops the server: it is
 /// one warning here, and the outline is the server's.
+/// A face of one or two edges (a point, or a segment there and back) is no polygon: `degenerate`
+/// is set and the area returned with its edges only, for the caller to judge.
 template <typename AreaT>
 AreaT read_face(const GmlFile& f, const pugi::xml_node& element, const std::unordered_map<EntityId, Point>& nodes,
                 const std::unordered_map<EntityId, Centroid>& exact, const std::unordered_map<EntityId, GmlEdge>& edges,
-                bool round_to_mm, const Notes& warnings) {
+                bool round_to_mm, const Notes& warnings, bool& degenerate) {
+  degenerate = false;
   AreaT area;
   area.id = id_attr(f, element);
   const pugi::xml_node face = child(element, "Face");
@@ -144,7 +147,11 @@ AreaT read_face(const GmlFile& f, const pugi::xml_node& element, const std::unor
     area.apexes.push_back(area.edges.empty() ? edge.start : area.edges.back().end);
     area.edges.push_back(edge);
   }
-  if (area.edges.size() < 3) f.fail(face, "area " + std::to_string(area.id) + " has " + std::to_string(area.edges.size()) + " edges; a polygon needs 3");
+  if (area.edges.empty()) f.fail(face, "area " + std::to_string(area.id) + " has no edges; a polygon needs 3");
+  if (area.edges.size() < 3) {
+    degenerate = true;
+    return area;
+  }
   // One warning per face: the first place where an edge does not start where the previous ended.
   for (std::size_t i = 0; i < to_nodes.size(); ++i) {
     const std::size_t next = (i + 1) % to_nodes.size();
@@ -265,10 +272,31 @@ Map read_gml(const std::filesystem::path& file, const GmlOptions& options) {
   map.gml_edge_count = edges.size();
   map.extent = {to_mm(max_x, min_x), to_mm(max_y, min_y)};
   std::unordered_map<EntityId, pugi::xml_node> area_element;
+  // Degenerate faces (Montreal1's road 41271: one edge from a node to itself). The server keeps
+  // them as areas nothing can reach; one that has no passable edge is left out here, with a
+  // warning, since nothing can enter or touch it. One with a passable edge cannot be interpreted.
+  std::unordered_map<EntityId, std::string> left_out;  // id -> where
+  auto degenerate_face = [&](const Area& a, const pugi::xml_node& element) {
+    const std::string what = "area " + std::to_string(a.id) + " has " + std::to_string(a.edges.size()) +
+                             (a.edges.size() == 1 ? " edge (a face of one point)" : " edges (a face of two points)");
+    for (const AreaEdge& e : a.edges)
+      if (e.passable())
+        f.fail(child(element, "Face"), what + " with a passable edge to " + std::to_string(e.neighbour) +
+                                           "; a polygon needs 3 edges");
+    if (options.warnings)
+      options.warnings(f.where(child(element, "Face")) + ": " + what +
+                       "; left out, as it has no passable edge (the server keeps it as an area nothing reaches)");
+    left_out.emplace(a.id, f.where(element));
+  };
   for (pugi::xml_node b : child(root, "buildinglist").children()) {
     if (b.type() != pugi::node_element) continue;
-    Building building = read_face<Building>(f, b, nodes, exact, edges, round_to_mm, options.warnings);
+    bool degenerate = false;
+    Building building = read_face<Building>(f, b, nodes, exact, edges, round_to_mm, options.warnings, degenerate);
     claim(area_ids, b, building.id);
+    if (degenerate) {
+      degenerate_face(building, b);
+      continue;
+    }
     const pugi::xml_node face = child(b, "Face");
     building.floors = int_attr(f, face, "floors", 1);
     if (building.floors < 1) f.fail(face, "building " + std::to_string(building.id) + " has " + std::to_string(building.floors) + " floors");
@@ -282,8 +310,13 @@ Map read_gml(const std::filesystem::path& file, const GmlOptions& options) {
   }
   for (pugi::xml_node r : child(root, "roadlist").children()) {
     if (r.type() != pugi::node_element) continue;
-    Road road = read_face<Road>(f, r, nodes, exact, edges, round_to_mm, options.warnings);
+    bool degenerate = false;
+    Road road = read_face<Road>(f, r, nodes, exact, edges, round_to_mm, options.warnings, degenerate);
     claim(area_ids, r, road.id);
+    if (degenerate) {
+      degenerate_face(road, r);
+      continue;
+    }
     area_element.emplace(road.id, r);
     map.roads.push_back(std::move(road));
   }
@@ -297,8 +330,10 @@ Map read_gml(const std::filesystem::path& file, const GmlOptions& options) {
   auto check_neighbours = [&](const Area& a) {
     for (const AreaEdge& e : a.edges) {
       if (e.passable() && map.area(e.neighbour) == nullptr) {
+        const auto gone = left_out.find(e.neighbour);
         f.fail(area_element.at(a.id), "area " + std::to_string(a.id) + " has neighbour " + std::to_string(e.neighbour) +
-                                          ", which is not a building or road");
+                                          (gone != left_out.end() ? ", a degenerate face (" + gone->second + ")"
+                                                                  : ", which is not a building or road"));
       }
     }
   };

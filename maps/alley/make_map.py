@@ -3,7 +3,7 @@
 paper's figure 5). A 10-floor fire at the end of a one-lane alley (and a doorless one behind
 it); the roads within extinguishing range of it (50 m) are the alley's cells, which hold two
 brigades each way; sixteen buildings within range of the fire open onto two side streets
-outside it. The map folder's config is kobe's without random floors and materials. Brigades that all head for the
+outside it. The map folder's config is kobe's without random floors and materials or random ignitions. Brigades that all head for the
 nearest road in range of the fire queue in the alley's mouth, out of range, unless told to
 stand in those buildings. Every area is built from 10 m grid segments, so neighbours share
 their edges exactly. Run: python3 maps/alley/make_map.py (deterministic)."""

@@ -127,7 +127,7 @@ TEST_CASE("map.gml polygon of fewer than 3 edges is an InputError naming the are
        R"(<gml:directedEdge orientation="-" xlink:href="#564"/>
         <gml:directedEdge orientation="-" xlink:href="#563"/>
         <gml:directedEdge orientation="-" xlink:href="#562"/>)",
-       "", "<gml:Face", "area 956 has 2 edges; a polygon needs 3"},
+       "", "<gml:Face", "area 956 has 2 edges (a face of two points) with a passable edge to 927; a polygon needs 3 edges"},
       {kGml, R"(<rcr:building gml:id="956">)", R"(orientation="-" xlink:href="#564")",
        R"(orientation="*" xlink:href="#564")", "", "edge 564 has orientation '*', expected + or -"},
       {kGml, R"(<gml:Edge gml:id="772">)", R"(orientation="+" xlink:href="#771")",

@@ -150,6 +150,55 @@ struct GapMap {
   }
 };
 
+/// The test map with a road of one edge (Montreal1's road 41271 is one: a point), and optionally
+/// building 956's passable edge pointing at it.
+struct PointRoadMap {
+  MapCopy copy{"test", "server_rules_point_road"};
+  fs::path gml = copy / "map/map.gml";
+  int face_line = 0;
+
+  explicit PointRoadMap(bool named_as_neighbour) {
+    std::string text = fais_test::read_text(gml);
+    const auto end = text.find("</rcr:roadlist>");
+    REQUIRE(end != std::string::npos);
+    text.insert(end, "<rcr:road gml:id=\"99001\">\n<gml:Face>\n<gml:directedEdge orientation=\"+\" xlink:href=\"#564\"/>\n"
+                     "</gml:Face>\n</rcr:road>\n");
+    face_line = fais_test::line_at(text, text.find("<gml:Face", end));
+    if (named_as_neighbour) {
+      const auto building = text.find(R"(<rcr:building gml:id="956">)");
+      const auto at = text.find(R"(rcr:neighbour="927")", building);
+      text.replace(at, std::string(R"(rcr:neighbour="927")").size(), R"(rcr:neighbour="99001")");
+    }
+    fais_test::write_text(gml, text);
+  }
+};
+
+TEST_CASE("A face of one edge that nothing can reach is left out with one warning naming its line",
+          "[unit][gis][server_rules]") {
+  const PointRoadMap sut_map(false);
+  std::vector<std::string> warnings;
+
+  const fais::World sut = load_collecting(sut_map.copy.path(), warnings);
+
+  INFO("warnings: " << join(warnings));
+  REQUIRE(warnings.size() == 1);
+  REQUIRE_THAT(warnings[0], StartsWith(sut_map.gml.string() + ":" + std::to_string(sut_map.face_line) + ": ") &&
+                                Contains("area 99001 has 1 edge (a face of one point)") && Contains("left out"));
+  REQUIRE(sut.map.area(99001) == nullptr);
+  const fais::World& bundled = fais_test::bundled_world("test");
+  REQUIRE(sut.map.roads == bundled.map.roads);
+  REQUIRE(sut.map.buildings == bundled.map.buildings);
+}
+
+TEST_CASE("An area that names a left-out face as its neighbour is an InputError saying so",
+          "[unit][gis][server_rules]") {
+  const PointRoadMap sut_map(true);
+
+  const std::string error = fais_test::input_error_of([&] { fais::gis::load_map_folder(sut_map.copy.path()); });
+
+  REQUIRE_THAT(error, Contains("area 956 has neighbour 99001, a degenerate face (" + sut_map.gml.string() + ":"));
+}
+
 TEST_CASE("A face whose edges leave a gap loads with one warning and the server's outline",
           "[unit][gis][server_rules]") {
   const GapMap gap;

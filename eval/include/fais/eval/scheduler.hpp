@@ -21,7 +21,7 @@ struct TournamentSettings {
   std::vector<std::string> maps;       ///< map folders
   std::string seeds = "1-5";
   std::string out;                     ///< results folder; empty: ROOT/runs/eval
-  int cycles = 200;
+  int cycles = 0;                      ///< cycles per run; 0: each map's kernel.timesteps, as `fais run` plays it
   int agents = -1;                     ///< brigades per run; -1: every fire brigade of the scenario
   bool fresh = false;
   int run_timeout_s = 900;
