@@ -200,7 +200,10 @@ std::string results_markdown(const std::vector<RunOutcome>& outcomes, const std:
   md << ", the same seeds for every team; every run the whole system in lockstep. *Gap closed*: (team - "
         "B-null) / (best - B-null), in mean score. Each run's record is listed in runs.csv.\n";
   for (const std::string& map : maps) {
-    md << "\n## " << map << "\n\n";
+    std::size_t cycles = 0;  // the runs' length: --cycles, or the map's kernel.timesteps
+    for (const RunOutcome& o : outcomes)
+      if (o.map == map) cycles = std::max(cycles, o.score_by_cycle.size());
+    md << "\n## " << map << (cycles > 0 ? " (" + std::to_string(cycles) + " cycles)" : std::string()) << "\n\n";
     const auto table = standings(outcomes, map, teams);
     if (table.empty()) {
       md << "(no runs)\n";
