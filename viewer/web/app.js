@@ -276,7 +276,7 @@ function start(data) {
     if (liveStatus.state === 'ended') text += ', the run ended';
     else if (liveStatus.state === 'running') text += following ? ' (following)' : ' (moved back: drag to the end to follow)';
     if (liveStatus.joined_late) text += `; joined at cycle ${first}: buildings that changed before show unburnt until they change again`;
-    text += '; no target lines live (the reports come at the end of a run: replay its folder)';
+    text += '; no target lines or fire starts live (they come from the reports and the record at the end: replay its folder)';
     if (lostSince) text += `; cannot reach fais view (${lostSince}), retrying`;
     liveBox.textContent = text;
     liveBox.hidden = false;
