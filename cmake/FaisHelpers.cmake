@@ -26,6 +26,32 @@ function(fais_add_process)
   set_target_properties(${A_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 endfunction()
 
+# One precompiled header shared by every test executable: catch.hpp alone is 17 000 lines, parsed
+# in ~2 s per test file (0.75 s with the header precompiled, measured on a test file of one case),
+# and nlohmann/json is in a third of them. Built once as fais_test_pch, with the test executables'
+# flags (no -fPIC), and reused by each (target_precompile_headers REUSE_FROM).
+# The test files themselves are compiled without optimisation and with line tables only: what they
+# test is in the libraries, built as the build type says (-O2 -g); a test file's own code is
+# assertions and set-up, and Catch's expression templates at -O2 -g cost most of its compile time
+# (test_fire_model.cpp: 7.8 s at -O2 -g, 5.4 s at -O0 -g, 4.5 s at -O0 -g0, without the PCH).
+set(FAIS_TEST_COMPILE_OPTIONS -O0 -g1)
+function(fais_test_pch)
+  if(TARGET fais_test_pch)
+    return()
+  endif()
+  set(source ${PROJECT_BINARY_DIR}/fais_test_pch.cpp)
+  if(NOT EXISTS ${source})
+    file(WRITE ${source} "// The object fais_test_pch's precompiled header is built with.\n")
+  endif()
+  add_library(fais_test_pch OBJECT ${source})
+  target_link_libraries(fais_test_pch PRIVATE fais_warnings Catch2::Catch2 nlohmann_json::nlohmann_json)
+  target_compile_definitions(fais_test_pch PRIVATE FAIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  # The same -O and -g as the test files, or GCC rejects the header (-Winvalid-pch says so).
+  target_compile_options(fais_test_pch PRIVATE ${FAIS_TEST_COMPILE_OPTIONS})
+  target_precompile_headers(fais_test_pch PRIVATE <catch2/catch.hpp> <nlohmann/json.hpp> <algorithm> <chrono>
+                            <filesystem> <map> <regex> <set> <sstream> <string> <vector>)
+endfunction()
+
 # fais_add_unit_test(NAME <exe> SOURCES ... LIBS ... [LABELS ...] [SERIAL]): Catch2 tests, one ctest
 # entry per case. SERIAL: never run beside another test (multi-process DDS tests: each leases a
 # domain, but running them one at a time also keeps their timing honest on 2 cores).
@@ -44,6 +70,9 @@ function(fais_add_unit_test)
   add_executable(${A_NAME} ${A_SOURCES})
   target_link_libraries(${A_NAME} PRIVATE fais_warnings ${A_LIBS} Catch2::Catch2WithMain)
   target_compile_definitions(${A_NAME} PRIVATE FAIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  fais_test_pch()
+  target_compile_options(${A_NAME} PRIVATE ${FAIS_TEST_COMPILE_OPTIONS})
+  target_precompile_headers(${A_NAME} REUSE_FROM fais_test_pch)
   if(NOT A_LABELS)
     set(A_LABELS unit)
   endif()

@@ -1,6 +1,6 @@
 // Issue 15's live mode: `fais_view --live` follows a running system over DDS. Starts
 // `fais_view --live --domain D --port 0` and a realtime run of maps/test on the same private
-// domain (40 cycles of 1 s, one scripted brigade), opens the page in headless Chromium, and checks
+// domain (26 cycles of 1 s, one scripted brigade), opens the page in headless Chromium, and checks
 // what it draws against the run's record (run.sqlite, read with the sqlite3 CLI while the kernel
 // writes it: each cycle is committed before the kernel sends that cycle's delta):
 //   1. once the page shows MIN_CYCLES cycles: it follows the newest, every building's colour at
@@ -23,7 +23,7 @@ import path from 'node:path';
 
 import { ARTEFACTS, BIN, ROOT, agentsAt, chromium, env, exited, fierynessAt, openPage, sql, waitForOutput, wrongAgents, wrongBuildings } from './support.mjs';
 
-const CYCLES = 40;
+const CYCLES = 26;  // 8 to follow, 2 more moved back, 1 more followed again, and room for the checks
 const MIN_CYCLES = 8;
 
 // A private DDS domain, as tests/support/e2e.hpp leases them (the same lock files, so C++ e2e
