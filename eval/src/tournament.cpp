@@ -143,6 +143,7 @@ RunOutcome read_outcome(const std::filesystem::path& record, std::string team, s
     if (static_cast<std::size_t>(row.cycle) > outcome.score_by_cycle.size()) outcome.score_by_cycle.resize(row.cycle, 1.0);
     outcome.score_by_cycle[row.cycle - 1] = row.building_damage_score;
   }
+  outcome.anatomy = anatomy_of(sqlite);
   return outcome;
 }
 
@@ -189,6 +190,60 @@ std::vector<Standing> standings(const std::vector<RunOutcome>& outcomes, const s
   return table;
 }
 
+namespace {
+
+/// Why each team scored so on a map: the anatomy of its runs (anatomy.hpp), mean over seeds.
+std::string anatomy_table(const std::vector<RunOutcome>& outcomes, const std::string& map, const std::vector<Team>& teams) {
+  std::ostringstream md;
+  bool any = false;
+  for (const Team& team : teams) {
+    std::vector<const RunAnatomy*> runs;
+    for (const RunOutcome& o : outcomes)
+      if (o.map == map && o.team == team.name && o.anatomy) runs.push_back(&*o.anatomy);
+    if (runs.empty()) continue;
+    if (!any) {
+      md << "\nWhy (mean over seeds, from the records; `fais report RUN` gives one run): buildings that caught fire, "
+            "the median cycles from catching fire to the first water, those never sprayed; the share of water by the "
+            "target's fieryness the cycle before (1 heating, 2 burning, 3 inferno, 5-7 put out) and on buildings that "
+            "burnt out anyway; the share of brigade-cycles moving, stopped in traffic, spraying, refilling and idle.\n\n"
+            "| team | caught fire | to first water | never sprayed | water 1 / 2 / 3 / 5-7 | on burnt out | "
+            "moving / stopped / spraying / refilling / idle |\n|---|---|---|---|---|---|---|\n";
+      any = true;
+    }
+    double fire = 0, wait = 0, never = 0, burnt = 0;
+    int waited = 0;
+    std::array<double, 4> water{};
+    std::array<double, 5> doing{};
+    const std::array<const char*, 5> kDoing{"moving", "stopped", "extinguishing", "refilling", "idle"};
+    for (const RunAnatomy* a : runs) {
+      fire += a->buildings_ignited;
+      never += a->never_sprayed;
+      if (a->median_cycles_to_water) wait += *a->median_cycles_to_water, ++waited;
+      const double total = std::max<double>(1.0, static_cast<double>(a->water_l));
+      water[0] += a->water_by_fieryness[1] / total;
+      water[1] += a->water_by_fieryness[2] / total;
+      water[2] += a->water_by_fieryness[3] / total;
+      water[3] += (a->water_by_fieryness[5] + a->water_by_fieryness[6] + a->water_by_fieryness[7]) / total;
+      burnt += a->water_on_burnt_out_l / total;
+      double cycles = 0;
+      for (const auto& [status, n] : a->brigade_cycles) cycles += static_cast<double>(n);
+      for (std::size_t k = 0; k < kDoing.size(); ++k) {
+        const auto it = a->brigade_cycles.find(kDoing[k]);
+        doing[k] += it == a->brigade_cycles.end() || cycles == 0 ? 0.0 : static_cast<double>(it->second) / cycles;
+      }
+    }
+    const double n = static_cast<double>(runs.size());
+    const auto share = [&](double v) { return fixed(100.0 * v / n, 0) + "%"; };
+    md << "| " << team.name << " | " << fixed(fire / n, 1) << " | " << (waited ? fixed(wait / waited, 1) : std::string("-"))
+       << " | " << fixed(never / n, 1) << " | " << share(water[0]) << " / " << share(water[1]) << " / " << share(water[2])
+       << " / " << share(water[3]) << " | " << share(burnt) << " | " << share(doing[0]) << " / " << share(doing[1]) << " / "
+       << share(doing[2]) << " / " << share(doing[3]) << " / " << share(doing[4]) << " |\n";
+  }
+  return md.str();
+}
+
+}  // namespace
+
 std::string results_markdown(const std::vector<RunOutcome>& outcomes, const std::vector<std::string>& maps,
                              const std::vector<Team>& teams, const std::vector<std::uint64_t>& seeds,
                              const std::string& command) {
@@ -218,6 +273,7 @@ std::string results_markdown(const std::vector<RunOutcome>& outcomes, const std:
       if (s.incomplete > 0) md << " (" << s.incomplete << " incomplete)";
       md << " |\n";
     }
+    md << anatomy_table(outcomes, map, teams);
     md << "\n![score over cycles, " << map << "](plots/" << map << ".png)\n";
   }
   md << "\n## Teams\n\n";

@@ -12,6 +12,8 @@
 #include <string_view>
 #include <vector>
 
+#include "fais/eval/anatomy.hpp"
+
 namespace fais::eval {
 
 /// A team as `fais eval --teams` names it, and the `fais run` options that make it.
@@ -42,6 +44,7 @@ struct RunOutcome {
   double score = 0;              ///< building damage score after the last cycle
   double burnt_ratio = 0;
   std::vector<double> score_by_cycle;  ///< index c-1: after cycle c
+  std::optional<RunAnatomy> anatomy;   ///< why: from the record (read_outcome fills it)
 };
 
 /// Reads a finished run's folder: summary.json for the final figures, run.sqlite's cycle table

@@ -1,0 +1,124 @@
+#include "fais/eval/anatomy.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+#include <vector>
+
+#include "fais/core/error.hpp"
+#include "fais/kernel/run_record.hpp"
+
+namespace fais::eval {
+
+namespace {
+
+using kernel::RunRecord;
+
+/// "target 247 water 500", as the kernel records the fire simulator's verdicts (kernel.cpp).
+std::pair<EntityId, int> parse_check(const std::filesystem::path& record, int cycle, const std::string& detail) {
+  int target = 0, water = 0;
+  char tail = 0;
+  if (std::sscanf(detail.c_str(), "target %d water %d%c", &target, &water, &tail) != 2)
+    throw InputError(record.string() + ": cycle " + std::to_string(cycle) + ": extinguish_check '" + detail +
+                     "' is not 'target T water W'");
+  return {target, water};
+}
+
+}  // namespace
+
+RunAnatomy anatomy_of(const std::filesystem::path& record) {
+  RunAnatomy a;
+  const auto cycles = RunRecord::read_cycles(record);
+  for (const auto& c : cycles) a.cycles = std::max(a.cycles, c.cycle);
+
+  // Fieryness per building at the end of each cycle, from its changes (rows are by cycle).
+  const auto changes = RunRecord::read_building_changes(record);
+  std::map<EntityId, std::vector<std::pair<int, int>>> history;  // building -> (cycle, fieryness)
+  for (const auto& c : changes) history[c.row.building].emplace_back(c.cycle, c.row.fieryness);
+  const auto fieryness_after = [&](EntityId building, int cycle) {
+    const auto it = history.find(building);
+    if (it == history.end()) return 0;
+    int f = 0;
+    for (const auto& [at, value] : it->second) {
+      if (at > cycle) break;
+      f = value;
+    }
+    return f;
+  };
+
+  std::map<EntityId, int> first_fire;  // building -> cycle it first caught fire
+  for (const auto& g : RunRecord::read_ignitions(record)) {
+    ++a.ignitions[g.row.cause];
+    first_fire.try_emplace(g.row.building, g.cycle);
+  }
+  a.buildings_ignited = static_cast<int>(first_fire.size());
+
+  std::map<EntityId, int> first_water;  // building -> first cycle water landed on it after it caught fire
+  for (const auto& c : RunRecord::read_commands(record)) {
+    if (c.row.kind != "extinguish_check" || !c.row.accepted) continue;
+    const auto [target, water] = parse_check(record, c.cycle, c.row.detail);
+    a.water_l += water;
+    a.water_by_fieryness[static_cast<std::size_t>(std::clamp(fieryness_after(target, c.cycle - 1), 0, 8))] += water;
+    if (fieryness_after(target, a.cycles) == 8) a.water_on_burnt_out_l += water;
+    const auto fire = first_fire.find(target);
+    if (fire != first_fire.end() && c.cycle >= fire->second) first_water.try_emplace(target, c.cycle);
+  }
+  std::vector<int> waits;
+  for (const auto& [building, cycle] : first_fire) {
+    const auto w = first_water.find(building);
+    if (w == first_water.end()) ++a.never_sprayed;
+    else waits.push_back(w->second - cycle);
+  }
+  if (!waits.empty()) {
+    std::sort(waits.begin(), waits.end());
+    const std::size_t n = waits.size();
+    a.median_cycles_to_water = n % 2 ? waits[n / 2] : (waits[n / 2 - 1] + waits[n / 2]) / 2.0;
+  }
+
+  // A centre is an agent in its own building: not a brigade.
+  std::map<EntityId, int> tank;
+  for (const auto& s : RunRecord::read_agent_states(record)) {
+    if (s.row.agent == s.row.area) continue;
+    const auto before = tank.find(s.row.agent);
+    const bool refilled = before != tank.end() && s.row.water_l > before->second && s.row.hp > 0;
+    ++a.brigade_cycles[refilled ? "refilling" : s.row.status];
+    tank[s.row.agent] = s.row.water_l;
+  }
+  for (const auto& m : RunRecord::read_messages(record)) ++a.messages[m.row.fate];
+  return a;
+}
+
+std::string anatomy_text(const RunAnatomy& a) {
+  std::ostringstream out;
+  char line[200];
+  out << "cycles: " << a.cycles << "\n";
+  out << "caught fire: " << a.buildings_ignited << " buildings;";
+  for (const auto& [cause, n] : a.ignitions) out << " " << cause << " " << n;
+  out << "\n";
+  if (a.median_cycles_to_water) {
+    std::snprintf(line, sizeof line, "first water: after a median %.1f cycles", *a.median_cycles_to_water);
+    out << line;
+  } else {
+    out << "first water: never";
+  }
+  out << "; " << a.never_sprayed << " buildings caught fire and never got water\n";
+  out << "water: " << a.water_l << " l; by the target's fieryness the cycle before:";
+  for (std::size_t f = 0; f < a.water_by_fieryness.size(); ++f)
+    if (a.water_by_fieryness[f] > 0) out << " " << f << ": " << a.water_by_fieryness[f];
+  out << "; on buildings that burnt out anyway: " << a.water_on_burnt_out_l << " l\n";
+  std::int64_t total = 0;
+  for (const auto& [status, n] : a.brigade_cycles) total += n;
+  out << "brigade-cycles: " << total << ";";
+  for (const auto& [status, n] : a.brigade_cycles) {
+    std::snprintf(line, sizeof line, " %s %lld (%.1f%%)", status.c_str(), static_cast<long long>(n),
+                  total > 0 ? 100.0 * static_cast<double>(n) / static_cast<double>(total) : 0.0);
+    out << line;
+  }
+  out << "\nmessages:";
+  if (a.messages.empty()) out << " none";
+  for (const auto& [fate, n] : a.messages) out << " " << fate << " " << n;
+  out << "\n";
+  return out.str();
+}
+
+}  // namespace fais::eval
