@@ -1,5 +1,6 @@
 #include "fais/eval/scheduler.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "fais/core/config.hpp"
 #include "fais/core/error.hpp"
 #include "fais/core/world.hpp"
 #include "fais/eval/tournament.hpp"
@@ -60,8 +62,13 @@ void add_tournament_options(CLI::App& app, TournamentSettings& settings) {
   app.add_option("--teams", settings.teams, "comma-separated teams: " + teams::names_text(teams::names(true)) + ", fais-without-MODULE (MODULE " + teams::modules_text() +
                      "), each also with -noise (0.2/0.2)")
       ->capture_default_str();
-  app.add_option("--maps", settings.maps, "map folders (e.g. maps/sakae maps/kobe)")->required()->check(CLI::ExistingDirectory);
-  app.add_option("--seeds", settings.seeds, "seeds: A-B, A,B,C or a mix")->capture_default_str();
+  auto* maps = app.add_option("--maps", settings.maps, "map folders (e.g. maps/sakae maps/kobe)")->check(CLI::ExistingDirectory);
+  auto* suite = app.add_option("--suite", settings.suite,
+                               "a benchmark: eval/suites/NAME.cfg (rcr2019, ...) or a file; its maps, and its tuning seeds "
+                               "unless --seeds report");
+  maps->excludes(suite);
+  app.add_option("--seeds", settings.seeds, "seeds: A-B, A,B,C or a mix; with --suite: tuning (default) or report")
+      ->capture_default_str();
   app.add_option("--out", settings.out, "results folder (default: runs/eval-TEAMS in the source tree)");
   app.add_option("--cycles", settings.cycles, "cycles per run (default: each map's kernel.timesteps)")->check(CLI::PositiveNumber);
   app.add_option("--agents", settings.agents, "brigades per run (default: every fire brigade of each map's scenario)")->check(CLI::NonNegativeNumber);
@@ -75,7 +82,66 @@ void add_tournament_options(CLI::App& app, TournamentSettings& settings) {
       ->check(CLI::PositiveNumber)->capture_default_str();
 }
 
-int run_tournament(const TournamentSettings& settings, const std::function<bool()>& stopped) {
+Suite read_suite(const std::string& name_or_file, const fs::path& root) {
+  const fs::path file = name_or_file.find('/') != std::string::npos || name_or_file.ends_with(".cfg")
+                            ? fs::path(name_or_file)
+                            : root / "eval" / "suites" / (name_or_file + ".cfg");
+  if (!fs::is_regular_file(file)) {
+    std::string known;
+    if (fs::is_directory(root / "eval" / "suites"))
+      for (const auto& e : fs::directory_iterator(root / "eval" / "suites"))
+        if (e.path().extension() == ".cfg") known += (known.empty() ? "" : ", ") + e.path().stem().string();
+    throw fais::InputError("--suite " + name_or_file + ": no such suite (" + file.string() + "); suites: " + known);
+  }
+  const fais::Config config = fais::Config::load(file);
+  const auto where = [&](const std::string& key) {
+    const auto at = config.origin(key);
+    return at ? at->file + ":" + std::to_string(at->line) + ": " : file.string() + ": ";
+  };
+  Suite s;
+  s.file = file;
+  s.description = config.get_string("suite.description", "");
+  std::istringstream maps(config.get_string("suite.maps", ""));
+  for (std::string m; maps >> m;) s.maps.push_back(m);
+  if (s.maps.empty()) throw fais::InputError(where("suite.maps") + "suite.maps: no map folders");
+  for (const std::string& m : s.maps) {
+    const fs::path dir = fs::path(m).is_absolute() ? fs::path(m) : root / m;
+    if (!fs::is_directory(dir)) {
+      throw fais::InputError(where("suite.maps") + "suite.maps: " + m + " is not a map folder" +
+                             (m.find("rcr2019") != std::string::npos ? " (unpack the packages: ./fais unpack ../shared/maps/rcr2019/*.tar.gz)" : ""));
+    }
+  }
+  s.tuning_seeds = config.get_string("suite.tuning-seeds", "");
+  s.report_seeds = config.get_string("suite.report-seeds", "");
+  for (const char* key : {"suite.tuning-seeds", "suite.report-seeds"}) {
+    const std::string v = config.get_string(key, "");
+    if (v.empty()) throw fais::InputError(where(key) + key + ": missing");
+    try {
+      (void)parse_seeds(v);
+    } catch (const fais::InputError& e) {
+      throw fais::InputError(where(key) + key + ": " + e.what());
+    }
+  }
+  const auto tuning = parse_seeds(s.tuning_seeds), report = parse_seeds(s.report_seeds);
+  for (const std::uint64_t seed : tuning)
+    if (std::find(report.begin(), report.end(), seed) != report.end())
+      throw fais::InputError(where("suite.report-seeds") + "seed " + std::to_string(seed) +
+                             " is both a tuning and a report seed: weights chosen on it would be reported on it");
+  return s;
+}
+
+int run_tournament(const TournamentSettings& given, const std::function<bool()>& stopped) {
+  TournamentSettings settings = given;
+  if (!settings.suite.empty()) {
+    const Suite suite = read_suite(settings.suite, settings.root);
+    settings.maps.clear();
+    for (const std::string& m : suite.maps) settings.maps.push_back((fs::path(m).is_absolute() ? fs::path(m) : fs::path(settings.root) / m).string());
+    if (settings.seeds == "tuning" || settings.seeds == TournamentSettings{}.seeds) settings.seeds = suite.tuning_seeds;
+    else if (settings.seeds == "report") settings.seeds = suite.report_seeds;
+    else throw fais::InputError("--seeds " + settings.seeds + " with --suite: say tuning or report (" + suite.file.string() + ")");
+    std::cerr << "[eval] suite " << suite.file.string() << ": " << suite.maps.size() << " maps, seeds " << settings.seeds << std::endl;
+  }
+  if (settings.maps.empty()) throw fais::InputError("give --maps DIR... or --suite NAME");
   const std::vector<Team> teams = parse_teams(settings.teams);
   const std::vector<std::uint64_t> seeds = parse_seeds(settings.seeds);
   const fs::path out = fs::absolute(settings.out.empty() ? fs::path(settings.root) / "runs" / "eval" : fs::path(settings.out)).lexically_normal();
@@ -121,9 +187,14 @@ int run_tournament(const TournamentSettings& settings, const std::function<bool(
   }
 
   std::ostringstream command;
-  command << "./fais eval --teams " << settings.teams << " --maps";
-  for (const std::string& dir : settings.maps) command << ' ' << fs::relative(fs::absolute(dir), fs::absolute(settings.root)).generic_string();
-  command << " --seeds " << settings.seeds;
+  command << "./fais eval --teams " << settings.teams;
+  if (!given.suite.empty()) {
+    command << " --suite " << given.suite << " --seeds " << (given.seeds == "report" ? "report" : "tuning");
+  } else {
+    command << " --maps";
+    for (const std::string& dir : settings.maps) command << ' ' << fs::relative(fs::absolute(dir), fs::absolute(settings.root)).generic_string();
+    command << " --seeds " << settings.seeds;
+  }
   if (settings.cycles > 0) command << " --cycles " << settings.cycles;
   if (settings.scenarios != "shipped") command << " --scenarios " << settings.scenarios;
   if (settings.agents >= 0) command << " --agents " << settings.agents;

@@ -64,7 +64,7 @@ fais_add_unit_test(NAME fais_predict_unit_tests
 
 # fais::eval_core: team names, seeds, outcomes from records, the results table and plot data.
 fais_add_unit_test(NAME fais_eval_unit_tests
-  SOURCES eval/test_tournament.cpp eval/test_anatomy.cpp
+  SOURCES eval/test_tournament.cpp eval/test_anatomy.cpp eval/test_suite.cpp
   LIBS fais::eval_core fais::kernel_record)
 
 # fais::teams: the one table of teams.

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <functional>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -26,7 +27,25 @@ struct TournamentSettings {
   bool fresh = false;
   int run_timeout_s = 900;
   std::string scenarios = "shipped";   ///< shipped, generated or both
+  /// --suite: a benchmark file (eval/suites/NAME.cfg, or a path) naming its maps and its two seed
+  /// ranges; then --seeds may be "tuning" (the default) or "report".
+  std::string suite;
 };
+
+/// A benchmark (issue 27): maps, and two seed ranges kept apart, tuning seeds for every design
+/// choice, report seeds for the published table only.
+struct Suite {
+  std::filesystem::path file;
+  std::string description;
+  std::vector<std::string> maps;      ///< map folders, relative to the source tree
+  std::string tuning_seeds, report_seeds;
+};
+
+/// Reads a suite: NAME (eval/suites/NAME.cfg under `root`) or a file. Keys suite.description,
+/// suite.maps (space-separated), suite.tuning-seeds and suite.report-seeds (fais eval's seed syntax),
+/// which must not share a seed. Throws fais::InputError naming the file and line, or a map folder
+/// that is missing (with the command that unpacks it).
+Suite read_suite(const std::string& name_or_file, const std::filesystem::path& root);
 
 /// `fais eval`'s options, into `settings`.
 void add_tournament_options(CLI::App& app, TournamentSettings& settings);
