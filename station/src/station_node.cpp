@@ -7,6 +7,8 @@
 #include <map>
 
 #include "fais/agent/session.hpp"
+#include "fais/msg/kernel.h"
+#include "fais/transport/topics.hpp"
 #include "fais/agent/think_times.hpp"
 #include "fais/gis/map_loader.hpp"
 #include "fais/predict/radiation.hpp"
@@ -46,9 +48,44 @@ void add_station_options(CLI::App& app, StationNodeOptions& o) {
   transport::add_node_flags(app, o.flags);
 }
 
+/// FAIS-oracle's eyes (teams.hpp): every building's true state, from the kernel's world delta of
+/// each cycle, folded into the station's sense as if it saw the whole city. The sense of cycle t
+/// gets the truth after cycle t-1, as a sense does; it waits for that delta (deterministic runs),
+/// at most a second, and counts the cycles it had to go without.
+struct Oracle {
+  explicit Oracle(transport::Participant& participant) : deltas(participant, [this] { arrived.notify(); }) {}
+  transport::Wakeup arrived;  ///< before the reader, whose DDS thread notifies it
+  transport::Reader<msg::WorldDelta> deltas;
+  std::map<EntityId, agent::SeenBuilding> truth;
+  int newest = 0;   ///< the last cycle whose delta was folded in
+  int missed = 0;   ///< senses thought on without the previous cycle's delta
+
+  void fold() {
+    for (const msg::WorldDelta& d : deltas.take()) {
+      for (const msg::BuildingState& b : d.buildings()) truth[b.id()] = {b.id(), b.fieryness(), static_cast<double>(b.temperature_c())};
+      newest = std::max(newest, static_cast<int>(d.header().cycle()));
+    }
+  }
+  void see_all(agent::Sense& sense) {
+    fold();
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+    while (newest < sense.cycle - 1 && std::chrono::steady_clock::now() < deadline) {
+      arrived.wait_until(deadline);
+      fold();
+    }
+    if (newest < sense.cycle - 1) ++missed;
+    std::map<EntityId, agent::SeenBuilding> seen;
+    for (const auto& b : sense.buildings) seen[b.id] = b;  // its own eyes are as fresh
+    for (const auto& [id, b] : truth) seen.try_emplace(id, b);
+    sense.buildings.clear();
+    for (auto& [id, b] : seen) sense.buildings.push_back(b);
+  }
+};
+
 struct StationNode::State {
   Config config;
   agent::AgentLink link;
+  std::optional<Oracle> oracle;
   std::optional<Station> station;
   std::shared_ptr<const predict::Predictor> predictor;
   std::filesystem::path networks;
@@ -77,6 +114,11 @@ void StationNode::configure(const StationNodeOptions& options) {
   settings.team = teams::named(options_.team).station;
   switch_off(settings, options_.without);
   agent::join_run(s.link, options_.flags, "station", options_.wanted, nullptr, msg::AGENT_KIND_FIRE_STATION, [&] { return stop_.stopped(); });
+  if (teams::named(options_.team).oracle) {
+    s.oracle.emplace(*s.link.participant);
+    std::cout << "station: ORACLE: this station reads every building's true state from kernel/world_delta (not a legal team)"
+              << std::endl;
+  }
   // The prediction module: loaded before the first cycle, so that a missing or mismatched
   // network is an error at start that names the file, never a silent fallback.
   if (settings.prediction && settings.team == teams::StationPolicy::kFais) {
@@ -106,7 +148,8 @@ void StationNode::run() {
   Station& station = *s.station;
   s.link.session->each_sense([&] { return stop_.stopped(); }, std::chrono::seconds(options_.timeout_s), [&](const msg::AgentSense& wire) {
     ++s.senses;
-    const agent::Sense sense = agent::from_wire(wire);
+    agent::Sense sense = agent::from_wire(wire);
+    if (s.oracle) s.oracle->see_all(sense);
     const auto missions = station.think(sense);
     auto command = to_command(s.link.me, sense.cycle, missions, s.channels, sense.cycle <= agent::kSubscribeUntilCycle);
     station.unsent(command.unsent);
@@ -161,6 +204,7 @@ nlohmann::json StationNode::report() const {
   report["messages_decoded"] = s.station ? s.station->beliefs().messages_decoded() : 0;
   report["messages_dropped"] = s.station ? s.station->beliefs().messages_dropped() : 0;
   report["prediction"] = s.predictor ? s.networks.lexically_normal().string() : std::string("off");
+  if (s.oracle) report["oracle_cycles_without_truth"] = s.oracle->missed;
   return report;
 }
 

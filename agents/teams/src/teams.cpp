@@ -20,6 +20,9 @@ constexpr std::array kTeams = {
          "B3 MRL-Hull: fire clusters and hulls, controllability, ZJU costs, the border toward the most valuable region (strategies.md 1.2)",
          BrigadePolicy::kMrlHull, StationPolicy::kNone, false},
     Team{"null", "B-null: brigades that never extinguish", BrigadePolicy::kNull, StationPolicy::kNone, false},
+    Team{"fais-oracle",
+         "FAIS-oracle, not a legal team: FAIS whose station knows every building's true fire state (the ceiling of knowledge)",
+         BrigadePolicy::kFais, StationPolicy::kFais, true, true},
 };
 
 constexpr std::array<std::string_view, 4> kModules = {"station", "traffic", "critical", "prediction"};

@@ -187,7 +187,7 @@ TEST_CASE("teams: fais runs its station beside its brigades unless --without sta
   settings.team = "b0";
   CHECK(context().agents.size() == 3);  // no coordination: no station
   settings.without = {"traffic"};
-  CHECK_THROWS_WITH(context(), Contains("only team fais has it"));
+  CHECK_THROWS_WITH(context(), Contains("only team fais or fais-oracle has it"));
   settings.team = "fais";
   settings.without = {"prediction"};  // a module since issue 14
   CHECK(context().without.contains("prediction"));

@@ -24,12 +24,17 @@ TEST_CASE("teams: each name says who plays its brigades and its station", "[team
   CHECK_FALSE(fais::teams::named("scripted").brigade.has_value());
   CHECK(fais::teams::named("scripted").brigade_executable() == "scripted_agent");
   CHECK(fais::teams::named("b3").brigade_executable() == "brigade");
+  // The oracle is FAIS with a station that reads the truth, and the only team marked so.
+  CHECK(*fais::teams::named("fais-oracle").brigade == BrigadePolicy::kFais);
+  CHECK(fais::teams::named("fais-oracle").station == StationPolicy::kFais);
+  CHECK(fais::teams::named("fais-oracle").oracle);
+  for (const auto& team : fais::teams::all()) CHECK(team.oracle == (team.name == "fais-oracle"));
 
   // Names are unique; the brigade process plays all but the scripted team; two have stations.
   std::set<std::string> seen;
   for (const auto& team : fais::teams::all()) CHECK(seen.insert(std::string(team.name)).second);
-  CHECK(fais::teams::names(true) == std::vector<std::string>{"fais", "b0", "b2", "b3", "null"});
-  CHECK(fais::teams::names(false, true) == std::vector<std::string>{"fais", "b2"});
+  CHECK(fais::teams::names(true) == std::vector<std::string>{"fais", "b0", "b2", "b3", "null", "fais-oracle"});
+  CHECK(fais::teams::names(false, true) == std::vector<std::string>{"fais", "b2", "fais-oracle"});
   CHECK(fais::teams::names_text({"a", "b", "c"}) == "a, b or c");
 }
 
@@ -37,5 +42,5 @@ TEST_CASE("teams: a name not in the table is refused naming the flag and every t
   CHECK(fais::teams::find("b4") == nullptr);
   CHECK_THROWS_AS(fais::teams::named("b4", "--strategy"), fais::InputError);
   CHECK_THROWS_WITH(fais::teams::named("b4", "--strategy"),
-                    Contains("--strategy: 'b4' is none of scripted, fais, b0, b2, b3 or null"));
+                    Contains("--strategy: 'b4' is none of scripted, fais, b0, b2, b3, null or fais-oracle"));
 }

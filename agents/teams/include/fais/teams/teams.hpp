@@ -33,6 +33,9 @@ struct Team {
   StationPolicy station = StationPolicy::kNone;
   /// Its modules can be switched off one by one (--without station|traffic|critical|prediction).
   bool has_modules = false;
+  /// Not a legal team: its station also reads the true state of every building from the kernel's
+  /// own topic (kernel/world_delta), to measure how much of a team's loss is knowledge (issue 27).
+  bool oracle = false;
 
   /// The executable that plays its brigades: "brigade" or "scripted_agent".
   std::string_view brigade_executable() const { return brigade ? "brigade" : "scripted_agent"; }
