@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <vector>
 
@@ -29,7 +31,12 @@ std::pair<EntityId, int> parse_check(const std::filesystem::path& record, int cy
 RunAnatomy anatomy_of(const std::filesystem::path& record) {
   RunAnatomy a;
   const auto cycles = RunRecord::read_cycles(record);
-  for (const auto& c : cycles) a.cycles = std::max(a.cycles, c.cycle);
+  for (const auto& c : cycles) {
+    a.cycles = std::max(a.cycles, c.cycle);
+    if (c.cycle < 0) continue;
+    if (static_cast<std::size_t>(c.cycle) >= a.on_fire_by_cycle.size()) a.on_fire_by_cycle.resize(c.cycle + 1, 0);
+    a.on_fire_by_cycle[c.cycle] = c.buildings_on_fire;
+  }
 
   // Fieryness per building at the end of each cycle, from its changes (rows are by cycle).
   const auto changes = RunRecord::read_building_changes(record);
@@ -88,6 +95,35 @@ RunAnatomy anatomy_of(const std::filesystem::path& record) {
   return a;
 }
 
+void add_station_knowledge(RunAnatomy& a, const std::filesystem::path& run_folder) {
+  if (!std::filesystem::is_directory(run_folder)) return;
+  for (const auto& entry : std::filesystem::directory_iterator(run_folder)) {
+    const std::string name = entry.path().filename().string();
+    if (!name.starts_with("agent_") || entry.path().extension() != ".json") continue;
+    std::ifstream in(entry.path());
+    nlohmann::json report;
+    try {
+      report = nlohmann::json::parse(in);
+    } catch (const nlohmann::json::exception&) {
+      continue;  // a report cut short by a crash is not the station's knowledge
+    }
+    if (!report.contains("fires_known_by_cycle") || !report["fires_known_by_cycle"].is_array()) continue;
+    const auto known = report["fires_known_by_cycle"].get<std::vector<int>>();
+    double sum = 0;
+    int cycles = 0;
+    for (std::size_t c = 1; c < a.on_fire_by_cycle.size(); ++c) {
+      const int burning = a.on_fire_by_cycle[c];
+      if (burning <= 0) continue;
+      // The station's sense of cycle c+1 carries what cycle c left burning.
+      const int knew = c + 1 < known.size() ? known[c + 1] : 0;
+      sum += std::min(1.0, static_cast<double>(knew) / burning);
+      ++cycles;
+    }
+    if (cycles > 0) a.station_knew_share = sum / cycles;
+    return;
+  }
+}
+
 std::string anatomy_text(const RunAnatomy& a) {
   std::ostringstream out;
   char line[200];
@@ -112,6 +148,11 @@ std::string anatomy_text(const RunAnatomy& a) {
   for (const auto& [status, n] : a.brigade_cycles) {
     std::snprintf(line, sizeof line, " %s %lld (%.1f%%)", status.c_str(), static_cast<long long>(n),
                   total > 0 ? 100.0 * static_cast<double>(n) / static_cast<double>(total) : 0.0);
+    out << line;
+  }
+  if (a.station_knew_share) {
+    std::snprintf(line, sizeof line, "\nthe station knew: %.0f%% of the buildings on fire (mean over the cycles with a fire)",
+                  100 * *a.station_knew_share);
     out << line;
   }
   out << "\nmessages:";

@@ -36,7 +36,9 @@ int main(int argc, char** argv) {
           std::cout << " (summary.json unreadable)";
         }
       }
-      std::cout << "\n" << fais::eval::anatomy_text(fais::eval::anatomy_of(record));
+      fais::eval::RunAnatomy anatomy = fais::eval::anatomy_of(record);
+      fais::eval::add_station_knowledge(anatomy, folder);
+      std::cout << "\n" << fais::eval::anatomy_text(anatomy);
     } catch (const std::exception& e) {
       std::cerr << "fais report: " << e.what() << std::endl;
       rc = 2;

@@ -144,6 +144,7 @@ RunOutcome read_outcome(const std::filesystem::path& record, std::string team, s
     outcome.score_by_cycle[row.cycle - 1] = row.building_damage_score;
   }
   outcome.anatomy = anatomy_of(sqlite);
+  add_station_knowledge(*outcome.anatomy, record);
   return outcome;
 }
 
@@ -205,13 +206,14 @@ std::string anatomy_table(const std::vector<RunOutcome>& outcomes, const std::st
       md << "\nWhy (mean over seeds, from the records; `fais report RUN` gives one run): buildings that caught fire, "
             "the median cycles from catching fire to the first water, those never sprayed; the share of water by the "
             "target's fieryness the cycle before (1 heating, 2 burning, 3 inferno, 5-7 put out) and on buildings that "
-            "burnt out anyway; the share of brigade-cycles moving, stopped in traffic, spraying, refilling and idle.\n\n"
+            "burnt out anyway; the share of brigade-cycles moving, stopped in traffic, spraying, refilling and idle; "
+            "the share of the buildings on fire its station knew of (mean over cycles; teams with a FAIS station).\n\n"
             "| team | caught fire | to first water | never sprayed | water 1 / 2 / 3 / 5-7 | on burnt out | "
-            "moving / stopped / spraying / refilling / idle |\n|---|---|---|---|---|---|---|\n";
+            "moving / stopped / spraying / refilling / idle | station knew |\n|---|---|---|---|---|---|---|---|\n";
       any = true;
     }
-    double fire = 0, wait = 0, never = 0, burnt = 0;
-    int waited = 0;
+    double fire = 0, wait = 0, never = 0, burnt = 0, knew = 0;
+    int waited = 0, knowing = 0;
     std::array<double, 4> water{};
     std::array<double, 5> doing{};
     const std::array<const char*, 5> kDoing{"moving", "stopped", "extinguishing", "refilling", "idle"};
@@ -219,6 +221,7 @@ std::string anatomy_table(const std::vector<RunOutcome>& outcomes, const std::st
       fire += a->buildings_ignited;
       never += a->never_sprayed;
       if (a->median_cycles_to_water) wait += *a->median_cycles_to_water, ++waited;
+      if (a->station_knew_share) knew += *a->station_knew_share, ++knowing;
       const double total = std::max<double>(1.0, static_cast<double>(a->water_l));
       water[0] += a->water_by_fieryness[1] / total;
       water[1] += a->water_by_fieryness[2] / total;
@@ -237,7 +240,8 @@ std::string anatomy_table(const std::vector<RunOutcome>& outcomes, const std::st
     md << "| " << team.name << " | " << fixed(fire / n, 1) << " | " << (waited ? fixed(wait / waited, 1) : std::string("-"))
        << " | " << fixed(never / n, 1) << " | " << share(water[0]) << " / " << share(water[1]) << " / " << share(water[2])
        << " / " << share(water[3]) << " | " << share(burnt) << " | " << share(doing[0]) << " / " << share(doing[1]) << " / "
-       << share(doing[2]) << " / " << share(doing[3]) << " / " << share(doing[4]) << " |\n";
+       << share(doing[2]) << " / " << share(doing[3]) << " / " << share(doing[4]) << " | "
+       << (knowing ? fixed(100.0 * knew / knowing, 0) + "%" : std::string("-")) << " |\n";
   }
   return md.str();
 }

@@ -96,6 +96,7 @@ struct StationNode::State {
   int critical_cycles = 0;
   int advised = 0;
   agent::ThinkTimes think_ms;
+  std::vector<int> fires_known;  ///< by cycle: the burning buildings the station knew of
   std::vector<double> solve_iterations;
   std::map<std::string, int> solve_status;
 };
@@ -156,6 +157,10 @@ void StationNode::run() {
     s.link.session->send(command.command);
     const auto& c = station.last_cycle();
     s.think_ms.add(c.think_ms, c.cycle);
+    if (c.cycle >= 0) {
+      if (static_cast<std::size_t>(c.cycle) >= s.fires_known.size()) s.fires_known.resize(c.cycle + 1, 0);
+      s.fires_known[c.cycle] = c.fires;
+    }
     s.said += static_cast<int>(missions.size() - command.unsent.size());
     s.unsaid += static_cast<int>(command.unsent.size());
     if (c.critical) ++s.critical_cycles;
@@ -201,6 +206,7 @@ nlohmann::json StationNode::report() const {
   report["solves"] = s.solve_status;
   report["solve_iterations_median"] = agent::median_of(s.solve_iterations);
   report["think_ms"] = s.think_ms.to_json();
+  report["fires_known_by_cycle"] = s.fires_known;  // index: cycle (fais report compares them with the fires burning)
   report["messages_decoded"] = s.station ? s.station->beliefs().messages_decoded() : 0;
   report["messages_dropped"] = s.station ? s.station->beliefs().messages_dropped() : 0;
   report["prediction"] = s.predictor ? s.networks.lexically_normal().string() : std::string("off");

@@ -125,7 +125,36 @@ TEST_CASE("The tournament page says why, from each run's anatomy", "[unit][eval]
 
   // 3 fires, 2.5 cycles, 1 never; water 2500 / 0 / 2000 / 0 of 4500; 3000 of 4500 on burnt out;
   // 6 brigade-cycles: 1 moving, 1 stopped, 3 spraying, 1 refilling, 0 idle.
-  CHECK_THAT(md, Catch::Contains("| b0 | 3.0 | 2.5 | 1.0 | 56% / 0% / 44% / 0% | 67% | 17% / 17% / 50% / 17% / 0% |"));
+  CHECK_THAT(md, Catch::Contains("| b0 | 3.0 | 2.5 | 1.0 | 56% / 0% / 44% / 0% | 67% | 17% / 17% / 50% / 17% / 0% | - |"));
+  fs::remove_all(dir);
+}
+
+TEST_CASE("What the station knew is its report's fires against the record's fires burning", "[unit][eval][anatomy]") {
+  const fs::path dir = fs::temp_directory_path() / ("fais-anatomy-knew-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  {
+    RunRecord r = RunRecord::create(dir / "run.sqlite");
+    for (int c = 1; c <= 3; ++c) {
+      r.begin_cycle(c);
+      fais::kernel::CycleRow row;
+      row.cycle = c;
+      row.buildings_on_fire = c == 1 ? 0 : 4;  // no fire after cycle 1; 4 after cycles 2 and 3
+      r.add_cycle(row);
+      r.commit_cycle();
+    }
+  }
+  fais::eval::RunAnatomy sut = fais::eval::anatomy_of(dir / "run.sqlite");
+  fais::eval::add_station_knowledge(sut, dir);
+  CHECK_FALSE(sut.station_knew_share.has_value());  // no station report: nothing claimed
+
+  // Cycle 3's sense knew 1 of cycle 2's 4; cycle 4's would carry cycle 3's, and there is none: 0.
+  std::ofstream(dir / "agent_700.json") << R"({"agent": 700, "fires_known_by_cycle": [0, 0, 0, 1]})";
+  std::ofstream(dir / "agent_900.json") << R"({"agent": 900})";
+  fais::eval::add_station_knowledge(sut, dir);
+  REQUIRE(sut.station_knew_share.has_value());
+  CHECK(*sut.station_knew_share == Approx((0.25 + 0.0) / 2));
+  CHECK_THAT(fais::eval::anatomy_text(sut), Catch::Contains("the station knew: 12% of the buildings on fire"));
   fs::remove_all(dir);
 }
 

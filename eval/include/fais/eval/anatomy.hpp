@@ -10,7 +10,9 @@
 //   - what the brigades did: agent-cycles by the kernel's status (agent_state), with "refilling"
 //     for a brigade whose tank grew that cycle;
 //   - what the radio carried: messages by fate (table message).
-// Not here yet: the fires the team knew against those burning (the record has no agent beliefs).
+//   - what the station knew: the burning buildings it knew of against those on fire, per cycle,
+//     from its report beside the record (add_station_knowledge).
+// Not here yet: what the brigades knew (their reports do not list it per cycle).
 
 #include <array>
 #include <cstdint>
@@ -18,6 +20,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace fais::eval {
 
@@ -38,11 +41,19 @@ struct RunAnatomy {
   /// instead of the status).
   std::map<std::string, std::int64_t> brigade_cycles;
   std::map<std::string, std::int64_t> messages;  ///< messages by fate ("delivered", "over_bandwidth", ...)
+  std::vector<int> on_fire_by_cycle;           ///< index c: buildings at fieryness 1-3 after cycle c
+  /// Mean over the cycles with a fire of min(1, fires the station knew / buildings on fire); absent
+  /// without a station report that lists them.
+  std::optional<double> station_knew_share;
 };
 
 /// Reads `record` (a run.sqlite). Throws fais::Error naming the file, or fais::InputError for a
 /// row it cannot read (an extinguish_check detail that is not "target T water W").
 RunAnatomy anatomy_of(const std::filesystem::path& record);
+
+/// Adds what the station knew, from the report in `run_folder` (an agent_*.json with
+/// "fires_known_by_cycle", which the FAIS station writes). Nothing when there is none.
+void add_station_knowledge(RunAnatomy& anatomy, const std::filesystem::path& run_folder);
 
 /// The anatomy as text, a figure a line, for `fais report`.
 std::string anatomy_text(const RunAnatomy& anatomy);
