@@ -66,7 +66,7 @@ RunAnatomy anatomy_of(const std::filesystem::path& record) {
     const auto [target, water] = parse_check(record, c.cycle, c.row.detail);
     a.water_l += water;
     a.water_by_fieryness[static_cast<std::size_t>(std::clamp(fieryness_after(target, c.cycle - 1), 0, 8))] += water;
-    if (fieryness_after(target, a.cycles) == 8) a.water_on_burnt_out_l += water;
+    if (const auto h = history.find(target); h != history.end() && h->second.back().second == 8) a.water_on_burnt_out_l += water;
     const auto fire = first_fire.find(target);
     if (fire != first_fire.end() && c.cycle >= fire->second) first_water.try_emplace(target, c.cycle);
   }

@@ -14,6 +14,7 @@
 #include "fais/core/error.hpp"
 #include "fais/core/world.hpp"
 #include "fais/eval/tournament.hpp"
+#include "fais/kernel/kernel_config.hpp"
 #include "fais/teams/teams.hpp"
 #include "fais/gis/map_loader.hpp"
 #include "fais/gis/scenario_maker.hpp"
@@ -160,14 +161,9 @@ int run_tournament(const TournamentSettings& given, const std::function<bool()>&
     const fs::path folder = fs::absolute(dir).lexically_normal();
     const fais::World shipped = fais::gis::load_map_folder(folder);
     const int brigades = settings.agents >= 0 ? settings.agents : static_cast<int>(shipped.scenario.count(fais::AgentKind::kFireBrigade));
-    int cycles = settings.cycles;
-    if (cycles <= 0) {
-      const fais::Config config = fais::gis::load_map_config(folder, std::nullopt);
-      const std::int64_t timesteps = config.get_int("kernel.timesteps", 300);
-      if (timesteps < 1 || timesteps > 100000)
-        throw fais::InputError(folder.string() + ": kernel.timesteps " + std::to_string(timesteps) + " is not 1-100000");
-      cycles = static_cast<int>(timesteps);
-    }
+    // The kernel's own reading of kernel.timesteps (its default and checks), as fais run plays it.
+    const int cycles = settings.cycles > 0 ? settings.cycles
+                                           : fais::kernel::KernelConfig::from(fais::gis::load_map_config(folder, std::nullopt)).timesteps;
     for (const bool generated : {false, true}) {
       if (generated ? settings.scenarios == "shipped" : settings.scenarios == "generated") continue;
       MapCase m{folder, folder.filename().string() + (generated ? "-gen" : ""), brigades, generated, cycles};

@@ -31,9 +31,7 @@ IgnitionModel::IgnitionModel(const Map& map, const Scenario& scenario, IgnitionC
   for (std::size_t i = order_.size(); i > 1; --i)
     std::swap(order_[i - 1], order_[static_cast<std::size_t>(shuffle.next_int(static_cast<std::int32_t>(i)))]);
 
-  std::vector<EntityId> stations = scenario.gas_stations;
-  for (const Building& b : map.buildings)
-    if (b.use == BuildingUse::kGasStation) stations.push_back(b.id);
+  std::vector<EntityId> stations = scenario.gas_stations;  // the reader marks each building's use from it
   std::sort(stations.begin(), stations.end());
   stations.erase(std::unique(stations.begin(), stations.end()), stations.end());
   // getObjectsInRange(station, range): every building whose location (the centroid) is at most the

@@ -19,15 +19,8 @@ using fais::agent::Mission;
 using fais::agent::Record;
 using fais::agent::Sense;
 
-constexpr EntityId kStation = 900;
-
-fais::World street_with_brigades() {
-  fais::World w = fais_test::street::street_world();
-  w.scenario.agents.push_back({kStation, fais::AgentKind::kFireStation, 202});
-  w.scenario.agents.push_back({500, fais::AgentKind::kFireBrigade, 100});
-  w.scenario.agents.push_back({501, fais::AgentKind::kFireBrigade, 104});
-  return w;
-}
+using fais_test::street::kStation;
+using fais_test::street::street_with_brigades;
 
 }  // namespace
 

@@ -33,4 +33,15 @@ inline fais::World street_world() {
   return w;
 }
 
+inline constexpr fais::EntityId kStation = 900;
+
+/// The street with the fire station 900 in building 202 and brigades 500 at road 100, 501 at 104.
+inline fais::World street_with_brigades() {
+  fais::World w = street_world();
+  w.scenario.agents.push_back({kStation, fais::AgentKind::kFireStation, 202});
+  w.scenario.agents.push_back({500, fais::AgentKind::kFireBrigade, 100});
+  w.scenario.agents.push_back({501, fais::AgentKind::kFireBrigade, 104});
+  return w;
+}
+
 }  // namespace fais_test::street

@@ -26,15 +26,8 @@ using fais::agent::Sense;
 using fais::station::Station;
 using fais::station::StationConfig;
 
-constexpr EntityId kStation = 900;
-
-fais::World street_with_brigades() {
-  fais::World w = fais_test::street::street_world();
-  w.scenario.agents.push_back({kStation, fais::AgentKind::kFireStation, 202});
-  w.scenario.agents.push_back({500, fais::AgentKind::kFireBrigade, 100});
-  w.scenario.agents.push_back({501, fais::AgentKind::kFireBrigade, 104});
-  return w;
-}
+using fais_test::street::kStation;
+using fais_test::street::street_with_brigades;
 
 /// A cycle's sense for the station: what the brigades said (`more`, then each one's state).
 Sense station_hears(int cycle, const std::vector<Record>& more, const std::vector<AgentReport>& states) {
