@@ -30,6 +30,9 @@ BrigadeConfig BrigadeConfig::from(const Config& map_config, const Config& statio
   }
   c.planner = planner == "shortest" ? RoadKnowledge::Planner::kShortest : RoadKnowledge::Planner::kBfs;
   c.infernos_last = config.get_bool("fais.brigade.infernos-last", c.infernos_last);
+  c.search.on = config.get_bool("fais.brigade.search", c.search.on);
+  c.search.per_fire = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.search.per-fire", c.search.per_fire)));
+  c.search.revisit = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.search.revisit", c.search.revisit)));
   c.collision_detection = config.get_bool("fais.brigade.collision-detection", c.collision_detection);
   c.collision.strikes = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.collision.strikes", c.collision.strikes)));
   c.collision.block_cycles = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.collision.block-cycles", c.collision.block_cycles)));
@@ -43,6 +46,7 @@ BrigadeConfig BrigadeConfig::from(const Config& map_config, const Config& statio
   // The same valuation and assignment as the station's: brigades that take over agree with it.
   c.local_missions = station::MissionConfig::from(map_config, station_config);
   c.local_missions.infernos_last = c.infernos_last || c.local_missions.infernos_last;
+  c.search.report_age = c.local_missions.report_max_age;  // a brigade unheard for longer is not counted
   const char* materials[3] = {"wooden", "steel", "concrete"};
   for (std::size_t m = 0; m < 3; ++m) {
     const std::string key = std::string("resq-fire.") + materials[m];
@@ -56,6 +60,7 @@ std::vector<std::string> brigade_keys() {
   std::vector<std::string> keys = {"fais.brigade.urge.critical-damage", "fais.brigade.urge.critical-hp",
                                    "fais.brigade.urge.hydrant-leave-fraction", "fais.brigade.feedback-interval",
                                    "fais.brigade.relay-fires", "fais.brigade.planner", "fais.brigade.infernos-last",
+                                   "fais.brigade.search", "fais.brigade.search.per-fire", "fais.brigade.search.revisit",
                                    "fais.brigade.collision-detection", "fais.brigade.collision.strikes",
                                    "fais.brigade.collision.block-cycles", "fais.brigade.local-assignment",
                                    "fais.brigade.station-silence", "fais.brigade.road-forget", "fais.brigade.rule.stale-shot-cycles"};

@@ -16,6 +16,7 @@ FaisPolicy::FaisPolicy(Moves& moves, EntityId me, const BrigadeConfig& config)
     // The exact min-cost flow (the planner's default solver): the LP's optimum, ~20x faster.
     planner_.emplace(moves.world(), moves.graph(), moves.beliefs(), moves.roads(), me, config_.local_missions);
   }
+  if (config_.search.on) search_.emplace(moves.world(), me, config_.search);
 }
 
 std::optional<agent::Mission> FaisPolicy::mission() const {
@@ -88,6 +89,13 @@ Decision FaisPolicy::choose() {
     plan = Plan::kMission;
   }
   const auto hops = moves_.roads().hops_from(self.position, beliefs().cycle());
+  if (!target && search_) {
+    // Searching (fire_search.hpp): a fire in range, or one that draws it; else look around.
+    target = moves_.nearest_fire(hops, [&](EntityId fire) { return moves_.in_range(fire) || search_->draws_me(beliefs(), fire); });
+    if (!target) {
+      if (const auto goal = search_->goal(beliefs(), moves_.graph(), hops)) return moves_.go_to(Plan::kWander, *goal, kNoEntity);
+    }
+  }
   if (!target) target = moves_.nearest_fire(hops);
   if (target) {
     const agent::BuildingBelief* belief = beliefs().building(*target);

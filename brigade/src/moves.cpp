@@ -89,11 +89,15 @@ Decision Moves::look_closer(const Decision& decision) const {
 }
 
 std::optional<EntityId> Moves::nearest_fire(const std::vector<int>& hops) const {
+  return nearest_fire(hops, [](EntityId) { return true; });
+}
+
+std::optional<EntityId> Moves::nearest_fire(const std::vector<int>& hops, const std::function<bool(EntityId)>& take) const {
   std::optional<EntityId> best;
   int best_hops = 0;
   for (const EntityId fire : beliefs_.fires()) {
     const auto node = graph_.node_of(fire);
-    if (!node || hops[*node] < 0) continue;
+    if (!node || hops[*node] < 0 || !take(fire)) continue;
     // In range counts as zero hops: a brigade at one fire does not leave it for another.
     // Infernos last: after every younger fire it can reach.
     const bool inferno = limits_.infernos_last && beliefs_.building(fire)->fieryness == kInferno;

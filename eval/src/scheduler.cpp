@@ -60,7 +60,7 @@ std::string minutes(double seconds) {
 
 void add_tournament_options(CLI::App& app, TournamentSettings& settings) {
   app.add_option("--root", settings.root, "the FAIS source tree (set by ./fais)");
-  app.add_option("--teams", settings.teams, "comma-separated teams: " + teams::names_text(teams::names(true)) + ", fais-without-MODULE (MODULE " + teams::modules_text() +
+  app.add_option("--teams", settings.teams, "comma-separated teams: " + teams::names_text(teams::names(true)) + ", fais-without-MODULE (MODULE " + teams::modules_text() + "), TEAM@FILE (FILE: its brigades' settings" +
                      "), each also with -noise (0.2/0.2)")
       ->capture_default_str();
   auto* maps = app.add_option("--maps", settings.maps, "map folders (e.g. maps/sakae maps/kobe)")->check(CLI::ExistingDirectory);

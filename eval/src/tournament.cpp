@@ -1,5 +1,6 @@
 #include "fais/eval/tournament.hpp"
 
+#include <filesystem>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -63,7 +64,20 @@ Team parse_team(std::string_view name_view) {
     noise = true;
     base.resize(base.size() - kNoiseSuffix.size());
   }
-  Team team{name, {}, {}};
+  // TEAM@FILE: the team with FILE as its brigades' settings (`fais run --brigade-config`): a
+  // strategy variant is a config file, compared beside the team it changes.
+  std::string variant;
+  if (const auto at = base.find('@'); at != std::string::npos) {
+    variant = base.substr(at + 1);
+    base.resize(at);
+    if (variant.empty()) throw InputError("team '" + name + "': no settings file after '@'");
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(variant, ec)) throw InputError("team '" + name + "': no settings file '" + variant + "'");
+    variant = std::filesystem::absolute(variant).lexically_normal().string();
+  }
+  // A variant is named by its file's stem (its runs' folder too): fais@eval/variants/search.cfg
+  // is fais@search.
+  Team team{variant.empty() ? name : base + "@" + std::filesystem::path(variant).stem().string() + (noise ? std::string(kNoiseSuffix) : ""), {}, {}};
   // The brigade process's teams of the one table (fais/teams); the scripted test team plays none.
   const teams::Team* row = teams::find(base);
   if (row != nullptr && row->brigade) {
@@ -77,6 +91,10 @@ Team parse_team(std::string_view name_view) {
     throw InputError("no team '" + name + "': teams are " + teams::names_text(teams::names(true)) +
                      ", fais-without-MODULE (MODULE " + teams::modules_text() + "), each also with -noise");
   }
+  if (!variant.empty()) {
+    team.run_args.insert(team.run_args.end(), {"--brigade-config", variant});
+    team.description += ", brigades' settings from " + variant;
+  }
   if (noise) {
     team.run_args.insert(team.run_args.end(), {"--noise", "0.2/0.2"});
     team.description += ", under channel noise 0.2/0.2 (failure/dropout on every channel)";
@@ -89,8 +107,9 @@ std::vector<Team> parse_teams(std::string_view list) {
   std::set<std::string> seen;
   for (const std::string& name : split(list, ',')) {
     if (name.empty()) throw InputError("--teams: an empty name in '" + std::string(list) + "'");
-    if (!seen.insert(name).second) throw InputError("--teams: '" + name + "' is named twice");
-    teams.push_back(parse_team(name));
+    Team team = parse_team(name);
+    if (!seen.insert(team.name).second) throw InputError("--teams: '" + team.name + "' is named twice");
+    teams.push_back(std::move(team));
   }
   return teams;
 }

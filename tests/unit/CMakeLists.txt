@@ -36,7 +36,7 @@ target_compile_definitions(fais_transport_unit_tests PRIVATE FAIS_SOURCE_DIR="${
 
 # fais::brigade_core: the FAIS brigade's heuristic layer on hand-made graphs (issue 12).
 fais_add_unit_test(NAME fais_brigade_unit_tests
-  SOURCES brigade/test_heuristic_layer.cpp brigade/test_brigade.cpp brigade/test_mrl_hull.cpp brigade/test_policies.cpp brigade/test_own_choice.cpp
+  SOURCES brigade/test_heuristic_layer.cpp brigade/test_brigade.cpp brigade/test_mrl_hull.cpp brigade/test_policies.cpp brigade/test_own_choice.cpp brigade/test_fire_search.cpp
   LIBS fais::brigade_core)
 
 # fais::agent_core: the agents' message codec and packer (issue 12).

@@ -8,6 +8,7 @@
 
 #include "fais/agent/road_knowledge.hpp"
 #include "fais/brigade/collision_detector.hpp"
+#include "fais/brigade/fire_search.hpp"
 #include "fais/brigade/mrl_hull.hpp"
 #include "fais/brigade/urges.hpp"
 #include "fais/core/config.hpp"
@@ -45,6 +46,10 @@ struct BrigadeConfig {
   /// 30 m, the hose 50 m, so nobody repeats it and the station forgets nothing but learns little).
   /// 0: off.
   int relay_fires_cycles = 0;
+  /// `fais.brigade.search` and its `.per-fire`, `.revisit` (fire_search.hpp): a brigade with no
+  /// mission searches its sector unless a known fire is in range or draws it. Off: the paper's
+  /// wander mode (explore only while no fire is known).
+  SearchConfig search;
   /// `fais.brigade.infernos-last`: its own choice (and its own assignment's) takes fieryness-3
   /// buildings only after every younger fire (B0's rule).
   bool infernos_last = false;

@@ -15,6 +15,7 @@
 
 #include "fais/brigade/brigade_config.hpp"
 #include "fais/brigade/collision_detector.hpp"
+#include "fais/brigade/fire_search.hpp"
 #include "fais/brigade/policy.hpp"
 #include "fais/station/mission_planner.hpp"
 
@@ -56,6 +57,7 @@ private:
   std::optional<agent::Mission> dropped_;  ///< a mission the core layer dropped
   /// The station's planner over its own beliefs and roads, run when there is no station.
   std::optional<station::MissionPlanner> planner_;
+  std::optional<FireSearch> search_;  ///< with fais.brigade.search
   bool station_absent_ = false;
 };
 

@@ -6,6 +6,7 @@
 // building; and the wander goal. DDS-free; reads the brigade's beliefs and road knowledge, owns
 // nothing.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -72,6 +73,8 @@ public:
   Decision look_closer(const Decision& decision) const;
   /// The nearest known fire by hops (in range counts as zero), infernos last if so limited.
   std::optional<EntityId> nearest_fire(const std::vector<int>& hops) const;
+  /// The same among the fires `take` accepts.
+  std::optional<EntityId> nearest_fire(const std::vector<int>& hops, const std::function<bool(EntityId)>& take) const;
   /// Explore systematically: the nearest building it has no news of, else the oldest news.
   std::optional<EntityId> wander_goal(const std::vector<int>& hops) const;
 

@@ -18,14 +18,15 @@ namespace fais::eval {
 
 /// A team as `fais eval --teams` names it, and the `fais run` options that make it.
 struct Team {
-  std::string name;                  ///< as given: "fais", "fais-without-station", "b0-noise", ...
+  std::string name;                  ///< as given: "fais", "fais-without-station", "b0-noise", ...; "fais@STEM" for TEAM@FILE
   std::vector<std::string> run_args; ///< e.g. {"--team", "fais", "--without", "station"}
   std::string description;           ///< one line for the table's legend
 };
 
 /// Parses one team name: null, b0, b2 (strategies.md 1.1), b3 (1.2), fais, fais-without-MODULE (MODULE
 /// station, prediction, traffic or critical: that module of team fais switched off), and any of
-/// these with "-noise" (channel noise 0.2/0.2 on every channel, issue 15's noise case). Throws
+/// these with "-noise" (channel noise 0.2/0.2 on every channel, issue 15's noise case), and TEAM@FILE:
+/// the team with FILE as its brigades' settings (`fais run --brigade-config FILE`), named TEAM@STEM. Throws
 /// fais::InputError naming the name and the ones that exist.
 Team parse_team(std::string_view name);
 /// A comma-separated list of teams, in the order given; a team named twice is an error.
