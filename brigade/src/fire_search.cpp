@@ -8,17 +8,9 @@
 namespace fais::brigade {
 
 FireSearch::FireSearch(const World& world, EntityId me, SearchConfig config) : world_(world), me_(me), config_(config) {
-  // One sector per brigade, the i-th brigade by id taking sector i: as B0 (sample_nearest.cpp),
-  // deterministic without talking.
-  std::vector<EntityId> brigades;
-  for (const AgentStart& a : world.scenario.agents) {
-    if (a.kind == AgentKind::kFireBrigade) brigades.push_back(a.id);
-  }
-  std::sort(brigades.begin(), brigades.end());
-  const Sectors sectors = kmeans_sectors(world.map, static_cast<int>(std::max<std::size_t>(1, brigades.size())));
-  sector_of_building_ = sectors.of_building;
-  const auto rank = std::find(brigades.begin(), brigades.end(), me) - brigades.begin();
-  my_sector_ = sectors.count > 0 ? static_cast<int>(rank % sectors.count) : 0;
+  const BrigadeSector sector = brigade_sector(world, me);
+  sector_of_building_ = sector.of_building;
+  my_sector_ = sector.mine;
 }
 
 bool FireSearch::draws_me(const agent::AgentWorld& beliefs, EntityId fire) const {

@@ -8,17 +8,9 @@
 namespace fais::brigade {
 
 SampleNearestPolicy::SampleNearestPolicy(const World& world, EntityId me, bool obey_station) : obey_station_(obey_station) {
-  // One sector per brigade; the i-th brigade by id takes sector i (ADF assigns clusters to
-  // agents; by id keeps it deterministic without talking).
-  std::vector<EntityId> brigades;
-  for (const AgentStart& a : world.scenario.agents) {
-    if (a.kind == AgentKind::kFireBrigade) brigades.push_back(a.id);
-  }
-  std::sort(brigades.begin(), brigades.end());
-  const Sectors sectors = kmeans_sectors(world.map, static_cast<int>(std::max<std::size_t>(1, brigades.size())));
-  sector_of_building_ = sectors.of_building;
-  const auto rank = std::find(brigades.begin(), brigades.end(), me) - brigades.begin();
-  my_sector_ = sectors.count > 0 ? static_cast<int>(rank % sectors.count) : 0;
+  const BrigadeSector sector = brigade_sector(world, me);
+  sector_of_building_ = sector.of_building;
+  my_sector_ = sector.mine;
 }
 
 Decision SampleNearestPolicy::decide(const agent::Sense&, Moves& moves) {
@@ -63,13 +55,17 @@ Decision SampleNearestPolicy::decide(const agent::Sense&, Moves& moves) {
   // Refill from one full shot or less, to a full tank; refuges first, then hydrants.
   if (self.water_l <= limits.extinguish_max_l) refilling_ = true;
   if (refilling_ && self.water_l >= limits.tank_max_l) refilling_ = false;
+  // ADF's DefaultExtActionFireFighting.calcRefill: it fills only at a refuge, walking past
+  // hydrants; at a hydrant only when no refuge can be reached.
   if (refilling_) {
-    if (moves.at_refill_point()) {
+    const auto refuge = nearest_of(moves.refuges());
+    const bool at_refuge = std::find(moves.refuges().begin(), moves.refuges().end(), here) != moves.refuges().end();
+    if (at_refuge || (!refuge && moves.at_refill_point())) {
       Decision d;
       d.plan = Plan::kRefill;
       return d;
     }
-    auto goal = nearest_of(moves.refuges());
+    auto goal = refuge;
     if (!goal) goal = nearest_of(world.scenario.hydrants);
     if (goal) return walk(Plan::kRefill, *goal, kNoEntity, false);
   }
@@ -77,7 +73,9 @@ Decision SampleNearestPolicy::decide(const agent::Sense&, Moves& moves) {
   std::vector<EntityId> candidates;
   if (const auto& mission = beliefs.mission(); obey_station_ && mission && beliefs.cycle() <= mission->until_cycle) {
     const agent::BuildingBelief* b = beliefs.building(mission->target);
-    if (b != nullptr && is_burning(b->fieryness)) candidates.push_back(mission->target);
+    // ADF's CommandExecutorFire obeys whatever its own world model says, until that shows the
+    // building out: a building it has no news of is taken too.
+    if (b == nullptr || is_burning(b->fieryness)) candidates.push_back(mission->target);
   }
   // Else burning buildings it knows in its sector, else all; infernos last, then the nearest.
   if (candidates.empty()) {
@@ -90,7 +88,8 @@ Decision SampleNearestPolicy::decide(const agent::Sense&, Moves& moves) {
   std::optional<EntityId> target;
   std::pair<int, double> best_key{0, 0};
   for (const EntityId fire : candidates) {
-    const std::pair<int, double> key{beliefs.building(fire)->fieryness == kInferno ? 1 : 0,
+    const agent::BuildingBelief* belief = beliefs.building(fire);  // none: a mission to a fire it has not heard of
+    const std::pair<int, double> key{belief != nullptr && belief->fieryness == kInferno ? 1 : 0,
                                      distance_mm(self.location, world.map.building(fire)->centroid)};
     if (!target || key < best_key) {
       target = fire;

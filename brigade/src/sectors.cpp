@@ -54,4 +54,49 @@ Sectors kmeans_sectors(const Map& map, int k) {
   return out;
 }
 
+std::map<EntityId, int> brigade_sectors(const World& world, const Sectors& sectors) {
+  std::map<EntityId, int> out;
+  if (sectors.count <= 0) return out;
+  std::vector<double> sx(static_cast<std::size_t>(sectors.count), 0), sy(sx), n(sx);
+  for (std::size_t i = 0; i < world.map.buildings.size(); ++i) {
+    const auto c = static_cast<std::size_t>(sectors.of_building[i]);
+    sx[c] += world.map.buildings[i].centroid.x;
+    sy[c] += world.map.buildings[i].centroid.y;
+    n[c] += 1;
+  }
+  std::vector<std::pair<EntityId, Point>> free;  // by id
+  for (const AgentStart& a : world.scenario.agents) {
+    if (a.kind != AgentKind::kFireBrigade) continue;
+    const Area* at = world.map.area(a.location);
+    free.emplace_back(a.id, at != nullptr ? at->centroid : Point{});
+  }
+  std::sort(free.begin(), free.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (int turn = 0; !free.empty(); turn = (turn + 1) % sectors.count) {
+    const auto c = static_cast<std::size_t>(turn);
+    if (n[c] == 0) continue;  // an empty sector takes nobody (kmeans_sectors keeps none empty)
+    const double cx = sx[c] / n[c], cy = sy[c] / n[c];
+    auto nearest = free.begin();
+    double best = 0;
+    for (auto it = free.begin(); it != free.end(); ++it) {
+      const double dx = it->second.x - cx, dy = it->second.y - cy;
+      const double d = dx * dx + dy * dy;
+      if (it == free.begin() || d < best) {
+        nearest = it;
+        best = d;
+      }
+    }
+    out[nearest->first] = turn;
+    free.erase(nearest);
+  }
+  return out;
+}
+
+BrigadeSector brigade_sector(const World& world, EntityId me) {
+  std::size_t brigades = 0;
+  for (const AgentStart& a : world.scenario.agents) brigades += a.kind == AgentKind::kFireBrigade ? 1 : 0;
+  const Sectors sectors = kmeans_sectors(world.map, static_cast<int>(std::max<std::size_t>(1, brigades)));
+  const auto taken = brigade_sectors(world, sectors);
+  return BrigadeSector{sectors.of_building, taken.contains(me) ? taken.at(me) : 0};
+}
+
 }  // namespace fais::brigade

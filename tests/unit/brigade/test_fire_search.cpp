@@ -10,6 +10,7 @@
 #include "../station/street_map.hpp"
 #include "fais/brigade/brigade.hpp"
 #include "fais/brigade/fire_search.hpp"
+#include "fais/brigade/sectors.hpp"
 
 namespace {
 
@@ -99,4 +100,17 @@ TEST_CASE("search on: a brigade with no mission leaves a fire that nearer brigad
       CHECK(d.target == 200);
     }
   }
+}
+
+TEST_CASE("sectors take turns taking the brigade nearest their centre (ADF's assignAgents), not the next by id", "[brigade][search]") {
+  fais::World world = street_with_brigades();
+  for (auto& a : world.scenario.agents) {  // 500 now starts at the east end, 501 at the west
+    if (a.id == 500) a.location = 104;
+    if (a.id == 501) a.location = 100;
+  }
+  CHECK(fais::brigade::brigade_sector(world, 500).mine == 1);
+  CHECK(fais::brigade::brigade_sector(world, 501).mine == 0);
+  CHECK(fais::brigade::brigade_sector(world, 777).mine == 0);  // not a brigade of the scenario
+  const auto sector = fais::brigade::brigade_sector(world, 500);
+  CHECK(sector.of_building == std::vector<int>{0, 0, 1, 1, 1});
 }

@@ -22,13 +22,13 @@ constexpr EntityId kMe = 500;
 
 
 struct Fixture {
-  explicit Fixture(fais::teams::BrigadePolicy policy) {
+  explicit Fixture(fais::teams::BrigadePolicy policy, EntityId station = fais::kNoEntity) : world(fais_test::grid::grid_world(kMe, station)) {
     BrigadeConfig c;
     c.team = policy;
     c.extinguish_range_mm = 20'000;
     brigade = std::make_unique<Brigade>(world, graph, kMe, c);
   }
-  fais::World world = fais_test::grid::grid_world(kMe);
+  fais::World world;
   fais::RoadGraph graph{world.map};
   std::unique_ptr<Brigade> brigade;
 
@@ -52,6 +52,26 @@ TEST_CASE("B0 refills from one shot or less, at the refuge before the hydrant, a
   d = f.at(4, 200, 14'999);
   CHECK(d.plan == Plan::kRefill);
   CHECK(f.at(5, 200, 15'000).plan != Plan::kRefill);  // full: back to work
+}
+
+TEST_CASE("B0 walks past a hydrant to the refuge (ADF's calcRefill): it does not fill at a hydrant a refuge beyond it outfills",
+          "[brigade][b0]") {
+  Fixture f(fais::teams::BrigadePolicy::kSampleNearest);
+  const Decision d = f.at(1, 108, 500);  // empty, standing on the hydrant
+  CHECK(d.plan == Plan::kRefill);
+  CHECK(d.action == Action::kMove);
+  REQUIRE_FALSE(d.path.empty());
+  CHECK(d.path.back() == 200);
+}
+
+TEST_CASE("B2's brigade obeys a mission to a building it has no news of (ADF's CommandExecutorFire)", "[brigade][b2]") {
+  constexpr EntityId kStation = 900;
+  Fixture f(fais::teams::BrigadePolicy::kSampleStation, kStation);
+  fais::agent::Sense s = fais_test::grid::sense_at(f.world, kMe, 3, 104, 15'000);
+  s.heard.push_back({kStation, 1, fais::agent::encode(std::vector<fais::agent::Record>{fais::agent::Mission{kMe, 200, fais::kNoEntity, 10}})});
+  const Decision d = f.brigade->think(s);
+  CHECK(d.target == 200);
+  CHECK(d.plan == Plan::kOwnFire);
 }
 
 TEST_CASE("B0 goes to the refuge from damage 100, not before", "[brigade][b0]") {

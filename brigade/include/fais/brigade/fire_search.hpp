@@ -22,7 +22,7 @@
 namespace fais::brigade {
 
 struct SearchConfig {
-  bool on = false;     ///< `fais.brigade.search`
+  bool on = true;      ///< `fais.brigade.search`
   int per_fire = 2;    ///< `fais.brigade.search.per-fire`: brigades a known fire draws unasked
   int revisit = 30;    ///< `fais.brigade.search.revisit`: cycles after which news is stale
   int report_age = 10; ///< another brigade's feedback older than this does not count it
