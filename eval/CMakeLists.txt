@@ -4,8 +4,8 @@
 # `./fais eval`, a small main over it.
 fais_add_library(NAME fais_eval_core ALIAS fais::eval_core
   SOURCES src/tournament.cpp src/scheduler.cpp src/anatomy.cpp
-  PUBLIC_LIBS fais::core fais::teams CLI11::CLI11
-  PRIVATE_LIBS fais::kernel_record fais::kernel_core fais::gis_core fais::process nlohmann_json::nlohmann_json)
+  PUBLIC_LIBS fais::core fais::teams fais::gis_core CLI11::CLI11
+  PRIVATE_LIBS fais::kernel_record fais::kernel_core fais::process nlohmann_json::nlohmann_json)
 fais_add_process(NAME fais_eval SOURCES src/eval_main.cpp
   LIBS fais::eval_core CLI11::CLI11)
 # fais_eval starts fais_run from build/bin, which starts the rest.

@@ -33,6 +33,9 @@ BrigadeConfig BrigadeConfig::from(const Config& map_config, const Config& statio
   c.search.on = config.get_bool("fais.brigade.search", c.search.on);
   c.search.per_fire = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.search.per-fire", c.search.per_fire)));
   c.search.revisit = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.search.revisit", c.search.revisit)));
+  c.search.clue_temperature_c = std::max(0.0, config.get_double("fais.brigade.search.clue-temperature", c.search.clue_temperature_c));
+  c.search.clue_radius_mm = static_cast<int>(1000 * std::max(0.0, config.get_double("fais.brigade.search.clue-radius", c.search.clue_radius_mm / 1000.0)));
+  c.search.clue_recheck = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.search.clue-recheck", c.search.clue_recheck)));
   c.collision_detection = config.get_bool("fais.brigade.collision-detection", c.collision_detection);
   c.collision.strikes = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.collision.strikes", c.collision.strikes)));
   c.collision.block_cycles = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.collision.block-cycles", c.collision.block_cycles)));
@@ -61,6 +64,7 @@ std::vector<std::string> brigade_keys() {
                                    "fais.brigade.urge.hydrant-leave-fraction", "fais.brigade.feedback-interval",
                                    "fais.brigade.relay-fires", "fais.brigade.planner", "fais.brigade.infernos-last",
                                    "fais.brigade.search", "fais.brigade.search.per-fire", "fais.brigade.search.revisit",
+                                   "fais.brigade.search.clue-temperature", "fais.brigade.search.clue-radius", "fais.brigade.search.clue-recheck",
                                    "fais.brigade.collision-detection", "fais.brigade.collision.strikes",
                                    "fais.brigade.collision.block-cycles", "fais.brigade.local-assignment",
                                    "fais.brigade.station-silence", "fais.brigade.road-forget", "fais.brigade.rule.stale-shot-cycles"};

@@ -91,7 +91,9 @@ Decision FaisPolicy::choose() {
   const auto hops = moves_.roads().hops_from(self.position, beliefs().cycle());
   if (!target && search_) {
     // Searching (fire_search.hpp): a fire in range, or one that draws it; else look around.
-    target = moves_.nearest_fire(hops, [&](EntityId fire) { return moves_.in_range(fire) || search_->draws_me(beliefs(), fire); });
+    // Only the nearest few are asked: a fire farther than these has its own nearer brigades.
+    constexpr std::size_t kFiresAsked = 20;
+    target = moves_.nearest_fire(hops, [&](EntityId fire) { return moves_.in_range(fire) || search_->draws_me(beliefs(), fire); }, kFiresAsked);
     if (!target) {
       if (const auto goal = search_->goal(beliefs(), moves_.graph(), hops)) return moves_.go_to(Plan::kWander, *goal, kNoEntity);
     }

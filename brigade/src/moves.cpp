@@ -89,25 +89,39 @@ Decision Moves::look_closer(const Decision& decision) const {
 }
 
 std::optional<EntityId> Moves::nearest_fire(const std::vector<int>& hops) const {
-  return nearest_fire(hops, [](EntityId) { return true; });
-}
-
-std::optional<EntityId> Moves::nearest_fire(const std::vector<int>& hops, const std::function<bool(EntityId)>& take) const {
   std::optional<EntityId> best;
   int best_hops = 0;
   for (const EntityId fire : beliefs_.fires()) {
     const auto node = graph_.node_of(fire);
-    if (!node || hops[*node] < 0 || !take(fire)) continue;
-    // In range counts as zero hops: a brigade at one fire does not leave it for another.
-    // Infernos last: after every younger fire it can reach.
-    const bool inferno = limits_.infernos_last && beliefs_.building(fire)->fieryness == kInferno;
-    const int h = (inferno ? 1'000'000 : 0) + (in_range(fire) ? 0 : hops[*node]);
+    if (!node || hops[*node] < 0) continue;
+    const int h = fire_key(fire, hops[*node]);
     if (!best || h < best_hops) {  // fires() is by id: ties keep the lower id
       best = fire;
       best_hops = h;
     }
   }
   return best;
+}
+
+std::optional<EntityId> Moves::nearest_fire(const std::vector<int>& hops, const std::function<bool(EntityId)>& take, std::size_t tries) const {
+  std::vector<std::pair<int, EntityId>> order;  // nearest_fire's order: key, then id
+  for (const EntityId fire : beliefs_.fires()) {
+    const auto node = graph_.node_of(fire);
+    if (node && hops[*node] >= 0) order.emplace_back(fire_key(fire, hops[*node]), fire);
+  }
+  const std::size_t n = std::min(tries, order.size());
+  std::partial_sort(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(n), order.end());
+  for (std::size_t i = 0; i < n; ++i) {
+    if (take(order[i].second)) return order[i].second;
+  }
+  return std::nullopt;
+}
+
+int Moves::fire_key(EntityId fire, int hops) const {
+  // In range counts as zero hops: a brigade at one fire does not leave it for another.
+  // Infernos last: after every younger fire it can reach.
+  const bool inferno = limits_.infernos_last && beliefs_.building(fire)->fieryness == kInferno;
+  return (inferno ? 1'000'000 : 0) + (in_range(fire) ? 0 : hops);
 }
 
 std::optional<EntityId> Moves::wander_goal(const std::vector<int>& hops) const {

@@ -58,8 +58,8 @@ Decision SampleNearestPolicy::decide(const agent::Sense&, Moves& moves) {
   // ADF's DefaultExtActionFireFighting.calcRefill: it fills only at a refuge, walking past
   // hydrants; at a hydrant only when no refuge can be reached.
   if (refilling_) {
-    const auto refuge = nearest_of(moves.refuges());
     const bool at_refuge = std::find(moves.refuges().begin(), moves.refuges().end(), here) != moves.refuges().end();
+    const auto refuge = at_refuge ? std::optional<EntityId>(here) : nearest_of(moves.refuges());
     if (at_refuge || (!refuge && moves.at_refill_point())) {
       Decision d;
       d.plan = Plan::kRefill;

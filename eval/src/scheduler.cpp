@@ -123,6 +123,53 @@ Suite read_suite(const std::string& name_or_file, const fs::path& root) {
       throw fais::InputError(where(key) + key + ": " + e.what());
     }
   }
+  std::istringstream cases(config.get_string("suite.cases", ""));
+  for (std::string name; cases >> name;) {
+    const std::string prefix = "suite.case." + name + ".";
+    SuiteCase c;
+    c.name = name;
+    c.map = config.get_string(prefix + "map", "");
+    if (c.map.empty()) throw fais::InputError(where("suite.cases") + "suite.cases: case '" + name + "' has no " + prefix + "map");
+    const fs::path dir = fs::path(c.map).is_absolute() ? fs::path(c.map) : root / c.map;
+    if (!fs::is_directory(dir)) throw fais::InputError(where(prefix + "map") + prefix + "map: " + c.map + " is not a map folder");
+    std::istringstream scenario(config.get_string(prefix + "scenario", ""));
+    for (std::string token; scenario >> token;) {
+      const auto eq = token.find('=');
+      const std::string key = token.substr(0, eq), value = eq == std::string::npos ? "" : token.substr(eq + 1);
+      const auto bad = [&](const std::string& why) {
+        return fais::InputError(where(prefix + "scenario") + prefix + "scenario: '" + token + "': " + why);
+      };
+      if (key == "station") {
+        if (value != "yes" && value != "no") throw bad("station=yes or station=no");
+        c.scenario.fire_station = value == "yes";
+        continue;
+      }
+      double number = 0;
+      try {
+        std::size_t used = 0;
+        number = std::stod(value, &used);
+        if (used != value.size() || number < 0) throw std::invalid_argument("");
+      } catch (const std::exception&) {
+        throw bad("expected KEY=NUMBER (a number >= 0)");
+      }
+      const int count = static_cast<int>(number);
+      if (key == "fires") c.scenario.fires = count;
+      else if (key == "brigades") c.scenario.brigades = count;
+      else if (key == "refuges") c.scenario.refuges = count;
+      else if (key == "hydrants") c.scenario.hydrants = count;
+      else if (key == "gas-stations") c.scenario.gas_stations = count;
+      else if (key == "cluster") c.scenario.fire_cluster_m = number;
+      else throw bad("no such key (fires, brigades, refuges, hydrants, gas-stations, cluster, station)");
+    }
+    std::istringstream settings(config.get_string(prefix + "config", ""));
+    for (std::string token; settings >> token;) {
+      if (token.find('=') == std::string::npos && !fs::is_regular_file(dir / "config" / token)) {
+        throw fais::InputError(where(prefix + "config") + prefix + "config: " + (dir / "config" / token).string() + " does not exist");
+      }
+      c.config.push_back(token);
+    }
+    s.cases.push_back(std::move(c));
+  }
   const auto tuning = parse_seeds(s.tuning_seeds), report = parse_seeds(s.report_seeds);
   for (const std::uint64_t seed : tuning)
     if (std::find(report.begin(), report.end(), seed) != report.end())
@@ -131,16 +178,44 @@ Suite read_suite(const std::string& name_or_file, const fs::path& root) {
   return s;
 }
 
+void write_case_folder(const SuiteCase& c, const fs::path& root, const fs::path& folder) {
+  const fs::path source = fs::absolute(fs::path(c.map).is_absolute() ? fs::path(c.map) : root / c.map).lexically_normal();
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  fs::create_directory_symlink(source / "map", folder / "map");
+  fs::copy(source / "config", folder / "config", fs::copy_options::recursive);
+  std::ostringstream settings;
+  settings << "# suite case " << c.name << ": " << source.string() << "'s config, then these (fais eval wrote this file)\n";
+  for (const std::string& token : c.config) {
+    const auto eq = token.find('=');
+    if (eq == std::string::npos) {
+      if (!fs::is_regular_file(folder / "config" / token)) throw fais::InputError("suite case " + c.name + ": no config file " + (source / "config" / token).string());
+      settings << "!include " << token << "\n";
+    } else {
+      settings << token.substr(0, eq) << ": " << token.substr(eq + 1) << "\n";
+    }
+  }
+  write_file(folder / "config" / "zz-suite-case.cfg", settings.str());
+  // load_map_config reads kernel.cfg (which includes the rest) when there is one, else every
+  // .cfg in name order: the case's settings come last either way.
+  if (fs::exists(folder / "config" / "kernel.cfg")) {
+    std::ofstream(folder / "config" / "kernel.cfg", std::ios::app) << "\n!include zz-suite-case.cfg\n";
+  }
+}
+
 int run_tournament(const TournamentSettings& given, const std::function<bool()>& stopped) {
   TournamentSettings settings = given;
+  std::vector<SuiteCase> cases;
   if (!settings.suite.empty()) {
     const Suite suite = read_suite(settings.suite, settings.root);
+    cases = suite.cases;
     settings.maps.clear();
     for (const std::string& m : suite.maps) settings.maps.push_back((fs::path(m).is_absolute() ? fs::path(m) : fs::path(settings.root) / m).string());
     if (settings.seeds == "tuning" || settings.seeds == TournamentSettings{}.seeds) settings.seeds = suite.tuning_seeds;
     else if (settings.seeds == "report") settings.seeds = suite.report_seeds;
     else throw fais::InputError("--seeds " + settings.seeds + " with --suite: say tuning or report (" + suite.file.string() + ")");
-    std::cerr << "[eval] suite " << suite.file.string() << ": " << suite.maps.size() << " maps, seeds " << settings.seeds << std::endl;
+    std::cerr << "[eval] suite " << suite.file.string() << ": " << suite.maps.size() << " maps" << (cases.empty() ? "" : " and " + std::to_string(cases.size()) + " made cases")
+              << ", seeds " << settings.seeds << std::endl;
   }
   if (settings.maps.empty()) throw fais::InputError("give --maps DIR... or --suite NAME");
   const std::vector<Team> teams = parse_teams(settings.teams);
@@ -180,6 +255,25 @@ int run_tournament(const TournamentSettings& given, const std::function<bool()>&
       }
       maps.push_back(m);
     }
+  }
+  // The suite's made cases: a folder each (the map's config with the case's settings), and a
+  // scenario per seed made before any run.
+  for (const SuiteCase& c : cases) {
+    const fs::path folder = out / "cases" / c.name;
+    write_case_folder(c, settings.root, folder);
+    const fais::World base = fais::gis::load_map_folder(folder);
+    if (!names.insert(c.name).second) throw fais::InputError("suite case " + c.name + ": a map of the suite has that name");
+    fs::create_directories(out / "scenarios");
+    int brigades = -1;
+    for (const std::uint64_t seed : seeds) {
+      fais::gis::ScenarioSpec spec = c.scenario;
+      spec.seed = seed;
+      const fais::Scenario made = fais::gis::make_scenario(base.map, base.scenario, spec);
+      brigades = static_cast<int>(made.count(fais::AgentKind::kFireBrigade));
+      write_file(out / "scenarios" / (c.name + "-seed" + std::to_string(seed) + ".xml"), fais::gis::scenario_xml(made));
+    }
+    const int cycles = settings.cycles > 0 ? settings.cycles : fais::kernel::KernelConfig::from(fais::gis::load_map_config(folder, std::nullopt)).timesteps;
+    maps.push_back(MapCase{folder, c.name, settings.agents >= 0 ? settings.agents : brigades, true, cycles});
   }
 
   std::ostringstream command;

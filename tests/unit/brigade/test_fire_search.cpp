@@ -114,3 +114,35 @@ TEST_CASE("sectors take turns taking the brigade nearest their centre (ADF's ass
   const auto sector = fais::brigade::brigade_sector(world, 500);
   CHECK(sector.of_building == std::vector<int>{0, 0, 1, 1, 1});
 }
+
+TEST_CASE("search: an unburnt building warm with no known fire near it is a clue, and the nearest brigades look around it first",
+          "[brigade][search][clue]") {
+  const fais::World world = street_with_brigades();
+  const fais::RoadGraph graph(world.map);
+  fais::agent::AgentWorld beliefs(world, 501);
+  Sense s = standing(world, 501, 104, 40);
+  s.buildings.push_back({203, 0, 30});  // warm, unburnt
+  s.buildings.push_back({204, 0, 0});
+  beliefs.update(s);
+  const std::vector<int> hops = graph.bfs_hops(104);
+  fais::brigade::SearchConfig config{true, 1, 30, 10};
+  config.clue_radius_mm = 15'000;  // 202, 203 and 204 are within 15 m of 203
+  const fais::brigade::FireSearch search(world, 501, config);
+  CHECK(search.clue_goal(beliefs, graph, hops) == 202);  // the one it has no news of
+  CHECK(search.goal(beliefs, graph, hops) == 202);       // before its sector
+  // A nearer brigade is drawn instead.
+  beliefs.apply(idle_at(500, 103, 40), 500);
+  CHECK_FALSE(search.clue_goal(beliefs, graph, hops).has_value());
+  // Explained by a fire it knows near it: no clue.
+  fais::agent::AgentWorld explained(world, 501);
+  explained.update(s);
+  explained.apply(FireReport{202, 1, 100, 40}, 500);
+  CHECK_FALSE(search.clue_goal(explained, graph, hops).has_value());
+  // Cool: no clue; clues switched off: none.
+  config.clue_temperature_c = 31;
+  CHECK_FALSE(fais::brigade::FireSearch(world, 501, config).clue_goal(beliefs, graph, hops).has_value());
+  config.clue_temperature_c = 0;
+  fais::agent::AgentWorld alone(world, 501);
+  alone.update(s);
+  CHECK_FALSE(fais::brigade::FireSearch(world, 501, config).clue_goal(alone, graph, hops).has_value());
+}

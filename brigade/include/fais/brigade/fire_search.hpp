@@ -10,7 +10,13 @@
 //   - else searches its own sector (K-means over the buildings, k = the scenario's brigades, the
 //     i-th by id taking sector i): the nearest building of it never seen, then the nearest with
 //     no news for `revisit` cycles, news from others counting (a heard report is as good as a
-//     look); its sector all fresh, the city's stalest building it can reach (wander mode's rule).
+//     look); its sector all fresh, the city's stalest building it can reach (wander mode's rule);
+//   - before its sector, heat clues (MRL 2013's HeatTracerDecisionMaker, S.O.S's FireSearch): an
+//     unburnt building it believes warm (resq-fire heats a building only by a fire's radiation
+//     and air, rcrs-model.md 1.4-1.6: an unburnt one starts at 0 degrees) with no known fire
+//     within clue_radius explains it: a fire nobody has seen. The clue draws the per_fire
+//     nearest brigades, as a fire does; they look at the buildings within clue_radius of it
+//     with no news for clue_recheck cycles, nearest first.
 
 #include <optional>
 #include <vector>
@@ -26,6 +32,10 @@ struct SearchConfig {
   int per_fire = 2;    ///< `fais.brigade.search.per-fire`: brigades a known fire draws unasked
   int revisit = 30;    ///< `fais.brigade.search.revisit`: cycles after which news is stale
   int report_age = 10; ///< another brigade's feedback older than this does not count it
+  /// `fais.brigade.search.clue-temperature`: an unburnt building this warm (degrees) is a clue; 0: no clues.
+  double clue_temperature_c = 20;
+  int clue_radius_mm = 50000;  ///< `fais.brigade.search.clue-radius` (metres in the file)
+  int clue_recheck = 10;       ///< `fais.brigade.search.clue-recheck`
 };
 
 class FireSearch {
@@ -37,6 +47,8 @@ public:
   bool draws_me(const agent::AgentWorld& beliefs, EntityId fire) const;
   /// The building to look at next; none when nothing it can reach is stale.
   std::optional<EntityId> goal(const agent::AgentWorld& beliefs, const RoadGraph& graph, const std::vector<int>& hops) const;
+  /// The building to look at for a heat clue that draws it; none without such a clue.
+  std::optional<EntityId> clue_goal(const agent::AgentWorld& beliefs, const RoadGraph& graph, const std::vector<int>& hops) const;
 
   int sector() const { return my_sector_; }
   const SearchConfig& config() const { return config_; }
@@ -46,6 +58,10 @@ private:
   EntityId me_;
   SearchConfig config_;
   std::vector<int> sector_of_building_;  ///< in map.buildings order
+  /// Per building (map order), the buildings within clue_radius of it, itself included; made
+  /// at the first clue.
+  const std::vector<std::vector<std::size_t>>& near_buildings() const;
+  mutable std::vector<std::vector<std::size_t>> near_;
   int my_sector_ = 0;
 };
 

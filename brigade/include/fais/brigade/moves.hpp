@@ -73,12 +73,14 @@ public:
   Decision look_closer(const Decision& decision) const;
   /// The nearest known fire by hops (in range counts as zero), infernos last if so limited.
   std::optional<EntityId> nearest_fire(const std::vector<int>& hops) const;
-  /// The same among the fires `take` accepts.
-  std::optional<EntityId> nearest_fire(const std::vector<int>& hops, const std::function<bool(EntityId)>& take) const;
+  /// The nearest of the fires `take` accepts, asking it of the `tries` nearest only (take may
+  /// be dear: FAIS's search counts brigades nearer each fire).
+  std::optional<EntityId> nearest_fire(const std::vector<int>& hops, const std::function<bool(EntityId)>& take, std::size_t tries) const;
   /// Explore systematically: the nearest building it has no news of, else the oldest news.
   std::optional<EntityId> wander_goal(const std::vector<int>& hops) const;
 
 private:
+  int fire_key(EntityId fire, int hops) const;  ///< nearest_fire's order: in range 0, else hops; infernos last
   const World& world_;
   const RoadGraph& graph_;
   const agent::AgentWorld& beliefs_;

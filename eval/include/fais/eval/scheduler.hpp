@@ -9,9 +9,10 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <functional>
-#include <filesystem>
 #include <string>
 #include <vector>
+
+#include "fais/gis/scenario_maker.hpp"
 
 namespace fais::eval {
 
@@ -34,18 +35,38 @@ struct TournamentSettings {
 
 /// A benchmark (issue 27): maps, and two seed ranges kept apart, tuning seeds for every design
 /// choice, report seeds for the published table only.
+/// A made case of a suite: a shipped map with a scenario made per seed (`fais scenario`) and
+/// settings laid over the map's own (issue 27: the competition's ranges on the shipped maps).
+struct SuiteCase {
+  std::string name;                 ///< its results' name
+  std::string map;                  ///< the map folder it starts from, relative to the source tree
+  gis::ScenarioSpec scenario;       ///< the seed is each run's
+  /// Laid over the map's config, in order: a file (relative to the map's config folder, e.g.
+  /// comms/comms-06-noneChannel.cfg) is included, KEY=VALUE sets a key.
+  std::vector<std::string> config;
+};
+
 struct Suite {
   std::filesystem::path file;
   std::string description;
   std::vector<std::string> maps;      ///< map folders, relative to the source tree
+  std::vector<SuiteCase> cases;       ///< made cases (suite.cases)
   std::string tuning_seeds, report_seeds;
 };
 
 /// Reads a suite: NAME (eval/suites/NAME.cfg under `root`) or a file. Keys suite.description,
 /// suite.maps (space-separated), suite.tuning-seeds and suite.report-seeds (fais eval's seed syntax),
-/// which must not share a seed. Throws fais::InputError naming the file and line, or a map folder
+/// which must not share a seed, and suite.cases (names) with for each NAME suite.case.NAME.map,
+/// suite.case.NAME.scenario (fires=N brigades=N refuges=N hydrants=N gas-stations=N cluster=M
+/// station=yes|no, each optional: the map's own counts) and suite.case.NAME.config (files and
+/// KEY=VALUE). Throws fais::InputError naming the file and line, or a map folder
 /// that is missing (with the command that unpacks it).
 Suite read_suite(const std::string& name_or_file, const std::filesystem::path& root);
+
+/// Writes case `c`'s map folder into `folder`: map/ links to the source map's, config/ is a copy of
+/// its config with the case's settings included last. Throws fais::InputError for a settings file
+/// the map does not have.
+void write_case_folder(const SuiteCase& c, const std::filesystem::path& root, const std::filesystem::path& folder);
 
 /// `fais eval`'s options, into `settings`.
 void add_tournament_options(CLI::App& app, TournamentSettings& settings);
