@@ -67,6 +67,15 @@ std::vector<agent::Record> Brigade::feedback(const Decision& decision) {
     const agent::FireReport report{fire, b->fieryness, static_cast<int>(b->temperature_c + 0.5), b->seen_cycle};
     if (std::find(out.begin(), out.end(), agent::Record{report}) == out.end()) out.emplace_back(report);
   }
+  if (config_.repeat_out) {
+    constexpr int kHeardLately = 3;  // ADF: not if received in the last 3 cycles
+    for (const auto& [id, b] : beliefs_.buildings()) {
+      if (b.fieryness < 4 || b.fieryness > 7 || !b.seen_by_me || b.seen_cycle != beliefs_.cycle()) continue;
+      if (b.heard_cycle >= 0 && beliefs_.cycle() - b.heard_cycle <= kHeardLately) continue;
+      const agent::FireReport report{id, b.fieryness, static_cast<int>(b.temperature_c + 0.5), b.seen_cycle};
+      if (std::find(out.begin(), out.end(), agent::Record{report}) == out.end()) out.emplace_back(report);
+    }
+  }
   if (config_.relay_fires_cycles > 0) {
     std::vector<agent::FireReport> relays;
     for (const EntityId fire : beliefs_.fires()) {

@@ -30,6 +30,7 @@ BrigadeConfig BrigadeConfig::from(const Config& map_config, const Config& statio
   }
   c.planner = planner == "shortest" ? RoadKnowledge::Planner::kShortest : RoadKnowledge::Planner::kBfs;
   c.infernos_last = config.get_bool("fais.brigade.infernos-last", c.infernos_last);
+  c.repeat_out = config.get_bool("fais.brigade.repeat-out", c.repeat_out);
   c.search.on = config.get_bool("fais.brigade.search", c.search.on);
   c.search.per_fire = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.search.per-fire", c.search.per_fire)));
   c.search.revisit = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.search.revisit", c.search.revisit)));
@@ -62,7 +63,7 @@ BrigadeConfig BrigadeConfig::from(const Config& map_config, const Config& statio
 std::vector<std::string> brigade_keys() {
   std::vector<std::string> keys = {"fais.brigade.urge.critical-damage", "fais.brigade.urge.critical-hp",
                                    "fais.brigade.urge.hydrant-leave-fraction", "fais.brigade.feedback-interval",
-                                   "fais.brigade.relay-fires", "fais.brigade.planner", "fais.brigade.infernos-last",
+                                   "fais.brigade.relay-fires", "fais.brigade.repeat-out", "fais.brigade.planner", "fais.brigade.infernos-last",
                                    "fais.brigade.search", "fais.brigade.search.per-fire", "fais.brigade.search.revisit",
                                    "fais.brigade.search.clue-temperature", "fais.brigade.search.clue-radius", "fais.brigade.search.clue-recheck",
                                    "fais.brigade.collision-detection", "fais.brigade.collision.strikes",

@@ -37,7 +37,7 @@ void AgentWorld::update(const Sense& sense) {
     if (b.seen_cycle < 0 || b.fieryness != seen.fieryness) {
       news_.emplace_back(FireReport{seen.id, seen.fieryness, static_cast<int>(seen.temperature_c + 0.5), sense.cycle});
     }
-    b = BuildingBelief{seen.fieryness, seen.temperature_c, sense.cycle, true};
+    b = BuildingBelief{seen.fieryness, seen.temperature_c, sense.cycle, true, b.heard_cycle};
   }
   std::set<EntityId> closed_now;
   for (const SeenBlockade& blockade : sense.blockades) {
@@ -74,7 +74,8 @@ void AgentWorld::apply(const Record& record, EntityId from) {
           fires_stale_ = true;
           BuildingBelief& b = buildings_[r.building];
           // Only newer news replaces: what this agent saw itself in the same cycle wins.
-          if (r.seen_cycle > b.seen_cycle) b = BuildingBelief{r.fieryness, static_cast<double>(r.temperature_c), r.seen_cycle, false};
+          if (r.seen_cycle > b.seen_cycle) b = BuildingBelief{r.fieryness, static_cast<double>(r.temperature_c), r.seen_cycle, false, b.heard_cycle};
+          if (from != me_) b.heard_cycle = cycle_;
         } else if constexpr (std::is_same_v<T, RoadReport>) {
           if (world_.map.road(r.road) == nullptr) return;
           RoadBelief& b = roads_[r.road];

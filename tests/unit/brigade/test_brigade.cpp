@@ -209,6 +209,38 @@ TEST_CASE("feedback at set intervals: news at once, its state every interval or 
   CHECK(state_cycles == std::vector<int>{4, 6, 9});
 }
 
+TEST_CASE("repeat-out (a switch, off): it says again a building it sees put out, unless another said it within 3 cycles",
+          "[brigade][feedback]") {
+  fais::World world = grid_world();
+  fais::RoadGraph graph{world.map};
+  auto sense = [&](int cycle) {
+    Sense s;
+    s.cycle = cycle;
+    s.self.id = kMe;
+    s.self.position = 102;
+    s.self.location = world.map.area(102)->centroid;
+    s.self.water_l = 15000;
+    s.buildings.push_back({200, 5, 30});  // put out, slightly burnt
+    return s;
+  };
+  auto says_200 = [](const std::vector<fais::agent::Record>& r) {
+    return std::any_of(r.begin(), r.end(), [](const auto& x) { return std::holds_alternative<FireReport>(x) && std::get<FireReport>(x).building == 200; });
+  };
+  for (const bool on : {false, true}) {
+    INFO("repeat-out " << on);
+    BrigadeConfig c = config();
+    c.repeat_out = on;
+    Brigade brigade{world, graph, kMe, c};
+    CHECK(says_200(brigade.feedback(brigade.think(sense(4)))));  // news: said either way
+    CHECK(says_200(brigade.feedback(brigade.think(sense(5)))) == on);
+    Sense heard = sense(6);
+    heard.heard.push_back({501, 1, fais::agent::encode(std::vector<fais::agent::Record>{FireReport{200, 5, 30, 5}})});
+    CHECK_FALSE(says_200(brigade.feedback(brigade.think(heard))));  // someone said it: not again
+    CHECK_FALSE(says_200(brigade.feedback(brigade.think(sense(9)))));
+    CHECK(says_200(brigade.feedback(brigade.think(sense(10)))) == on);  // 4 cycles since it was heard
+  }
+}
+
 TEST_CASE("no-visible-fire: in range of a building it cannot see, on someone else's old news, it goes to look instead of spraying",
           "[brigade][core]") {
   fais::World world = grid_world();

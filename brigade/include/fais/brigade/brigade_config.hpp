@@ -50,6 +50,11 @@ struct BrigadeConfig {
   /// mission searches its sector unless a known fire is in range or draws it. Off: the paper's
   /// wander mode (explore only while no fire is known).
   SearchConfig search;
+  /// `fais.brigade.repeat-out`: with its state, the buildings it sees this cycle put out or burnt
+  /// (fieryness 4-7) that it has not heard reported for 3 cycles (the ADF sample's
+  /// MessageTool.sendInformationMessages): news is said once, and a brigade spraying out of sight
+  /// or a station holding a mission would not learn that a fire is out. Off.
+  bool repeat_out = false;
   /// `fais.brigade.infernos-last`: its own choice (and its own assignment's) takes fieryness-3
   /// buildings only after every younger fire (B0's rule).
   bool infernos_last = false;

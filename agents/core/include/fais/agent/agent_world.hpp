@@ -62,6 +62,7 @@ struct BuildingBelief {
   double temperature_c = 0;
   int seen_cycle = -1;           ///< when it was seen (by this agent or a reporter); -1: never
   bool seen_by_me = false;       ///< the last news came from this agent's own eyes
+  int heard_cycle = -1;          ///< the last cycle another agent's report of it was heard; -1: never
 };
 
 /// What the agent believes of one road.
