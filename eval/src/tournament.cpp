@@ -196,6 +196,19 @@ std::vector<Standing> standings(const std::vector<RunOutcome>& outcomes, const s
       if (o.status != "complete") ++standing.incomplete;
     }
     if (scores.empty()) continue;
+    if (team.name != "b0") {
+      int wins = 0, both = 0;
+      for (const RunOutcome& o : outcomes) {
+        if (o.map != map || o.team != team.name) continue;
+        for (const RunOutcome& b : outcomes) {
+          if (b.map == map && b.team == "b0" && b.seed == o.seed) {
+            ++both;
+            wins += o.score > b.score ? 1 : 0;
+          }
+        }
+      }
+      if (both > 0) standing.beats_b0 = std::pair(wins, both);
+    }
     standing.score = spread_of(scores);
     standing.burnt_ratio = spread_of(burnt);
     table.push_back(standing);
@@ -208,6 +221,42 @@ std::vector<Standing> standings(const std::vector<RunOutcome>& outcomes, const s
     for (Standing& s : table) s.gap_closed = (s.score.mean - null_mean) / (best - null_mean);
   }
   return table;
+}
+
+std::vector<SuiteSummary> suite_summary(const std::vector<RunOutcome>& outcomes, const std::vector<std::string>& maps, const std::vector<Team>& teams) {
+  const auto real = [](const std::string& team) { return team != "null" && team.find("oracle") == std::string::npos; };
+  const auto baseline = [](const std::string& team) { return team == "b0" || team == "b2" || team == "b3"; };
+  std::vector<SuiteSummary> out;
+  for (const Team& team : teams) out.push_back(SuiteSummary{team.name});
+  std::vector<std::vector<double>> ratios(teams.size());
+  for (const std::string& map : maps) {
+    const auto table = standings(outcomes, map, teams);
+    std::optional<double> best_baseline, best_real;
+    for (const Standing& s : table) {
+      if (baseline(s.team)) best_baseline = std::min(best_baseline.value_or(1.0), 1.0 - s.score.mean);
+      if (real(s.team)) best_real = std::max(best_real.value_or(0.0), s.score.mean);
+    }
+    for (std::size_t t = 0; t < teams.size(); ++t) {
+      const auto it = std::find_if(table.begin(), table.end(), [&](const Standing& s) { return s.team == teams[t].name; });
+      if (it == table.end()) continue;
+      SuiteSummary& sum = out[t];
+      const double damage = 1.0 - it->score.mean;
+      sum.mean_damage += damage;
+      ++sum.maps;
+      if (real(it->team) && best_real && it->score.mean >= *best_real) ++sum.first;
+      if (best_baseline && *best_baseline > 0) ratios[t].push_back(damage / *best_baseline);
+    }
+  }
+  for (std::size_t t = 0; t < out.size(); ++t) {
+    if (out[t].maps > 0) out[t].mean_damage /= out[t].maps;
+    if (!ratios[t].empty()) {
+      double sum = 0;
+      for (const double r : ratios[t]) sum += r;
+      out[t].damage_over_best_baseline = sum / static_cast<double>(ratios[t].size());
+    }
+  }
+  std::erase_if(out, [](const SuiteSummary& s) { return s.maps == 0; });
+  return out;
 }
 
 namespace {
@@ -287,17 +336,28 @@ std::string results_markdown(const std::vector<RunOutcome>& outcomes, const std:
       md << "(no runs)\n";
       continue;
     }
-    md << "| rank | team | score | burnt ratio | gap closed | runs |\n|---|---|---|---|---|---|\n";
+    md << "| rank | team | score | burnt ratio | gap closed | beats B0 | runs |\n|---|---|---|---|---|---|---|\n";
     for (std::size_t i = 0; i < table.size(); ++i) {
       const Standing& s = table[i];
       md << "| " << i + 1 << " | " << s.team << " | " << fixed(s.score.mean, 4) << " +- " << fixed(s.score.sd, 4) << " | "
          << fixed(s.burnt_ratio.mean, 4) << " +- " << fixed(s.burnt_ratio.sd, 4) << " | "
-         << (s.gap_closed ? fixed(100.0 * *s.gap_closed, 1) + "%" : std::string("-")) << " | " << s.score.n;
+         << (s.gap_closed ? fixed(100.0 * *s.gap_closed, 1) + "%" : std::string("-")) << " | "
+         << (s.beats_b0 ? std::to_string(s.beats_b0->first) + "/" + std::to_string(s.beats_b0->second) : std::string("-")) << " | " << s.score.n;
       if (s.incomplete > 0) md << " (" << s.incomplete << " incomplete)";
       md << " |\n";
     }
     md << anatomy_table(outcomes, map, teams);
     md << "\n![score over cycles, " << map << "](plots/" << map << ".png)\n";
+  }
+  if (maps.size() > 1) {
+    md << "\n## Over all maps\n\nMean damage (1 - score) over the maps; the mean over the maps of the team's damage divided "
+          "by the least any of b0, b2 and b3 left on that map (below 1: better than the best baseline); the maps where it has "
+          "the best mean score of the real teams (not null, not an oracle), ties included.\n\n"
+          "| team | mean damage | damage / best baseline's | first on | maps |\n|---|---|---|---|---|\n";
+    for (const SuiteSummary& s : suite_summary(outcomes, maps, teams)) {
+      md << "| " << s.team << " | " << fixed(s.mean_damage, 4) << " | "
+         << (s.damage_over_best_baseline ? fixed(*s.damage_over_best_baseline, 2) : std::string("-")) << " | " << s.first << " | " << s.maps << " |\n";
+    }
   }
   md << "\n## Teams\n\n";
   for (const Team& team : teams) {

@@ -87,8 +87,24 @@ TEST_CASE("standings rank by mean score and measure the gap closed from null to 
   REQUIRE(kobe.size() == 1);
   CHECK_FALSE(kobe[0].gap_closed.has_value());
   const std::string md = fais::eval::results_markdown(runs, {"sakae", "kobe"}, teams, {1, 2}, "./fais eval ...");
-  CHECK(md.find("| 1 | b2 | 0.9000 +- 0.0000 | 0.1000 +- 0.0000 | 100.0% | 2 |") != std::string::npos);
-  CHECK(md.find("| 2 | b0 | 0.8000 +- 0.0000 | 0.2000 +- 0.0000 | 75.0% | 2 |") != std::string::npos);
+  CHECK(md.find("| 1 | b2 | 0.9000 +- 0.0000 | 0.1000 +- 0.0000 | 100.0% | 2/2 | 2 |") != std::string::npos);
+  CHECK(md.find("| 2 | b0 | 0.8000 +- 0.0000 | 0.2000 +- 0.0000 | 75.0% | - | 2 |") != std::string::npos);
+  // Seeds on which a team beat b0: fais 0.9 > 0.8 on seed 1, 0.7 < 0.8 on seed 2.
+  CHECK(table[2].beats_b0 == std::pair(1, 2));
+  CHECK_FALSE(table[1].beats_b0.has_value());
+  // Over both maps: damage / the best baseline's per map (b2's 0.1 on sakae, b0's 0.9 on kobe).
+  CHECK(md.find("## Over all maps") != std::string::npos);
+  const auto summary = fais::eval::suite_summary(runs, {"sakae", "kobe"}, teams);
+  const auto fais_row = std::find_if(summary.begin(), summary.end(), [](const auto& r) { return r.team == "fais"; });
+  REQUIRE(fais_row != summary.end());
+  CHECK(fais_row->maps == 1);
+  CHECK(fais_row->mean_damage == Approx(0.2));
+  CHECK(*fais_row->damage_over_best_baseline == Approx(2.0));  // 0.2 against b2's 0.1
+  CHECK(fais_row->first == 0);
+  const auto b0_row = std::find_if(summary.begin(), summary.end(), [](const auto& r) { return r.team == "b0"; });
+  CHECK(b0_row->maps == 2);
+  CHECK(b0_row->first == 1);  // kobe: it played alone
+  CHECK(*b0_row->damage_over_best_baseline == Approx((2.0 + 1.0) / 2));
   CHECK(md.find("plots/kobe.png") != std::string::npos);
   // The same outcomes, the same page.
   CHECK(md == fais::eval::results_markdown(runs, {"sakae", "kobe"}, teams, {1, 2}, "./fais eval ..."));

@@ -69,10 +69,26 @@ struct Standing {
   /// or when no team beats null.
   std::optional<double> gap_closed;
   std::size_t incomplete = 0;  ///< runs whose status was not "complete"
+  /// Seeds on which it scored above team b0, of the seeds both played; none for b0 itself or
+  /// without b0 among the teams.
+  std::optional<std::pair<int, int>> beats_b0;
 };
 /// The teams on `map`, best mean score first (ties: the order given); the null team is the one
 /// named "null".
 std::vector<Standing> standings(const std::vector<RunOutcome>& outcomes, const std::string& map, const std::vector<Team>& teams);
+
+/// One team over every map of a tournament (the suite's summary, issue 27): its mean damage
+/// (1 - score) over the maps, and the mean over the maps of its damage divided by the least that
+/// any of b0, b2 and b3 left there (none without one of them), and the maps where it is first
+/// among the real teams (not null, not an oracle) by mean score, ties included.
+struct SuiteSummary {
+  std::string team;
+  double mean_damage = 0;
+  std::optional<double> damage_over_best_baseline;
+  int maps = 0;
+  int first = 0;
+};
+std::vector<SuiteSummary> suite_summary(const std::vector<RunOutcome>& outcomes, const std::vector<std::string>& maps, const std::vector<Team>& teams);
 
 /// The results page: the command, one table per map (rank, team, score mean +- sd, burnt ratio,
 /// gap closed), the legend, and each plot's file. Only figures from `outcomes`: the same runs
