@@ -346,6 +346,17 @@ std::string results_markdown(const std::vector<RunOutcome>& outcomes, const std:
       if (s.incomplete > 0) md << " (" << s.incomplete << " incomplete)";
       md << " |\n";
     }
+    // Issue 27's rule for a benchmark: a scenario on which every real team scores within 0.005
+    // cannot tell teams apart.
+    std::optional<double> low, high;
+    for (const Standing& s : table) {
+      if (s.team == "null" || s.team.find("oracle") != std::string::npos) continue;
+      low = std::min(low.value_or(s.score.mean), s.score.mean);
+      high = std::max(high.value_or(s.score.mean), s.score.mean);
+    }
+    if (low && high && *high - *low <= 0.005 && table.size() > 2) {
+      md << "\nEvery real team is within " << fixed(*high - *low, 4) << " of the others here: this scenario cannot tell teams apart.\n";
+    }
     md << anatomy_table(outcomes, map, teams);
     md << "\n![score over cycles, " << map << "](plots/" << map << ".png)\n";
   }

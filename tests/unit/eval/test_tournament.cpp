@@ -106,6 +106,10 @@ TEST_CASE("standings rank by mean score and measure the gap closed from null to 
   CHECK(b0_row->first == 1);  // kobe: it played alone
   CHECK(*b0_row->damage_over_best_baseline == Approx((2.0 + 1.0) / 2));
   CHECK(md.find("plots/kobe.png") != std::string::npos);
+  CHECK(md.find("cannot tell teams apart") == std::string::npos);  // b0 0.8 against b2 0.9
+  std::vector<RunOutcome> level = runs;
+  for (RunOutcome& o : level) o.score = o.team == "null" ? 0.5 : 0.9;
+  CHECK(fais::eval::results_markdown(level, {"sakae"}, teams, {1, 2}, "x").find("within 0.0000 of the others here: this scenario cannot tell teams apart") != std::string::npos);
   // The same outcomes, the same page.
   CHECK(md == fais::eval::results_markdown(runs, {"sakae", "kobe"}, teams, {1, 2}, "./fais eval ..."));
 }
