@@ -48,6 +48,22 @@ TEST_CASE("team names become fais run options, noise and ablations included", "[
   CHECK(fais::eval::parse_teams(" null , fais ").size() == 2);
 }
 
+TEST_CASE("TEAM@FILE: a team with FILE as its brigades' settings, named by the file's stem", "[eval]") {
+  const fs::path dir = temp_folder("variant");
+  std::ofstream(dir / "wide.cfg") << "fais.brigade.search.per-fire: 3\n";
+  const std::string file = (dir / "wide.cfg").string();
+  const auto team = fais::eval::parse_team("fais@" + file);
+  CHECK(team.name == "fais@wide");
+  CHECK(team.run_args == std::vector<std::string>{"--team", "fais", "--brigade-config", file});
+  const auto noisy = fais::eval::parse_team("fais@" + file + "-noise");
+  CHECK(noisy.name == "fais@wide-noise");
+  CHECK(noisy.run_args == std::vector<std::string>{"--team", "fais", "--brigade-config", file, "--noise", "0.2/0.2"});
+  CHECK_THROWS_WITH(fais::eval::parse_team("fais@" + (dir / "none.cfg").string()), Catch::Contains("no settings file"));
+  CHECK_THROWS_WITH(fais::eval::parse_team("fais@"), Catch::Contains("no settings file after '@'"));
+  CHECK_THROWS_WITH(fais::eval::parse_teams("fais@" + file + ",fais@" + file), Catch::Contains("'fais@wide' is named twice"));
+  fs::remove_all(dir);
+}
+
 TEST_CASE("seeds are ranges and lists, each once", "[eval]") {
   CHECK(fais::eval::parse_seeds("1-5") == std::vector<std::uint64_t>{1, 2, 3, 4, 5});
   CHECK(fais::eval::parse_seeds("7,1-2") == std::vector<std::uint64_t>{7, 1, 2});
