@@ -96,6 +96,7 @@ struct StationNode::State {
   int critical_cycles = 0;
   int advised = 0;
   agent::ThinkTimes think_ms;
+  agent::ThinkTimes think_cpu_ms;  ///< the same on this thread's CPU clock (the brigades' measure)
   std::vector<int> fires_known;  ///< by cycle: the burning buildings the station knew of
   std::vector<double> solve_iterations;
   std::map<std::string, int> solve_status;
@@ -151,12 +152,15 @@ void StationNode::run() {
     ++s.senses;
     agent::Sense sense = agent::from_wire(wire);
     if (s.oracle) s.oracle->see_all(sense);
+    const double cpu0 = agent::thread_cpu_ms();
     const auto missions = station.think(sense);
+    const double cpu_ms = agent::thread_cpu_ms() - cpu0;
     auto command = to_command(s.link.me, sense.cycle, missions, s.channels, sense.cycle <= agent::kSubscribeUntilCycle);
     station.unsent(command.unsent);
     s.link.session->send(command.command);
     const auto& c = station.last_cycle();
     s.think_ms.add(c.think_ms, c.cycle);
+    s.think_cpu_ms.add(cpu_ms, c.cycle);
     if (c.cycle >= 0) {
       if (static_cast<std::size_t>(c.cycle) >= s.fires_known.size()) s.fires_known.resize(c.cycle + 1, 0);
       s.fires_known[c.cycle] = c.fires;
@@ -206,6 +210,7 @@ nlohmann::json StationNode::report() const {
   report["solves"] = s.solve_status;
   report["solve_iterations_median"] = agent::median_of(s.solve_iterations);
   report["think_ms"] = s.think_ms.to_json();
+  report["think_cpu_ms"] = s.think_cpu_ms.to_json();
   report["fires_known_by_cycle"] = s.fires_known;  // index: cycle (fais report compares them with the fires burning)
   report["messages_decoded"] = s.station ? s.station->beliefs().messages_decoded() : 0;
   report["messages_dropped"] = s.station ? s.station->beliefs().messages_dropped() : 0;
