@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <map>
 
+#include "fais/brigade/moves.hpp"
 #include "fais/brigade/sectors.hpp"
 #include "fais/core/geometry.hpp"
 
@@ -95,20 +96,14 @@ std::optional<EntityId> FireSearch::goal(const agent::AgentWorld& beliefs, const
   const int stale_before = beliefs.cycle() - config_.revisit;
   std::optional<EntityId> in_sector;
   std::pair<int, int> in_sector_key{0, 0};  // never seen first, then stale; nearest first
-  std::optional<EntityId> anywhere;
-  std::pair<int, int> anywhere_key{0, 0};
   for (std::size_t i = 0; i < world_.map.buildings.size(); ++i) {
+    if (sector_of_building_[i] != my_sector_) continue;
     const Building& b = world_.map.buildings[i];
     const auto node = graph.node_of(b.id);
     if (!node || hops[*node] <= 0) continue;
     const agent::BuildingBelief* belief = beliefs.building(b.id);
     const int seen = belief ? belief->seen_cycle : -1;
-    const std::pair<int, int> key{seen, hops[*node]};
-    if (!anywhere || key < anywhere_key) {
-      anywhere = b.id;
-      anywhere_key = key;
-    }
-    if (sector_of_building_[i] != my_sector_ || seen >= stale_before) continue;
+    if (seen >= stale_before) continue;
     // In its sector: the nearest building never seen, then the nearest with stale news.
     const std::pair<int, int> sector_key{seen < 0 ? -1 : 0, hops[*node]};
     if (!in_sector || sector_key < in_sector_key) {
@@ -117,7 +112,7 @@ std::optional<EntityId> FireSearch::goal(const agent::AgentWorld& beliefs, const
     }
   }
   if (in_sector) return in_sector;
-  return anywhere;
+  return stalest_building(world_.map, graph, beliefs, hops);  // its sector all fresh: wander mode's goal
 }
 
 }  // namespace fais::brigade

@@ -124,15 +124,15 @@ int Moves::fire_key(EntityId fire, int hops) const {
   return (inferno ? 1'000'000 : 0) + (in_range(fire) ? 0 : hops);
 }
 
-std::optional<EntityId> Moves::wander_goal(const std::vector<int>& hops) const {
+std::optional<EntityId> stalest_building(const Map& map, const RoadGraph& graph, const agent::AgentWorld& beliefs, const std::vector<int>& hops) {
   // Explore systematically: the nearest building the brigade has no news of; when it knows of
   // every reachable one, the one whose news is oldest. Visited areas are not goals again soon.
   std::optional<EntityId> best;
   std::pair<int, int> best_key{0, 0};  // (news age rank, hops)
-  for (const Building& b : world_.map.buildings) {
-    const auto node = graph_.node_of(b.id);
+  for (const Building& b : map.buildings) {
+    const auto node = graph.node_of(b.id);
     if (!node || hops[*node] <= 0) continue;
-    const agent::BuildingBelief* belief = beliefs_.building(b.id);
+    const agent::BuildingBelief* belief = beliefs.building(b.id);
     const int seen = belief ? belief->seen_cycle : -1;
     const std::pair<int, int> key{seen, hops[*node]};
     if (!best || key < best_key) {
@@ -142,5 +142,7 @@ std::optional<EntityId> Moves::wander_goal(const std::vector<int>& hops) const {
   }
   return best;
 }
+
+std::optional<EntityId> Moves::wander_goal(const std::vector<int>& hops) const { return stalest_building(world_.map, graph_, beliefs_, hops); }
 
 }  // namespace fais::brigade

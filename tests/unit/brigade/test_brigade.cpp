@@ -187,12 +187,7 @@ TEST_CASE("feedback at set intervals: news at once, its state every interval or 
   c.feedback_interval = 3;
   Brigade brigade{world, graph, kMe, c};
   auto sense = [&](int cycle) {
-    Sense s;
-    s.cycle = cycle;
-    s.self.id = kMe;
-    s.self.position = 102;
-    s.self.location = world.map.area(102)->centroid;
-    s.self.water_l = 15000;
+    Sense s = fais_test::grid::sense_at(world, kMe, cycle, 102, 15000);
     s.buildings.push_back({200, 1, 250});
     return s;
   };
@@ -214,12 +209,7 @@ TEST_CASE("repeat-out (a switch, off): it says again a building it sees put out,
   fais::World world = grid_world();
   fais::RoadGraph graph{world.map};
   auto sense = [&](int cycle) {
-    Sense s;
-    s.cycle = cycle;
-    s.self.id = kMe;
-    s.self.position = 102;
-    s.self.location = world.map.area(102)->centroid;
-    s.self.water_l = 15000;
+    Sense s = fais_test::grid::sense_at(world, kMe, cycle, 102, 15000);
     s.buildings.push_back({200, 5, 30});  // put out, slightly burnt
     return s;
   };

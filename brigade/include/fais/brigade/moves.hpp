@@ -41,6 +41,10 @@ struct MoveLimits {
   bool infernos_last = false;       ///< nearest_fire takes fieryness 3 after every younger fire
 };
 
+/// Wander mode's goal (Moves::wander_goal, FAIS's search when its sector is all fresh): the
+/// nearest building with no news, else the one with the oldest, among those `hops` reaches.
+std::optional<EntityId> stalest_building(const Map& map, const RoadGraph& graph, const agent::AgentWorld& beliefs, const std::vector<int>& hops);
+
 class Moves {
 public:
   /// Everything given must outlive the moves.
