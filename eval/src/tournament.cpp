@@ -227,7 +227,11 @@ std::vector<SuiteSummary> suite_summary(const std::vector<RunOutcome>& outcomes,
   const auto real = [](const std::string& team) { return team != "null" && team.find("oracle") == std::string::npos; };
   const auto baseline = [](const std::string& team) { return team == "b0" || team == "b2" || team == "b3"; };
   std::vector<SuiteSummary> out;
-  for (const Team& team : teams) out.push_back(SuiteSummary{team.name});
+  for (const Team& team : teams) {
+    SuiteSummary summary;
+    summary.team = team.name;
+    out.push_back(summary);
+  }
   std::vector<std::vector<double>> ratios(teams.size());
   for (const std::string& map : maps) {
     const auto table = standings(outcomes, map, teams);
