@@ -14,3 +14,9 @@ target_sources(fais_launch PRIVATE src/node.cpp)
 fais_add_process(NAME fais_node SOURCES src/node_main.cpp LIBS fais::launch fais::transport CLI11::CLI11)
 # fais_node starts these from build/bin.
 add_dependencies(fais_node firesim scripted_agent brigade station)
+
+# The bootstrap's package check (one dpkg-query for the lot): an installed package is not named,
+# one that does not exist is.
+add_test(NAME "bootstrap: names the missing packages only"
+  COMMAND bash -c "source '${PROJECT_SOURCE_DIR}/launch/bootstrap.sh' && FAIS_PACKAGES=(bash fais-no-such-package coreutils) && test \"$(fais_missing_packages)\" = fais-no-such-package")
+set_tests_properties("bootstrap: names the missing packages only" PROPERTIES LABELS unit TIMEOUT 30)

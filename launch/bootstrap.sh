@@ -34,10 +34,13 @@ fais_log() { printf '[fais] %s\n' "$*" >&2; }
 
 fais_missing_packages() {
   local missing=() p
+  # One dpkg-query for all of them: one per package cost 0.65 s on every command (issue 25).
+  local -A state=()
+  local name status
+  while read -r name status; do [ "${state[$name]:-}" = installed ] || state[$name]=$status; done \
+    < <(dpkg-query -W -f='${Package} ${db:Status-Status}\n' "${FAIS_PACKAGES[@]}" 2>/dev/null || true)
   for p in "${FAIS_PACKAGES[@]}"; do
-    if ! dpkg-query -W -f='${db:Status-Status}' "$p" 2>/dev/null | grep -qx installed; then
-      missing+=("$p")
-    fi
+    [ "${state[$p]:-}" = installed ] || missing+=("$p")
   done
   # npm comes with a nodejs from elsewhere (NodeSource's conflicts with Debian's npm): ask for
   # Debian's only when there is none, and only with nodejs.
