@@ -92,6 +92,13 @@ void Config::set(const std::string& key, const std::string& value, const std::st
   values_[key] = Entry{value, Origin{origin, 0}};
 }
 
+bool Config::has_prefix(const std::string& prefix) const {
+  for (const auto& [key, entry] : values_) {
+    if (key.starts_with(prefix)) return true;
+  }
+  return false;
+}
+
 std::optional<std::string> Config::find(const std::string& key) const {
   auto it = values_.find(key);
   if (it == values_.end()) return std::nullopt;

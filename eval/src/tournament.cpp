@@ -1,5 +1,7 @@
 #include "fais/eval/tournament.hpp"
 
+#include "fais/core/config.hpp"
+
 #include <filesystem>
 #include <algorithm>
 #include <cmath>
@@ -94,6 +96,11 @@ Team parse_team(std::string_view name_view) {
   if (!variant.empty()) {
     team.run_args.insert(team.run_args.end(), {"--brigade-config", variant});
     team.description += ", brigades' settings from " + variant;
+    // A variant with station.* keys speaks to the station too (one file per strategy variant).
+    if (Config::load(variant).has_prefix("station.")) {
+      team.run_args.insert(team.run_args.end(), {"--station-config", variant});
+      team.description += " (and the station's)";
+    }
   }
   if (noise) {
     team.run_args.insert(team.run_args.end(), {"--noise", "0.2/0.2"});

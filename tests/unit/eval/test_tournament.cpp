@@ -61,6 +61,12 @@ TEST_CASE("TEAM@FILE: a team with FILE as its brigades' settings, named by the f
   CHECK_THROWS_WITH(fais::eval::parse_team("fais@" + (dir / "none.cfg").string()), Catch::Contains("no settings file"));
   CHECK_THROWS_WITH(fais::eval::parse_team("fais@"), Catch::Contains("no settings file after '@'"));
   CHECK_THROWS_WITH(fais::eval::parse_teams("fais@" + file + ",fais@" + file), Catch::Contains("'fais@wide' is named twice"));
+  // A variant with station.* keys (its own or included) is the station's settings too.
+  std::ofstream(dir / "station-part.cfg") << "station.infernos-last: true\n";
+  std::ofstream(dir / "both.cfg") << "!include station-part.cfg\nfais.brigade.infernos-last: true\n";
+  const std::string both = (dir / "both.cfg").string();
+  CHECK(fais::eval::parse_team("fais@" + both).run_args ==
+        std::vector<std::string>{"--team", "fais", "--brigade-config", both, "--station-config", both});
   fs::remove_all(dir);
 }
 

@@ -47,6 +47,8 @@ public:
   bool get_bool(const std::string& key, bool fallback) const;
 
   std::size_t size() const { return values_.size(); }
+  /// Whether any key starts with `prefix` (which process a settings file speaks to).
+  bool has_prefix(const std::string& prefix) const;
   /// Every file read, in order, so processes can log what they used.
   const std::vector<std::string>& files() const { return files_; }
 
