@@ -111,6 +111,14 @@ std::optional<Config::Origin> Config::origin(const std::string& key) const {
   return it->second.origin;
 }
 
+std::filesystem::path Config::get_path(const std::string& key, const std::filesystem::path& fallback) const {
+  auto it = values_.find(key);
+  if (it == values_.end()) return fallback;
+  std::filesystem::path value = it->second.value;
+  if (value.is_relative() && !it->second.origin.file.empty()) value = std::filesystem::path(it->second.origin.file).parent_path() / value;
+  return value;
+}
+
 std::string Config::get_string(const std::string& key, const std::string& fallback) const {
   return find(key).value_or(fallback);
 }

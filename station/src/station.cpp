@@ -11,7 +11,7 @@ StationConfig StationConfig::from(const Config& map_config, const Config& statio
   StationConfig c;
   static_cast<MissionConfig&>(c) = MissionConfig::from(map_config, station_config);
   c.prediction = station_config.get_bool("station.prediction", c.prediction);
-  c.prediction_networks = station_config.get_string("station.prediction.networks", c.prediction_networks);
+  c.prediction_networks = station_config.get_path("station.prediction.networks", c.prediction_networks).string();
   return c;
 }
 

@@ -125,7 +125,10 @@ void StationNode::configure(const StationNodeOptions& options) {
   // network is an error at start that names the file, never a silent fallback.
   if (settings.prediction && settings.team == teams::StationPolicy::kFais) {
     s.networks = settings.prediction_networks;
-    if (s.networks.is_relative()) s.networks = options_.config_file.parent_path() / s.networks;
+    // Set in a file, the path is that file's (Config::get_path); the built-in default is the settings file's.
+    if (!station_config.contains("station.prediction.networks") && s.networks.is_relative()) {
+      s.networks = options_.config_file.parent_path() / s.networks;
+    }
     s.predictor = std::make_shared<const predict::Predictor>(predict::Predictor::load(s.networks));
   }
   std::cout << "station: controls agent " << s.link.me << " as team " << options_.team << "; prediction: "

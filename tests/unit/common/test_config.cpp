@@ -307,3 +307,13 @@ TEST_CASE("Config wrong type of an override names who set it", "[unit][config]")
 }
 
 }  // namespace
+
+TEST_CASE("Config resolves a relative path value against the file that set it", "[unit][config]") {
+  const TempDir dir("cfg_path");
+  write_text(dir / "variant.cfg", "!include base/settings.cfg\n");
+  write_text(dir / "base" / "settings.cfg", "networks: ../nets\nabsolute: /opt/nets\n");
+  const Config c = Config::load(dir / "variant.cfg");
+  CHECK(std::filesystem::weakly_canonical(c.get_path("networks", "x")) == std::filesystem::weakly_canonical(dir / "nets"));
+  CHECK(c.get_path("absolute", "x") == "/opt/nets");
+  CHECK(c.get_path("missing", "../default") == "../default");
+}

@@ -41,6 +41,9 @@ public:
   std::optional<Origin> origin(const std::string& key) const;
 
   std::string get_string(const std::string& key, const std::string& fallback) const;
+  /// A path value: a relative one is relative to the folder of the file that set it (so a file
+  /// that includes another keeps that file's paths right); `fallback` is returned as it is.
+  std::filesystem::path get_path(const std::string& key, const std::filesystem::path& fallback) const;
   /// The typed getters throw InputError "<file>:<line>: <key>: expected an integer, got 'x'".
   std::int64_t get_int(const std::string& key, std::int64_t fallback) const;
   double get_double(const std::string& key, double fallback) const;
