@@ -62,7 +62,7 @@ TEST_CASE("without a station each brigade runs the station's assignment on what 
   CHECK(e.target == 203);
 }
 
-TEST_CASE("infernos last (a switch, off by default): its own choice takes a fieryness-3 building only after every younger fire",
+TEST_CASE("infernos last (a switch, on by default): its own choice takes a fieryness-3 building only after every younger fire",
           "[brigade][inferno]") {
   const fais::World world = street_with_brigades();
   const fais::RoadGraph graph(world.map);
@@ -83,6 +83,7 @@ TEST_CASE("infernos last (a switch, off by default): its own choice takes a fier
     s.heard.push_back({501, 1, fais::agent::encode(std::vector<Record>{FireReport{201, 3, 900, 5}, FireReport{203, 1, 200, 5}})});
     CHECK(brigade.think(s).target == (last ? 203 : 201));
   }
+  CHECK(fais::brigade::BrigadeConfig{}.infernos_last);
 }
 
 TEST_CASE("mission time-out: the brigade obeys the station's mission up to its last cycle, then chooses for itself",

@@ -56,8 +56,10 @@ struct BrigadeConfig {
   /// or a station holding a mission would not learn that a fire is out. Off.
   bool repeat_out = false;
   /// `fais.brigade.infernos-last`: its own choice (and its own assignment's) takes fieryness-3
-  /// buildings only after every younger fire (B0's rule).
-  bool infernos_last = false;
+  /// buildings only after every younger fire (B0's rule). On since issue 27: FAIS put about half
+  /// its water on infernos, where it does least, while young fires grew; the rcr2019 suite's
+  /// tuning seeds left less damage with it (README, "Search").
+  bool infernos_last = true;
   /// `fais.brigade.planner`: bfs (the paper: fewest hops) or shortest (by length).
   RoadKnowledge::Planner planner = RoadKnowledge::Planner::kBfs;
   /// `fais.brigade.station-silence`: the station counts absent when nothing from it decoded for
