@@ -89,6 +89,29 @@ Decision FaisPolicy::choose() {
     plan = Plan::kMission;
   }
   const auto hops = moves_.roads().hops_from(self.position, beliefs().cycle());
+  if (target && config_.local_yield && station_absent_ && planner_ && search_) {
+    // Its own mission gives way to a fire it may take that is in range or nearer than the mission's.
+    constexpr std::size_t kFiresAsked = 20;
+    const auto hops_to = [&](EntityId b) -> int {
+      const auto n = moves_.graph().node_of(b);
+      return n ? hops[*n] : -1;
+    };
+    const int mission_hops = hops_to(*target);
+    const auto nearer = moves_.nearest_fire(
+        hops,
+        [&](EntityId fire) {
+          if (fire == *target) return false;
+          if (moves_.in_range(fire)) return true;
+          const int h = hops_to(fire);
+          return h >= 0 && (mission_hops < 0 || h < mission_hops) && search_->draws_me(beliefs(), fire);
+        },
+        kFiresAsked);
+    if (nearer) {
+      target = nearer;
+      stand = kNoEntity;
+      plan = Plan::kOwnFire;
+    }
+  }
   if (!target && search_) {
     // Searching (fire_search.hpp): a fire in range, or one that draws it; else look around.
     // Only the nearest few are asked: a fire farther than these has its own nearer brigades.

@@ -311,6 +311,7 @@ TEST_CASE("brigade/brigade.cfg lists every fais.brigade key with its built-in de
   CHECK(listed.relay_fires_cycles == built_in.relay_fires_cycles);
   CHECK(listed.infernos_last == built_in.infernos_last);
   CHECK(listed.local_assignment == built_in.local_assignment);
+  CHECK(listed.local_yield == built_in.local_yield);
   CHECK(listed.station_silence_cycles == built_in.station_silence_cycles);
   CHECK(listed.road_forget_cycles == built_in.road_forget_cycles);
   CHECK(listed.rules_off.empty());

@@ -113,3 +113,37 @@ TEST_CASE("mission time-out: the brigade obeys the station's mission up to its l
   CHECK(d.plan == fais::brigade::Plan::kOwnFire);
   CHECK(d.target == 201);  // its own choice: the nearest
 }
+
+TEST_CASE("local-yield (a switch, off): a mission from its own planner gives way to a fire in range, a station's never",
+          "[brigade][stationless]") {
+  fais::World world = street_with_brigades();
+  world.scenario.agents.erase(world.scenario.agents.begin());  // no fire station in this scenario
+  const fais::RoadGraph graph(world.map);
+  for (const bool yield : {false, true}) {
+    INFO("local-yield " << yield);
+    fais::brigade::BrigadeConfig bc;
+    bc.extinguish_range_mm = 5'000;  // from a road it reaches only the building above it
+    bc.local_assignment = true;
+    bc.local_yield = yield;
+    bc.local_missions.critical_cycles = 0;
+    fais::brigade::Brigade west(world, graph, 500, bc);
+    auto sense = [&](int cycle, const std::vector<Record>& said) {
+      Sense s;
+      s.cycle = cycle;
+      s.self.id = 500;
+      s.self.position = 100;
+      s.self.location = world.map.area(100)->centroid;
+      s.self.water_l = 15000;
+      s.heard.push_back({501, 1, fais::agent::encode(said)});
+      return s;
+    };
+    // Cycle 3: one fire, 203, and 501 refilling: its own planner sends 500 there, for ten cycles.
+    const auto first = west.think(sense(3, {FireReport{203, 1, 200, 3}, AgentReport{501, 104, 0, 10000, 0, Activity::kRefilling, fais::kNoEntity, 3}}));
+    REQUIRE(west.mission().has_value());
+    CHECK(west.mission()->target == 203);
+    CHECK(first.plan == fais::brigade::Plan::kMission);
+    // Cycle 4: a new fire in range, 200, above the road it stands on.
+    const auto next = west.think(sense(4, {FireReport{200, 1, 200, 4}, AgentReport{501, 104, 0, 10000, 0, Activity::kRefilling, fais::kNoEntity, 4}}));
+    CHECK(next.target == (yield ? 200 : 203));
+  }
+}

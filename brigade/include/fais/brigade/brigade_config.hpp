@@ -36,6 +36,11 @@ struct BrigadeConfig {
   /// own world model and obeys its own answer (issue 13, item 8). Deterministic: brigades that
   /// know the same agree.
   bool local_assignment = true;
+  /// `fais.brigade.local-yield`: a mission from its own planner (no station heard) gives way to
+  /// a known fire burning in hose range, or one the search's draw gives it that is fewer hops away
+  /// than the mission's building (issue 27: an own mission, kept for station.mission-cycles, took
+  /// brigades past new fires that B0 put out). A station's mission never gives way. Off.
+  bool local_yield = false;
   /// Feedback at set intervals (paper, section 4.1): its own state and the fires it sees are said
   /// every this many cycles, and at once when what it does changes; news (what changed) always
   /// at once. `fais.brigade.feedback-interval` in the map's config; 1: every cycle.
