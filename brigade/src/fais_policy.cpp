@@ -89,9 +89,10 @@ Decision FaisPolicy::choose() {
     plan = Plan::kMission;
   }
   const auto hops = moves_.roads().hops_from(self.position, beliefs().cycle());
+  // Only the nearest few fires are asked: a fire farther than these has its own nearer brigades.
+  constexpr std::size_t kFiresAsked = 20;
   if (target && config_.local_yield && station_absent_ && planner_ && search_) {
     // Its own mission gives way to a fire it may take that is in range or nearer than the mission's.
-    constexpr std::size_t kFiresAsked = 20;
     const auto hops_to = [&](EntityId b) -> int {
       const auto n = moves_.graph().node_of(b);
       return n ? hops[*n] : -1;
@@ -114,8 +115,6 @@ Decision FaisPolicy::choose() {
   }
   if (!target && search_) {
     // Searching (fire_search.hpp): a fire in range, or one that draws it; else look around.
-    // Only the nearest few are asked: a fire farther than these has its own nearer brigades.
-    constexpr std::size_t kFiresAsked = 20;
     target = moves_.nearest_fire(hops, [&](EntityId fire) { return moves_.in_range(fire) || search_->draws_me(beliefs(), fire); }, kFiresAsked);
     if (!target) {
       if (const auto goal = search_->goal(beliefs(), moves_.graph(), hops)) return moves_.go_to(Plan::kWander, *goal, kNoEntity);

@@ -230,8 +230,12 @@ std::vector<Standing> standings(const std::vector<RunOutcome>& outcomes, const s
   return table;
 }
 
+namespace {
+// A real team plays by the rules and does something: not the null team, not an oracle.
+bool is_real_team(const std::string& team) { return team != "null" && team.find("oracle") == std::string::npos; }
+}  // namespace
+
 std::vector<SuiteSummary> suite_summary(const std::vector<RunOutcome>& outcomes, const std::vector<std::string>& maps, const std::vector<Team>& teams) {
-  const auto real = [](const std::string& team) { return team != "null" && team.find("oracle") == std::string::npos; };
   const auto baseline = [](const std::string& team) { return team == "b0" || team == "b2" || team == "b3"; };
   std::vector<SuiteSummary> out;
   for (const Team& team : teams) {
@@ -245,7 +249,7 @@ std::vector<SuiteSummary> suite_summary(const std::vector<RunOutcome>& outcomes,
     std::optional<double> best_baseline, best_real;
     for (const Standing& s : table) {
       if (baseline(s.team)) best_baseline = std::min(best_baseline.value_or(1.0), 1.0 - s.score.mean);
-      if (real(s.team)) best_real = std::max(best_real.value_or(0.0), s.score.mean);
+      if (is_real_team(s.team)) best_real = std::max(best_real.value_or(0.0), s.score.mean);
     }
     for (std::size_t t = 0; t < teams.size(); ++t) {
       const auto it = std::find_if(table.begin(), table.end(), [&](const Standing& s) { return s.team == teams[t].name; });
@@ -254,7 +258,7 @@ std::vector<SuiteSummary> suite_summary(const std::vector<RunOutcome>& outcomes,
       const double damage = 1.0 - it->score.mean;
       sum.mean_damage += damage;
       ++sum.maps;
-      if (real(it->team) && best_real && it->score.mean >= *best_real) ++sum.first;
+      if (is_real_team(it->team) && best_real && it->score.mean >= *best_real) ++sum.first;
       if (best_baseline && *best_baseline > 0) ratios[t].push_back(damage / *best_baseline);
     }
   }
@@ -361,7 +365,7 @@ std::string results_markdown(const std::vector<RunOutcome>& outcomes, const std:
     // cannot tell teams apart.
     std::optional<double> low, high;
     for (const Standing& s : table) {
-      if (s.team == "null" || s.team.find("oracle") != std::string::npos) continue;
+      if (!is_real_team(s.team)) continue;
       low = std::min(low.value_or(s.score.mean), s.score.mean);
       high = std::max(high.value_or(s.score.mean), s.score.mean);
     }

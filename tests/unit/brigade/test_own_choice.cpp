@@ -22,6 +22,18 @@ using fais::agent::Sense;
 using fais_test::street::kStation;
 using fais_test::street::street_with_brigades;
 
+// Brigade 500's sense at road 100 with a full tank, hearing `said` from `sender` (nothing if empty).
+Sense sense_at_100(const fais::World& world, int cycle, EntityId sender, const std::vector<Record>& said) {
+  Sense s;
+  s.cycle = cycle;
+  s.self.id = 500;
+  s.self.position = 100;
+  s.self.location = world.map.area(100)->centroid;
+  s.self.water_l = 15000;
+  if (!said.empty()) s.heard.push_back({sender, 1, fais::agent::encode(said)});
+  return s;
+}
+
 }  // namespace
 
 TEST_CASE("without a station each brigade runs the station's assignment on what it knows, and brigades that know the same agree",
@@ -94,16 +106,7 @@ TEST_CASE("mission time-out: the brigade obeys the station's mission up to its l
   bc.extinguish_range_mm = 15'000;
   bc.local_assignment = false;  // the station is silent after cycle 5: here it stays in charge
   fais::brigade::Brigade brigade(world, graph, 500, bc);
-  auto brigade_sense = [&](int cycle, const std::vector<Record>& heard) {
-    Sense s;
-    s.cycle = cycle;
-    s.self.id = 500;
-    s.self.position = 100;
-    s.self.location = world.map.area(100)->centroid;
-    s.self.water_l = 15000;
-    if (!heard.empty()) s.heard.push_back({kStation, 1, fais::agent::encode(heard)});
-    return s;
-  };
+  auto brigade_sense = [&](int cycle, const std::vector<Record>& heard) { return sense_at_100(world, cycle, kStation, heard); };
   // The station sends it to 203 (not its nearest) until cycle 15; it knows both fires.
   auto d = brigade.think(brigade_sense(5, {FireReport{201, 1, 200, 5}, FireReport{203, 1, 200, 5}, Mission{500, 203, fais::kNoEntity, 15}}));
   CHECK(d.plan == fais::brigade::Plan::kMission);
@@ -114,7 +117,7 @@ TEST_CASE("mission time-out: the brigade obeys the station's mission up to its l
   CHECK(d.target == 201);  // its own choice: the nearest
 }
 
-TEST_CASE("local-yield (a switch, off): a mission from its own planner gives way to a fire in range, a station's never",
+TEST_CASE("local-yield (a switch, off): a mission from its own planner gives way to a fire in range",
           "[brigade][stationless]") {
   fais::World world = street_with_brigades();
   world.scenario.agents.erase(world.scenario.agents.begin());  // no fire station in this scenario
@@ -127,16 +130,7 @@ TEST_CASE("local-yield (a switch, off): a mission from its own planner gives way
     bc.local_yield = yield;
     bc.local_missions.critical_cycles = 0;
     fais::brigade::Brigade west(world, graph, 500, bc);
-    auto sense = [&](int cycle, const std::vector<Record>& said) {
-      Sense s;
-      s.cycle = cycle;
-      s.self.id = 500;
-      s.self.position = 100;
-      s.self.location = world.map.area(100)->centroid;
-      s.self.water_l = 15000;
-      s.heard.push_back({501, 1, fais::agent::encode(said)});
-      return s;
-    };
+    auto sense = [&](int cycle, const std::vector<Record>& said) { return sense_at_100(world, cycle, 501, said); };
     // Cycle 3: one fire, 203, and 501 refilling: its own planner sends 500 there, for ten cycles.
     const auto first = west.think(sense(3, {FireReport{203, 1, 200, 3}, AgentReport{501, 104, 0, 10000, 0, Activity::kRefilling, fais::kNoEntity, 3}}));
     REQUIRE(west.mission().has_value());
