@@ -42,6 +42,7 @@ BrigadeConfig BrigadeConfig::from(const Config& map_config, const Config& statio
   c.collision.block_cycles = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.collision.block-cycles", c.collision.block_cycles)));
   c.local_assignment = config.get_bool("fais.brigade.local-assignment", c.local_assignment);
   c.local_yield = config.get_bool("fais.brigade.local-yield", c.local_yield);
+  c.hydrant_held_cycles = std::max<int>(0, static_cast<int>(config.get_int("fais.brigade.hydrant-held-cycles", c.hydrant_held_cycles)));
   c.station_silence_cycles = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.station-silence", c.station_silence_cycles)));
   c.road_forget_cycles = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.road-forget", c.road_forget_cycles)));
   for (const CoreRule& rule : core_rules()) {
@@ -68,7 +69,7 @@ std::vector<std::string> brigade_keys() {
                                    "fais.brigade.search", "fais.brigade.search.per-fire", "fais.brigade.search.revisit",
                                    "fais.brigade.search.clue-temperature", "fais.brigade.search.clue-radius", "fais.brigade.search.clue-recheck",
                                    "fais.brigade.collision-detection", "fais.brigade.collision.strikes",
-                                   "fais.brigade.collision.block-cycles", "fais.brigade.local-assignment", "fais.brigade.local-yield",
+                                   "fais.brigade.collision.block-cycles", "fais.brigade.local-assignment", "fais.brigade.local-yield", "fais.brigade.hydrant-held-cycles",
                                    "fais.brigade.station-silence", "fais.brigade.road-forget", "fais.brigade.rule.stale-shot-cycles"};
   for (const CoreRule& rule : core_rules()) keys.push_back("fais.brigade.rule." + std::string(rule.name));
   return keys;

@@ -43,6 +43,8 @@ Decision FaisPolicy::decide(const agent::Sense& sense, Moves&) {
     if (const auto hit = collisions_.observe(last_path_, beliefs().self().position, cycle)) moves_.roads().block_edge(hit->from, hit->to, hit->until);
   }
 
+  if (config_.hydrant_held_cycles > 0) watch_hydrant(cycle);
+
   Decision decision = choose();
   CoreRuleContext context{*this, decision};
   for (const CoreRule& rule : core_rules()) {
@@ -54,7 +56,24 @@ Decision FaisPolicy::decide(const agent::Sense& sense, Moves&) {
     }
   }
   last_path_ = decision.action == Decision::Action::kMove ? decision.path : std::vector<EntityId>{};
+  refilled_last_ = decision.action == Decision::Action::kRest && decision.plan == Plan::kRefill;
   return decision;
+}
+
+void FaisPolicy::watch_hydrant(int cycle) {
+  // Only the lowest-id brigade on a hydrant fills (rcrs-model.md 1.9), from the cycle after it
+  // arrives: two rests there with no rise mean another holds it.
+  const agent::BodyState& self = beliefs().self();
+  if (!refilled_last_ || !moves_.is_hydrant(self.position)) {
+    hydrant_watch_ = {self.position, self.water_l, 0};
+    return;
+  }
+  const bool same = hydrant_watch_.area == self.position && self.water_l <= hydrant_watch_.water_l;
+  hydrant_watch_ = {self.position, self.water_l, same ? hydrant_watch_.stalled + 1 : 0};
+  if (hydrant_watch_.stalled >= 2) {
+    moves_.hold_hydrant(self.position, cycle + config_.hydrant_held_cycles);
+    hydrant_watch_.stalled = 0;
+  }
 }
 
 Decision FaisPolicy::choose() {

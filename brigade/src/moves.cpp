@@ -19,7 +19,26 @@ bool Moves::in_range(EntityId building) const {
 }
 
 bool Moves::at_refill_point() const {
-  return std::find(refill_points_.begin(), refill_points_.end(), beliefs_.self().position) != refill_points_.end();
+  const EntityId here = beliefs_.self().position;
+  return std::find(refill_points_.begin(), refill_points_.end(), here) != refill_points_.end() && !held(here);
+}
+
+bool Moves::is_hydrant(EntityId area) const {
+  const auto& hydrants = world_.scenario.hydrants;
+  return std::find(hydrants.begin(), hydrants.end(), area) != hydrants.end();
+}
+
+bool Moves::held(EntityId area) const {
+  const auto it = held_.find(area);
+  return it != held_.end() && beliefs_.cycle() <= it->second;
+}
+
+std::vector<EntityId> Moves::free_refill_points() const {
+  std::vector<EntityId> out;
+  for (const EntityId p : refill_points_) {
+    if (!held(p)) out.push_back(p);
+  }
+  return out;
 }
 
 Decision Moves::go_to(Plan plan, EntityId goal, EntityId target) const {
@@ -65,7 +84,7 @@ Decision Moves::go_refill() const {
   // the nearest hydrant (strategies.md 1.1, ADF's refill order).
   Decision to_refuge = go_to_nearest(Plan::kRefill, refuges_);
   if (!to_refuge.no_path && !refuges_.empty()) return to_refuge;
-  return go_to_nearest(Plan::kRefill, refill_points_);
+  return go_to_nearest(Plan::kRefill, held_.empty() ? refill_points_ : free_refill_points());
 }
 
 std::vector<EntityId> Moves::roads_in_range(EntityId building) const { return roads_within(building, limits_.extinguish_range_mm); }

@@ -96,6 +96,34 @@ TEST_CASE("a dry brigade goes to a refuge before a nearer hydrant", "[brigade][h
   CHECK(d.path == std::vector<EntityId>{105, 102, 200});
 }
 
+TEST_CASE("a brigade resting on a hydrant whose tank does not rise counts it held by another and leaves", "[brigade][heuristic]") {
+  // 5 000 L: a useful shot, but under the two thirds of a tank it waits for at a hydrant.
+  Fixture f;
+  BrigadeConfig c = config();
+  c.hydrant_held_cycles = 20;
+  Brigade held{f.world, f.graph, kMe, c};
+  CHECK(held.think(f.at(4, 108, 5000)).plan == Plan::kRefill);
+  CHECK(held.think(f.at(5, 108, 5000)).plan == Plan::kRefill);
+  const Decision d = held.think(f.at(6, 108, 5000));  // a second cycle with no rise: held
+  CHECK(d.plan == Plan::kWander);
+  CHECK(d.action == Action::kMove);
+
+  SECTION("a tank that rises keeps it there") {
+    Brigade filling{f.world, f.graph, kMe, c};
+    for (int cycle = 4; cycle <= 8; ++cycle) CHECK(filling.think(f.at(cycle, 108, 5000 + 400 * (cycle - 4))).plan == Plan::kRefill);
+  }
+  SECTION("with the switch at 0 it waits") {
+    for (int cycle = 4; cycle <= 8; ++cycle) CHECK(f.brigade.think(f.at(cycle, 108, 5000)).plan == Plan::kRefill);
+  }
+  SECTION("dry, it refills elsewhere") {
+    Brigade dry{f.world, f.graph, kMe, c};
+    for (int cycle = 4; cycle <= 5; ++cycle) CHECK(dry.think(f.at(cycle, 108, 100)).action == Action::kRest);
+    const Decision to_refuge = dry.think(f.at(6, 108, 100));
+    CHECK(to_refuge.plan == Plan::kRefill);
+    CHECK(to_refuge.path.back() == 200);
+  }
+}
+
 TEST_CASE("critical injury and water insufficiency pre-empt the fire it was fighting", "[brigade][heuristic]") {
   Fixture f;
   Sense s = f.at(4, 101, 100);  // less than a useful shot (333 L)

@@ -41,6 +41,12 @@ struct BrigadeConfig {
   /// than the mission's building (issue 27: an own mission, kept for station.mission-cycles, took
   /// brigades past new fires that B0 put out). A station's mission never gives way. Off.
   bool local_yield = false;
+  /// `fais.brigade.hydrant-held-cycles`: a hydrant fills only the lowest-id brigade on it
+  /// (rcrs-model.md 1.9); a brigade resting on one whose tank has not risen for two cycles counts
+  /// it held by another for this many cycles and refills elsewhere, or goes back to the fire if
+  /// it has a useful shot left (issue 27: on NY1 FAIS brigades rested ~2 400 agent-cycles a run
+  /// at held hydrants, many with water enough to fight). 0: wait as before.
+  int hydrant_held_cycles = 0;
   /// Feedback at set intervals (paper, section 4.1): its own state and the fires it sees are said
   /// every this many cycles, and at once when what it does changes; news (what changed) always
   /// at once. `fais.brigade.feedback-interval` in the map's config; 1: every cycle.

@@ -58,6 +58,14 @@ private:
   /// The station's planner over its own beliefs and roads, run when there is no station.
   std::optional<station::MissionPlanner> planner_;
   std::optional<FireSearch> search_;  ///< with fais.brigade.search
+  /// The hydrant it rests on to refill, and whether the tank rises there (hydrant-held-cycles).
+  struct HydrantWatch {
+    EntityId area = kNoEntity;
+    int water_l = 0;
+    int stalled = 0;  ///< cycles resting there with no rise
+  } hydrant_watch_;
+  bool refilled_last_ = false;  ///< last cycle's decision was a rest to refill
+  void watch_hydrant(int cycle);
   bool station_absent_ = false;
 };
 

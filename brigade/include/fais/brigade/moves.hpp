@@ -3,10 +3,11 @@
 // heuristic layer's options (paper, section 4.1). Paths over the roads it believes open (BFS by
 // default), toward one goal or the nearest of several; a shot within the per-cycle limit and the
 // tank; the way to water (a refuge first, else the nearest refill point); where to stand for a
-// building; and the wander goal. DDS-free; reads the brigade's beliefs and road knowledge, owns
-// nothing.
+// building; and the wander goal. DDS-free; reads the brigade's beliefs and road knowledge; of its
+// own it keeps only the hydrants its policy found held by another brigade.
 
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -60,14 +61,19 @@ public:
   const std::vector<EntityId>& refill_points() const { return refill_points_; }  ///< refuges and hydrants
 
   bool in_range(EntityId building) const;
+  /// On a refuge, or on a hydrant not counted held.
   bool at_refill_point() const;
+  bool is_hydrant(EntityId area) const;
+  /// Counts `hydrant` held by another brigade (it fills only the lowest id on it, rcrs-model.md
+  /// 1.9) through `until_cycle`: no refill point meanwhile.
+  void hold_hydrant(EntityId hydrant, int until_cycle) { held_[hydrant] = until_cycle; }
   /// Toward `goal` over the roads believed open; a rest when there, no_path when none reaches it.
   Decision go_to(Plan plan, EntityId goal, EntityId target) const;
   /// Toward the nearest of `goals`; a rest when at one of them.
   Decision go_to_nearest(Plan plan, const std::vector<EntityId>& goals) const;
   /// The most water it may put on `target` this cycle: min(max-sum, tank).
   Decision shoot(Plan plan, EntityId target) const;
-  /// Toward the nearest refuge it can reach, else the nearest refill point.
+  /// Toward the nearest refuge it can reach, else the nearest hydrant not counted held.
   Decision go_refill() const;
   /// Roads whose centre is within extinguishing range of the building: where to stand.
   std::vector<EntityId> roads_in_range(EntityId building) const;
@@ -85,6 +91,8 @@ public:
 
 private:
   int fire_key(EntityId fire, int hops) const;  ///< nearest_fire's order: in range 0, else hops; infernos last
+  bool held(EntityId area) const;
+  std::vector<EntityId> free_refill_points() const;
   const World& world_;
   const RoadGraph& graph_;
   const agent::AgentWorld& beliefs_;
@@ -92,6 +100,7 @@ private:
   MoveLimits limits_;
   std::vector<EntityId> refuges_;
   std::vector<EntityId> refill_points_;
+  std::map<EntityId, int> held_;  ///< hydrant -> last cycle it counts held
 };
 
 }  // namespace fais::brigade
