@@ -337,7 +337,7 @@ int run_tournament(const TournamentSettings& given, const std::function<bool()>&
           const auto deadline = t0 + std::chrono::seconds(settings.run_timeout_s);
           while (!status && !stopped() && Clock::now() < deadline) status = run.wait_until(std::min(deadline, Clock::now() + 200ms));
           if (!status) {
-            run.stop();
+            run.stop(std::chrono::seconds(30));  // fais run stops its own processes first; then its record is whole
             if (stopped()) continue;  // the check at the loop's top says so
             failures.push_back(what + ": stopped after " + std::to_string(settings.run_timeout_s) + " s (" + (folder / "fais_run.log").string() + ")");
             std::cerr << "[eval] " << done << "/" << total << " " << what << ": timed out" << std::endl;

@@ -195,8 +195,18 @@ int run_system(const RunOptions& options, StopLatch& stop, std::ostream& out) {
     }
   };
   auto stop_all = [&] {
-    // Reverse start order: consumers before the producers they depend on.
-    for (auto it = processes.rbegin(); it != processes.rend(); ++it) note_exit(*it, it->stop());
+    // Reverse start order: consumers before the producers they depend on; the agents, the last
+    // consumers, all at once (one by one, 60 brigades took 22 s to stop, longer than `fais eval`
+    // waits for a run it stops).
+    std::vector<Process*> agents;
+    for (Process& p : processes) {
+      if (p.name().starts_with("agent_")) agents.push_back(&p);
+    }
+    const std::vector<ExitStatus> ended = Process::stop_all(agents);
+    for (std::size_t i = 0; i < agents.size(); ++i) note_exit(*agents[i], ended[i]);
+    for (auto it = processes.rbegin(); it != processes.rend(); ++it) {
+      if (!it->name().starts_with("agent_")) note_exit(*it, it->stop());
+    }
     processes.clear();
   };
 

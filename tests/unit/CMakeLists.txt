@@ -14,7 +14,7 @@ add_dependencies(fais_gis_unit_tests fais_map)
 
 # fais::launch's option parsing: fault specs and the run context's command lines (issue 5).
 fais_add_unit_test(NAME fais_launch_unit_tests
-  SOURCES launch/test_faults_options.cpp launch/test_fork_server.cpp
+  SOURCES launch/test_faults_options.cpp launch/test_fork_server.cpp launch/test_process.cpp
   LIBS fais::launch fais::gis_core)
 # A fork server whose children print their argv and exit with a chosen code (test_fork_server.cpp).
 add_executable(fork_probe launch/fork_probe_main.cpp)

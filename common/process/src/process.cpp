@@ -134,6 +134,20 @@ ExitStatus Process::stop(std::chrono::milliseconds grace) {
   return wait_until(std::chrono::steady_clock::now() + std::chrono::seconds(5)).value_or(ExitStatus{});
 }
 
+std::vector<ExitStatus> Process::stop_all(const std::vector<Process*>& processes, std::chrono::milliseconds grace) {
+  for (Process* p : processes) p->signal(SIGTERM);
+  const auto deadline = std::chrono::steady_clock::now() + grace;
+  std::vector<ExitStatus> out;
+  for (Process* p : processes) {
+    if (!p->wait_until(deadline)) {
+      p->signal(SIGKILL);
+      p->wait_until(std::chrono::steady_clock::now() + std::chrono::seconds(5));
+    }
+    out.push_back(p->status_.value_or(ExitStatus{}));
+  }
+  return out;
+}
+
 std::filesystem::path executable_dir() {
   std::error_code ec;
   const auto self = std::filesystem::read_symlink("/proc/self/exe", ec);

@@ -54,6 +54,9 @@ public:
   void signal(int sig);
   /// SIGTERM, then SIGKILL if it has not ended after `grace`. Returns how it ended.
   ExitStatus stop(std::chrono::milliseconds grace = std::chrono::milliseconds(3000));
+  /// stop() for many at once: SIGTERM to every one, then one grace for all (one by one, a full
+  /// team's hundred stops outlast the caller's own grace). How each ended, in order.
+  static std::vector<ExitStatus> stop_all(const std::vector<Process*>& processes, std::chrono::milliseconds grace = std::chrono::milliseconds(3000));
 
 private:
   Process() = default;
