@@ -10,6 +10,8 @@
 #include <set>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "fais/core/config.hpp"
 #include "fais/core/error.hpp"
 #include "fais/core/world.hpp"
@@ -34,18 +36,6 @@ void write_file(const fs::path& file, const std::string& text) {
   if (!out) throw fais::Error(file.string() + ": cannot be written");
 }
 
-/// The one run folder `fais run --runs FOLDER` made, if it finished (summary.json).
-std::optional<fs::path> finished_record(const fs::path& folder) {
-  if (!fs::is_directory(folder)) return std::nullopt;
-  std::optional<fs::path> found;
-  for (const auto& entry : fs::directory_iterator(folder)) {
-    if (entry.is_directory() && fs::exists(entry.path() / "summary.json") && fs::exists(entry.path() / "run.sqlite")) {
-      if (!found || entry.path().filename() > found->filename()) found = entry.path();
-    }
-  }
-  return found;
-}
-
 std::string minutes(double seconds) {
   std::ostringstream out;
   if (seconds < 90) {
@@ -57,6 +47,19 @@ std::string minutes(double seconds) {
 }
 
 }  // namespace
+
+std::optional<fs::path> complete_record(const fs::path& folder) {
+  if (!fs::is_directory(folder)) return std::nullopt;
+  std::optional<fs::path> found;
+  for (const auto& entry : fs::directory_iterator(folder)) {
+    if (!entry.is_directory() || !fs::exists(entry.path() / "summary.json") || !fs::exists(entry.path() / "run.sqlite")) continue;
+    // A run stopped midway (its tournament interrupted) has a summary too, but is no result.
+    const auto summary = nlohmann::json::parse(std::ifstream(entry.path() / "summary.json"), nullptr, false);
+    if (summary.is_discarded() || summary.value("status", std::string()) != "complete") continue;
+    if (!found || entry.path().filename() > found->filename()) found = entry.path();
+  }
+  return found;
+}
 
 void add_tournament_options(CLI::App& app, TournamentSettings& settings) {
   app.add_option("--root", settings.root, "the FAIS source tree (set by ./fais)");
@@ -310,7 +313,7 @@ int run_tournament(const TournamentSettings& given, const std::function<bool()>&
         if (stopped()) throw fais::Error("interrupted; the complete runs are kept in " + out.string() + " and a new `fais eval` with the same folder goes on from there");
         ++done;
         const fs::path folder = run_folder(out, team.name, m.name, seed);
-        std::optional<fs::path> record = settings.fresh ? std::nullopt : finished_record(folder);
+        std::optional<fs::path> record = settings.fresh ? std::nullopt : complete_record(folder);
         const std::string what = team.name + " on " + m.name + " seed " + std::to_string(seed);
         if (!record) {
           fs::remove_all(folder);
@@ -346,7 +349,7 @@ int run_tournament(const TournamentSettings& given, const std::function<bool()>&
           const double seconds = std::chrono::duration<double>(Clock::now() - t0).count();
           seconds_run += seconds;
           ++runs_timed;
-          record = finished_record(folder);
+          record = complete_record(folder);
           if (status->code != 0 || !record) {
             failures.push_back(what + ": fais run failed (" + (folder / "fais_run.log").string() + ")");
             std::cerr << "[eval] " << done << "/" << total << " " << what << ": failed, see " << (folder / "fais_run.log").string() << std::endl;

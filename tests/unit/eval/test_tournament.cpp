@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "fais/core/error.hpp"
+#include "fais/eval/scheduler.hpp"
 #include "fais/eval/tournament.hpp"
 #include "fais/kernel/run_record.hpp"
 
@@ -175,4 +176,25 @@ TEST_CASE("a run's outcome is read from its record, and a broken record is named
   fs::remove(dir / "summary.json");
   CHECK_THROWS_WITH(fais::eval::read_outcome(dir, "fais", "sakae", 3), Catch::Contains("cannot be read"));
   fs::remove_all(dir);
+}
+
+TEST_CASE("a tournament reads again only a run that went to its end, the latest of several", "[eval]") {
+  const fs::path folder = temp_folder("reuse");
+  auto record = [&](const std::string& name, const std::string& status) {
+    fs::create_directories(folder / name);
+    std::ofstream(folder / name / "run.sqlite") << "";
+    std::ofstream(folder / name / "summary.json") << R"({"status": ")" + status + R"("})";
+  };
+  CHECK_FALSE(fais::eval::complete_record(folder / "none"));
+  record("kobe-20261225-070000-1", "complete");
+  record("kobe-20261225-080000-2", "interrupted");  // stopped midway, later: no result
+  fs::create_directories(folder / "kobe-20261225-090000-3");  // started, no summary yet
+  const auto found = fais::eval::complete_record(folder);
+  REQUIRE(found);
+  CHECK(found->filename() == "kobe-20261225-070000-1");
+  record("kobe-20261225-100000-4", "complete");
+  CHECK(fais::eval::complete_record(folder)->filename() == "kobe-20261225-100000-4");
+  fs::remove_all(folder / "kobe-20261225-070000-1");
+  fs::remove_all(folder / "kobe-20261225-100000-4");
+  CHECK_FALSE(fais::eval::complete_record(folder));  // only the interrupted one
 }

@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,9 @@ void write_case_folder(const SuiteCase& c, const std::filesystem::path& root, co
 
 /// `fais eval`'s options, into `settings`.
 void add_tournament_options(CLI::App& app, TournamentSettings& settings);
+/// The record `fais run --runs FOLDER` made in `folder` if that run went to its end (its
+/// summary.json says complete), the latest if several: what a tournament reads, not runs again.
+std::optional<std::filesystem::path> complete_record(const std::filesystem::path& folder);
 
 /// Runs the tournament, progress on stderr, the results page on stdout. 0: every run finished;
 /// 1: some failed (listed on the page). Throws fais::InputError for bad settings and fais::Error
