@@ -52,6 +52,8 @@ BrigadeConfig BrigadeConfig::from(const Config& map_config, const Config& statio
   // The same valuation and assignment as the station's: brigades that take over agree with it.
   c.local_missions = station::MissionConfig::from(map_config, station_config);
   c.local_missions.infernos_last = c.infernos_last || c.local_missions.infernos_last;
+  c.local_mission_cycles = std::max<int>(0, static_cast<int>(config.get_int("fais.brigade.local-mission-cycles", c.local_mission_cycles)));
+  if (c.local_mission_cycles > 0) c.local_missions.mission_cycles = c.local_mission_cycles;
   c.search.report_age = c.local_missions.report_max_age;  // a brigade unheard for longer is not counted
   const char* materials[3] = {"wooden", "steel", "concrete"};
   for (std::size_t m = 0; m < 3; ++m) {
@@ -69,7 +71,7 @@ std::vector<std::string> brigade_keys() {
                                    "fais.brigade.search", "fais.brigade.search.per-fire", "fais.brigade.search.revisit",
                                    "fais.brigade.search.clue-temperature", "fais.brigade.search.clue-radius", "fais.brigade.search.clue-recheck",
                                    "fais.brigade.collision-detection", "fais.brigade.collision.strikes",
-                                   "fais.brigade.collision.block-cycles", "fais.brigade.local-assignment", "fais.brigade.local-yield", "fais.brigade.hydrant-held-cycles",
+                                   "fais.brigade.collision.block-cycles", "fais.brigade.local-assignment", "fais.brigade.local-mission-cycles", "fais.brigade.local-yield", "fais.brigade.hydrant-held-cycles",
                                    "fais.brigade.station-silence", "fais.brigade.road-forget", "fais.brigade.rule.stale-shot-cycles"};
   for (const CoreRule& rule : core_rules()) keys.push_back("fais.brigade.rule." + std::string(rule.name));
   return keys;

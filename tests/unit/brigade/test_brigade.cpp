@@ -371,3 +371,12 @@ TEST_CASE("a core rule switched off by its key does not fire", "[brigade][core]"
     CHECK((std::find(d.rules.begin(), d.rules.end(), "trapped") != d.rules.end()) == on);
   }
 }
+
+TEST_CASE("local-mission-cycles: its own assignment's missions last so long, or as the station's when 0", "[brigade][config]") {
+  fais::Config station;
+  station.set("station.mission-cycles", "5");
+  fais::Config brigade_file;
+  CHECK(BrigadeConfig::from(fais::Config{}, station, brigade_file).local_missions.mission_cycles == 5);
+  brigade_file.set("fais.brigade.local-mission-cycles", "10");
+  CHECK(BrigadeConfig::from(fais::Config{}, station, brigade_file).local_missions.mission_cycles == 10);
+}

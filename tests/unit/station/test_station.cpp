@@ -283,3 +283,17 @@ TEST_CASE("prediction: the shipped networks load and feed each cycle, a missing 
   CHECK_FALSE(missions.empty());
   CHECK_THROWS_WITH(fais::predict::Predictor::load("/nowhere/networks"), Catch::Contains("/nowhere/networks/ignition.net: no such network file"));
 }
+
+TEST_CASE("station.cfg, the file ./fais run gives the station, says the built-in defaults of its switches", "[station]") {
+  // A default changed in one place only would make `fais run` and a test's Station disagree.
+  const auto file = fais::Config::load(std::filesystem::path(FAIS_SOURCE_DIR) / "station/station.cfg");
+  const StationConfig listed = StationConfig::from(fais::Config{}, file);
+  const StationConfig built_in;
+  CHECK(listed.prediction == built_in.prediction);
+  CHECK_FALSE(built_in.prediction);  // off since issue 27 (README, "Prediction")
+  CHECK(listed.traffic == built_in.traffic);
+  CHECK(listed.infernos_last == built_in.infernos_last);
+  CHECK(listed.candidates == built_in.candidates);
+  CHECK(listed.mission_cycles == built_in.mission_cycles);
+  CHECK(listed.critical_cycles == built_in.critical_cycles);
+}

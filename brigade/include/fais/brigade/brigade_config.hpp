@@ -36,6 +36,9 @@ struct BrigadeConfig {
   /// own world model and obeys its own answer (issue 13, item 8). Deterministic: brigades that
   /// know the same agree.
   bool local_assignment = true;
+  /// `fais.brigade.local-mission-cycles`: how long a mission of its own assignment lasts; 0: as
+  /// the station's (station.mission-cycles).
+  int local_mission_cycles = 0;
   /// `fais.brigade.local-yield`: a mission from its own planner (no station heard) gives way to
   /// a known fire burning in hose range, or one the search's draw gives it that is fewer hops away
   /// than the mission's building (issue 27: an own mission, kept for station.mission-cycles, took

@@ -26,7 +26,11 @@ namespace fais::station {
 
 /// The planner's settings and the station's own.
 struct StationConfig : MissionConfig {
-  bool prediction = true;  ///< station.prediction: the FANN forecast feeds the assignment
+  /// station.prediction: the FANN forecast feeds the assignment. Off since issue 27: on the
+  /// rcr2019 suite's tuning seeds it left more damage than none (0.1926 against 0.1906), and
+  /// weighed 20 times more, more still (0.2007); on the shipped maps it changed kobe only, for the
+  /// worse (README, "Prediction").
+  bool prediction = false;
   /// station.prediction.networks: ./fais train's folder, relative to the station's config file.
   std::string prediction_networks = "../predict/networks";
   LpOptions lp;
