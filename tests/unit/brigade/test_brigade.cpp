@@ -340,6 +340,8 @@ TEST_CASE("brigade/brigade.cfg lists every fais.brigade key with its built-in de
   CHECK(listed.infernos_last == built_in.infernos_last);
   CHECK(listed.local_assignment == built_in.local_assignment);
   CHECK(listed.local_yield == built_in.local_yield);
+  CHECK(listed.local_mission_cycles == built_in.local_mission_cycles);
+  CHECK(listed.hydrant_held_cycles == built_in.hydrant_held_cycles);
   CHECK(listed.station_silence_cycles == built_in.station_silence_cycles);
   CHECK(listed.road_forget_cycles == built_in.road_forget_cycles);
   CHECK(listed.rules_off.empty());
@@ -376,7 +378,9 @@ TEST_CASE("local-mission-cycles: its own assignment's missions last so long, or 
   fais::Config station;
   station.set("station.mission-cycles", "5");
   fais::Config brigade_file;
+  CHECK(BrigadeConfig::from(fais::Config{}, station, brigade_file).local_missions.mission_cycles == 10);  // the default
+  brigade_file.set("fais.brigade.local-mission-cycles", "0");
   CHECK(BrigadeConfig::from(fais::Config{}, station, brigade_file).local_missions.mission_cycles == 5);
-  brigade_file.set("fais.brigade.local-mission-cycles", "10");
-  CHECK(BrigadeConfig::from(fais::Config{}, station, brigade_file).local_missions.mission_cycles == 10);
+  brigade_file.set("fais.brigade.local-mission-cycles", "7");
+  CHECK(BrigadeConfig::from(fais::Config{}, station, brigade_file).local_missions.mission_cycles == 7);
 }

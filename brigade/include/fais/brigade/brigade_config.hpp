@@ -37,8 +37,9 @@ struct BrigadeConfig {
   /// know the same agree.
   bool local_assignment = true;
   /// `fais.brigade.local-mission-cycles`: how long a mission of its own assignment lasts; 0: as
-  /// the station's (station.mission-cycles).
-  int local_mission_cycles = 0;
+  /// the station's (station.mission-cycles). 10 while the station's are 5 (issue 27: shorter
+  /// station missions paid on the rcr2019 suite; shorter own missions lost kobe-spread-none).
+  int local_mission_cycles = 10;
   /// `fais.brigade.local-yield`: a mission from its own planner (no station heard) gives way to
   /// a known fire burning in hose range, or one the search's draw gives it that is fewer hops away
   /// than the mission's building (issue 27: an own mission, kept for station.mission-cycles, took

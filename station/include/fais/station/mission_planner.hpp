@@ -42,7 +42,7 @@ struct MissionConfig {
   teams::StationPolicy team = teams::StationPolicy::kFais;
   ValuationConfig value;
   int candidates = 20;         ///< the most valuable buildings offered to the assignment
-  int mission_cycles = 10;     ///< a mission's time; after it the brigade is free
+  int mission_cycles = 5;      ///< a mission's time; after it the brigade is free (10 before issue 27)
   int critical_cycles = 3;     ///< the critical section: the first cycles with fires known
   int report_max_age = 10;     ///< a brigade not heard from for longer is not counted free
   /// A building's need: one brigade per this much floor area (m^2), times need_factor[f - 1] for
