@@ -85,7 +85,7 @@ Decision FaisPolicy::choose() {
   state.water_l = self.water_l;
   state.tank_max_l = config_.tank_max_l;
   state.at_refill_point = moves_.at_refill_point();
-  state.at_hydrant = state.at_refill_point && std::find(moves_.refuges().begin(), moves_.refuges().end(), self.position) == moves_.refuges().end();
+  state.at_hydrant = state.at_refill_point && moves_.is_hydrant(self.position);
   switch (urge_of(state, config_.urges)) {
     case Urge::kRefugeForInjury:
       return moves_.go_to_nearest(Plan::kRefuge, moves_.refuges());

@@ -126,16 +126,10 @@ void Process::signal(int sig) {
   if (pid_ > 0 && !poll()) ::kill(-pid_, sig);
 }
 
-ExitStatus Process::stop(std::chrono::milliseconds grace) {
-  if (poll()) return *status_;
-  signal(SIGTERM);
-  if (auto s = wait_until(std::chrono::steady_clock::now() + grace)) return *s;
-  signal(SIGKILL);
-  return wait_until(std::chrono::steady_clock::now() + std::chrono::seconds(5)).value_or(ExitStatus{});
-}
+ExitStatus Process::stop(std::chrono::milliseconds grace) { return stop_all({this}, grace).front(); }
 
 std::vector<ExitStatus> Process::stop_all(const std::vector<Process*>& processes, std::chrono::milliseconds grace) {
-  for (Process* p : processes) p->signal(SIGTERM);
+  for (Process* p : processes) p->signal(SIGTERM);  // a no-op for one already ended
   const auto deadline = std::chrono::steady_clock::now() + grace;
   std::vector<ExitStatus> out;
   for (Process* p : processes) {

@@ -15,13 +15,14 @@ using namespace std::chrono_literals;
 using fais::launch::Process;
 
 TEST_CASE("stop_all asks every child at once and kills one that will not stop", "[launch][process]") {
-  // `exec sleep`: the sleep is the child itself, so SIGTERM reaches it as the default action.
-  Process a("a", {"/bin/sh", "-c", "exec sleep 60"});
-  Process b("b", {"/bin/sh", "-c", "exec sleep 60"});
-  // Ignores SIGTERM (and says so by a file once it does); its wait keeps it alive until SIGKILL.
+  // Children that run until stopped (tail -f /dev/null never ends by itself); `exec` makes it the
+  // child itself, so SIGTERM reaches it as the default action.
+  Process a("a", {"/bin/sh", "-c", "exec tail -f /dev/null"});
+  Process b("b", {"/bin/sh", "-c", "exec tail -f /dev/null"});
+  // Ignores SIGTERM (an ignored signal stays ignored across exec) and says so by a file first.
   fais_test::TempDir dir("stop_all");
   const auto ready = dir.path() / "ready";
-  Process stubborn("stubborn", {"/bin/sh", "-c", "trap '' TERM; touch '" + ready.string() + "'; sleep 60 & wait; sleep 60"});
+  Process stubborn("stubborn", {"/bin/sh", "-c", "trap '' TERM; touch '" + ready.string() + "'; exec tail -f /dev/null"});
   const auto deadline = std::chrono::steady_clock::now() + 10s;
   while (!std::filesystem::exists(ready) && std::chrono::steady_clock::now() < deadline) std::this_thread::yield();
   REQUIRE(std::filesystem::exists(ready));
