@@ -7,3 +7,6 @@ add_dependencies(fais_bench gis kernel fais_run)
 # `fais bench kernel` and `faults` run scripted agents (agents/scripted).
 target_compile_definitions(fais_bench PRIVATE FAIS_SCRIPTED_AGENT_EXE="$<TARGET_FILE:scripted_agent>")
 add_dependencies(fais_bench scripted_agent)
+# `fais bench brigade` times a clock probe as the agents time their thinking: the header only
+# (agent/think_times.hpp), not the DDS session behind it.
+target_include_directories(fais_bench PRIVATE ${PROJECT_SOURCE_DIR}/agents/session/include)

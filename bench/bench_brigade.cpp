@@ -3,11 +3,14 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
+#include <thread>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "fais/agent/think_times.hpp"
 #include "fais/process/process.hpp"
 #include "stats.hpp"
 
@@ -16,6 +19,35 @@ namespace fais::bench {
 namespace {
 using json = nlohmann::json;
 using Clock = std::chrono::steady_clock;
+
+/// The CPU clock's own floor while the runs go: a fixed ~0.3 ms loop, timed on its thread's CPU
+/// clock as the agents time their thinking. On a virtual machine the host's preemptions are
+/// charged to the thread running (here: ~101 ms now and then), which no agent can be blamed for.
+class ClockProbe {
+public:
+  ClockProbe()
+      : thread_([this] {
+          volatile double x = 0;
+          int cycle = 0;
+          while (!stop_) {
+            const double t0 = agent::thread_cpu_ms();
+            for (int k = 0; k < 200000; ++k) x = x + k * 0.5;
+            times_.add(agent::thread_cpu_ms() - t0, ++cycle);
+            std::this_thread::sleep_for(std::chrono::milliseconds(2));
+          }
+        }) {}
+  ~ClockProbe() { finish(); }
+  const agent::ThinkTimes& finish() {
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();
+    return times_;
+  }
+
+private:
+  std::atomic<bool> stop_{false};
+  agent::ThinkTimes times_;
+  std::thread thread_;
+};
 
 struct Case {
   const char* map;
@@ -36,8 +68,10 @@ int bench_brigade(const std::filesystem::path& maps, bool keep) {
     const std::vector<std::string> argv = {launch::sibling_executable("fais_run").string(), "--root", FAIS_SOURCE_DIR, "--map",
                                            (maps / c.map).string(), "--agents", std::to_string(c.brigades), "--team", "fais", "--cycles",
                                            std::to_string(c.cycles), "--seed", "1", "--runs", runs.string()};
+    ClockProbe probe;
     launch::Process p("fais_run", argv, runs / "fais_run.log");
     const auto exit = p.wait_until(Clock::now() + std::chrono::minutes(10));
+    const agent::ThinkTimes& floor = probe.finish();
     std::filesystem::path folder;
     for (const auto& e : std::filesystem::directory_iterator(runs)) {
       if (e.is_directory()) folder = e.path();
@@ -69,6 +103,8 @@ int bench_brigade(const std::filesystem::path& maps, bool keep) {
     const json r = json::parse(std::ifstream(folder / "run.json"));
     std::printf("%-6s %8d %6d | %9.3f %9.3f %9.3f %6d | %9.3f %9.3f | %8.4f\n", c.map, c.brigades, c.cycles, median(medians),
                 percentile(medians, 0.95), worst, worst_cycle, median(wall_medians), wall_worst, r["score"].value("building_damage_score", 0.0));
+    std::printf("         the same clock on a fixed ~0.3 ms loop meanwhile: median %.3f, p99 %.3f, worst %.1f ms over %zu loops\n",
+                floor.to_json()["median"].get<double>(), floor.p99(), floor.worst_ms, floor.ms.size());
     std::fflush(stdout);
     if (keep) {
       std::printf("         record %s\n", folder.c_str());

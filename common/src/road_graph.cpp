@@ -113,6 +113,40 @@ RoadGraph::Reach RoadGraph::bfs_reach(EntityId from, const ArcMask& blocked) con
   return reach;
 }
 
+RoadGraph::Reach RoadGraph::bfs_reach_until(EntityId from, std::span<const Node> targets, const ArcMask& blocked) const {
+  Reach reach;
+  reach.hops.assign(ids_.size(), -1);
+  reach.metres.assign(ids_.size(), -1.0);
+  const auto s = node_of(from);
+  if (!s || targets.empty()) return reach;
+  // Targets still unmet, each counted once however often it is listed.
+  std::vector<bool> wanted(ids_.size(), false);
+  std::size_t left = 0;
+  for (const Node t : targets) {
+    if (t < ids_.size() && !wanted[t]) {
+      wanted[t] = true;
+      ++left;
+    }
+  }
+  std::vector<Node> queue{*s};
+  reach.hops[*s] = 0;
+  reach.metres[*s] = 0;
+  if (wanted[*s]) --left;
+  // Expanded in bfs_reach's order, so each node met is met with bfs_reach's hops and metres.
+  for (std::size_t head = 0; head < queue.size() && left > 0; ++head) {
+    const Node n = queue[head];
+    for (ArcIndex i = first_arc_[n]; i < first_arc_[n + 1]; ++i) {
+      const Node m = arcs_[i].to;
+      if (reach.hops[m] >= 0 || blocked_arc(blocked, i)) continue;
+      reach.hops[m] = reach.hops[n] + 1;
+      reach.metres[m] = reach.metres[n] + arcs_[i].length_mm / 1000.0;
+      if (wanted[m]) --left;
+      queue.push_back(m);
+    }
+  }
+  return reach;
+}
+
 std::optional<RoadGraph::Path> RoadGraph::shortest_path(EntityId from, EntityId to, const ArcMask& blocked) const {
   const auto s = node_of(from), t = node_of(to);
   if (!s || !t) return std::nullopt;

@@ -257,8 +257,13 @@ std::vector<agent::Mission> MissionPlanner::plan() {
   // Domains: what each brigade can reach, and how far, over the roads believed open.
   const RoadGraph::ArcMask closures = roads_.closures(cycle);
   if (!free.empty() && last_.fires > 0) {
+    // Allocators read a domain only at the known fires, so each search stops once it has met them all.
+    std::vector<RoadGraph::Node> fire_nodes;
+    for (const EntityId fire : beliefs_.fires()) {
+      if (const auto node = graph_.node_of(fire)) fire_nodes.push_back(*node);
+    }
     std::vector<RoadGraph::Reach> reach;
-    for (const EntityId id : free) reach.push_back(graph_.bfs_reach(brigades_.at(id).position, closures));
+    for (const EntityId id : free) reach.push_back(graph_.bfs_reach_until(brigades_.at(id).position, fire_nodes, closures));
     Allocation allocation = allocator_->allocate(*this, free, reach);
     last_.candidates = allocation.candidates;
     last_.critical = allocation.critical;

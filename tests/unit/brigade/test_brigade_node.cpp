@@ -2,6 +2,7 @@
 // kernel expects, with the feedback on radio first and what the radio share cannot carry on voice.
 #include <catch2/catch.hpp>
 
+#include "fais/agent/think_times.hpp"
 #include "fais/brigade/brigade_node.hpp"
 
 namespace {
@@ -49,4 +50,19 @@ TEST_CASE("a decision becomes its command, its feedback radio first and the rest
   CHECK(walk.path() == move.path);
   CHECK(walk.say().empty());
   CHECK_FALSE(walk.change_subscription());
+}
+
+TEST_CASE("ThinkTimes: the median, the 99th percentile by nearest rank, and the worst cycle", "[unit][brigade_node]") {
+  fais::agent::ThinkTimes sut;
+  REQUIRE(sut.to_json()["p99"] == 0.0);
+  // 200 cycles of 1 ms, then two of 5 and one preempted cycle of 101 ms.
+  for (int c = 1; c <= 200; ++c) sut.add(1.0, c);
+  sut.add(5.0, 201);
+  sut.add(101.0, 202);
+  sut.add(5.0, 203);
+  const auto json = sut.to_json();
+  REQUIRE(json["median"] == 1.0);
+  REQUIRE(json["p99"] == 5.0);  // rank ceil(0.99 x 203) = 201 of 203: the two slowest are beyond it
+  REQUIRE(json["max"] == 101.0);
+  REQUIRE(json["max_cycle"] == 202);
 }

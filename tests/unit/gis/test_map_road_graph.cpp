@@ -224,6 +224,53 @@ TEST_CASE("RoadGraph bfs_hops on every bundled map agrees with an independent BF
   }
 }
 
+TEST_CASE("RoadGraph bfs_reach_until answers at its targets as bfs_reach does, and searches no farther",
+          "[unit][gis][road_graph]") {
+  for (const fais_test::BundledMapFacts& m : kBundledMaps) {
+    INFO("map " << m.name);
+    const fais::World& world = bundled_world(m.name);
+    const RoadGraph sut(world.map);
+    const EntityId start = world.scenario.agents.at(1).location;
+    // Closed arcs, as a station's road knowledge has them: every seventh.
+    RoadGraph::ArcMask closed(sut.arc_count(), false);
+    for (std::size_t i = 0; i < closed.size(); i += 7) closed[i] = true;
+    for (const RoadGraph::ArcMask& blocked : {RoadGraph::ArcMask{}, closed}) {
+      const RoadGraph::Reach whole = sut.bfs_reach(start, blocked);
+      // Targets: the scenario's fires and every 97th building, listed twice over.
+      std::vector<RoadGraph::Node> targets;
+      for (const EntityId fire : world.scenario.fires) targets.push_back(*sut.node_of(fire));
+      for (std::size_t i = 0; i < world.map.buildings.size(); i += 97) targets.push_back(*sut.node_of(world.map.buildings[i].id));
+      targets.insert(targets.end(), targets.begin(), targets.end());
+      const RoadGraph::Reach until = sut.bfs_reach_until(start, targets, blocked);
+      for (const RoadGraph::Node t : targets) {
+        INFO("target " << sut.id_of(t));
+        REQUIRE(until.hops[t] == whole.hops[t]);
+        REQUIRE(until.metres[t] == whole.metres[t]);
+      }
+      // It stopped at the farthest target: nothing beyond it was searched. A target it cannot
+      // reach leaves it searching all it can reach, as bfs_reach does.
+      int farthest = 0;
+      bool all_reached = true;
+      for (const RoadGraph::Node t : targets) {
+        farthest = std::max(farthest, whole.hops[t]);
+        all_reached = all_reached && whole.hops[t] >= 0;
+      }
+      for (std::size_t n = 0; n < whole.hops.size(); ++n) {
+        if (!all_reached) {
+          REQUIRE(until.hops[n] == whole.hops[n]);
+        } else if (whole.hops[n] > farthest) {
+          REQUIRE(until.hops[n] == -1);
+        }
+      }
+    }
+    // One target near the start: the search ends long before the map does.
+    const RoadGraph::Node near = *sut.node_of(start);
+    const RoadGraph::Reach one = sut.bfs_reach_until(start, std::vector<RoadGraph::Node>{near});
+    REQUIRE(std::count_if(one.hops.begin(), one.hops.end(), [](int h) { return h >= 0; }) < 50);
+    REQUIRE(sut.bfs_reach_until(start, {}).hops[near] == -1);  // no targets: no search
+  }
+}
+
 /// The test map's brigade start, fire and refuge (scenario.xml), and the area farthest in hops
 /// from the brigade (lowest id among the farthest), found by the independent BFS.
 struct TestMapPlaces {

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "fais/core/world.hpp"
@@ -58,6 +59,11 @@ public:
     std::vector<double> metres;
   };
   Reach bfs_reach(EntityId from, const ArcMask& blocked = {}) const;
+  /// The same search, stopped once every node of `targets` is found: their entries are bfs_reach's
+  /// (a node's hops and metres are fixed when the search first meets it), every other entry is
+  /// -1 whether reachable or not. The domains ask only for the known fires: on NY1 (107 brigades,
+  /// most near the first fires) a whole-map search per free brigade was a quarter of the station.
+  Reach bfs_reach_until(EntityId from, std::span<const Node> targets, const ArcMask& blocked = {}) const;
   /// Shortest path by length (Dijkstra), or nullopt when unreachable.
   std::optional<Path> shortest_path(EntityId from, EntityId to, const ArcMask& blocked = {}) const;
 

@@ -127,7 +127,8 @@ class MissionPlanner;
 class MissionAllocator {
 public:
   virtual ~MissionAllocator() = default;
-  /// `reach[i]`: free[i]'s domain. The planner records the missions returned.
+  /// `reach[i]`: free[i]'s domain, answered at the nodes of the known fires only (the search
+  /// stops there: RoadGraph::bfs_reach_until). The planner records the missions returned.
   virtual Allocation allocate(const MissionPlanner& planner, const std::vector<EntityId>& free,
                               const std::vector<RoadGraph::Reach>& reach) = 0;
   /// The brigades' news of this cycle, before the free ones are counted.

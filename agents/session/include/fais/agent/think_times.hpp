@@ -42,9 +42,20 @@ struct ThinkTimes {
       worst_cycle = cycle;
     }
   }
-  /// {"median", "max", "max_cycle"}, for the report.
+  /// The value 99% of the cycles stay within (nearest rank); 0 for none. On this project's
+  /// 2-core virtual machines a fixed 0.3 ms loop now and then reads ~101 ms on the thread's CPU
+  /// clock (the host's preemptions are charged to the thread: /work/notes, issue 27's note), so
+  /// the worst cycle alone overstates a think time; this figure does not hang on one cycle.
+  double p99() const {
+    if (ms.empty()) return 0;
+    std::vector<double> sorted = ms;
+    std::sort(sorted.begin(), sorted.end());
+    const std::size_t rank = (sorted.size() * 99 + 99) / 100;  // ceil(0.99 n), 1-based
+    return sorted[std::min(sorted.size(), rank) - 1];
+  }
+  /// {"median", "p99", "max", "max_cycle"}, for the report.
   nlohmann::json to_json() const {
-    return {{"median", median_of(ms)}, {"max", worst_ms}, {"max_cycle", worst_cycle}};
+    return {{"median", median_of(ms)}, {"p99", p99()}, {"max", worst_ms}, {"max_cycle", worst_cycle}};
   }
 };
 
