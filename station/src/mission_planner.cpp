@@ -31,6 +31,7 @@ MissionConfig MissionConfig::from(const Config& map_config, const Config& statio
   }
   c.need_max = static_cast<int>(station_config.get_int("station.need.max", c.need_max));
   c.need_counts_missions = station_config.get_bool("station.need.count-missions", c.need_counts_missions);
+  c.resay = station_config.get_bool("station.mission-resay", c.resay);
   c.useful_shot_l = useful_shot_of(map_config);
   c.tank_max_l = static_cast<int>(map_config.get_int("fire.tank.maximum", c.tank_max_l));
   c.extinguish_range_mm = static_cast<int>(map_config.get_int("fire.extinguish.max-distance", c.extinguish_range_mm));
@@ -277,11 +278,31 @@ std::vector<agent::Mission> MissionPlanner::plan() {
     out.insert(out.end(), advice.begin(), advice.end());
   }
   last_.missions = static_cast<int>(out.size());
+  resaid_.clear();
+  if (config_.resay) {
+    std::set<EntityId> said_now;
+    for (const agent::Mission& m : out) said_now.insert(m.brigade);
+    for (const auto& [id, m] : missions_) {
+      if (said_now.contains(id)) continue;
+      const auto view = brigades_.find(id);
+      if (view == brigades_.end()) continue;
+      const BrigadeView& v = view->second;
+      // Heard after the mission reached it (said at until - mission_cycles, heard the cycle
+      // after), naming another building, and not away for water or a refuge: it never got it.
+      const int said = m.until_cycle - config_.mission_cycles;
+      if (v.heard_cycle <= said || v.target == m.target) continue;
+      if (v.activity == agent::Activity::kRefilling || v.activity == agent::Activity::kToRefuge) continue;
+      out.push_back(m);
+      resaid_.insert(id);
+    }
+    last_.resaid = static_cast<int>(resaid_.size());
+  }
   return out;
 }
 
 void MissionPlanner::unsent(const std::vector<agent::Mission>& missions) {
   for (const agent::Mission& m : missions) {
+    if (resaid_.contains(m.brigade)) continue;  // said before: it stays in force unsaid again
     const auto it = missions_.find(m.brigade);
     if (it != missions_.end() && it->second == m) missions_.erase(it);
   }

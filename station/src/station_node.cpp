@@ -95,6 +95,7 @@ struct StationNode::State {
   int unsaid = 0;
   int critical_cycles = 0;
   int advised = 0;
+  int resaid = 0;  ///< missions in force said again (station.mission-resay)
   agent::ThinkTimes think_ms;
   agent::ThinkTimes think_cpu_ms;  ///< the same on this thread's CPU clock (the brigades' measure)
   std::vector<int> fires_known;  ///< by cycle: the burning buildings the station knew of
@@ -176,11 +177,13 @@ void StationNode::run() {
       s.solve_iterations.push_back(c.assignment.iterations);
     }
     s.advised += c.advised;
+    s.resaid += c.resaid;
     if (!missions.empty() || c.critical) {
       std::cout << "station: cycle " << c.cycle << ": " << c.fires << " fires known, " << c.free << " free brigades, " << c.candidates
                 << " candidates, " << missions.size() - command.unsent.size() << " missions said";
       if (!command.unsent.empty()) std::cout << " (" << command.unsent.size() << " over the budget)";
       if (c.advised > 0) std::cout << ", " << c.advised << " told where to stand (traffic)";
+      if (c.resaid > 0) std::cout << ", " << c.resaid << " in force said again";
       if (c.predicted_ignitions >= 0) std::cout << ", " << c.predicted_ignitions << " predicted to ignite within 3 cycles";
       if (c.critical) std::cout << ", critical section";
       if (!c.assignment.status.empty()) {
@@ -210,6 +213,7 @@ nlohmann::json StationNode::report() const {
   report["missions_over_budget"] = s.unsaid;
   report["critical_cycles"] = s.critical_cycles;
   report["traffic_advice"] = s.advised;
+  report["missions_resaid"] = s.resaid;
   report["solves"] = s.solve_status;
   report["solve_iterations_median"] = agent::median_of(s.solve_iterations);
   report["think_ms"] = s.think_ms.to_json();

@@ -104,6 +104,38 @@ TEST_CASE("mission time-out frees the brigade: the station counts it free after 
 
 }
 
+TEST_CASE("mission re-say (a switch, off by default): a mission in force is said again to a brigade heard working on something else",
+          "[station][mission]") {
+  const fais::World world = street_with_brigades();
+  const fais::RoadGraph graph(world.map);
+  StationConfig c = config(0, 10);
+  c.resay = GENERATE(false, true);
+  INFO("resay " << c.resay);
+  Station station(world, graph, kStation, c);
+  const std::vector<Record> fires = {FireReport{201, 1, 200, 5}, FireReport{203, 1, 200, 5}};
+  REQUIRE(targets(station.think(station_hears(5, fires))) == std::map<EntityId, EntityId>{{500, 201}, {501, 203}});
+  // Cycle 6: 500 says it goes to 201; 501, heard, goes nowhere: the radio lost its mission.
+  const AgentReport obeys{500, 101, 15000, 10000, 0, Activity::kMoving, 201, 6};
+  const AgentReport lost{501, 104, 15000, 10000, 0, Activity::kIdle, fais::kNoEntity, 6};
+  auto missions = station.think(station_hears(6, {}, {obeys, lost}));
+  if (!c.resay) {
+    CHECK(missions.empty());
+    return;
+  }
+  REQUIRE(targets(missions) == std::map<EntityId, EntityId>{{501, 203}});
+  CHECK(missions.front().until_cycle == 15);  // the same mission, not a new one
+  CHECK(station.last_cycle().resaid == 1);
+  // Over the radio budget it is not said, yet stays in force (a new mission would be dropped).
+  station.unsent(missions);
+  CHECK(station.missions().count(501) == 1);
+  // Refilling, it is away on purpose: not said again.
+  const AgentReport refilling{501, 104, 0, 10000, 0, Activity::kRefilling, fais::kNoEntity, 7};
+  CHECK(station.think(station_hears(7, {}, {obeys, refilling})).empty());
+  // Not heard since it was said: nothing tells that it was lost.
+  const AgentReport old{501, 104, 15000, 10000, 0, Activity::kIdle, fais::kNoEntity, 5};
+  CHECK(station.think(station_hears(8, {}, {obeys, old})).empty());
+}
+
 TEST_CASE("the critical section sends every free brigade to the best building, then the assignment spreads them", "[station][critical]") {
   const fais::World world = street_with_brigades();
   const fais::RoadGraph graph(world.map);
@@ -296,4 +328,5 @@ TEST_CASE("station.cfg, the file ./fais run gives the station, says the built-in
   CHECK(listed.candidates == built_in.candidates);
   CHECK(listed.mission_cycles == built_in.mission_cycles);
   CHECK(listed.critical_cycles == built_in.critical_cycles);
+  CHECK(listed.resay == built_in.resay);
 }

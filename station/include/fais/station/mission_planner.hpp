@@ -51,6 +51,10 @@ struct MissionConfig {
   std::array<double, 3> need_factor = {1.0, 1.5, 2.0};
   int need_max = 4;
   bool need_counts_missions = false;
+  /// station.mission-resay: say a mission in force again when its brigade, heard since, works on
+  /// another building and is not refilling (the radio lost it: a channel's own failures, or
+  /// noise). After the new missions, so the budget cuts these first.
+  bool resay = false;
   /// station.prediction.water-need: a burning building's need in tanks of its predicted water
   /// (else from its floor area and fieryness). Off: measured, README "Prediction".
   bool prediction_water_need = false;
@@ -107,6 +111,7 @@ struct PlanCycle {
   int candidates = 0;
   int missions = 0;      ///< new missions
   int advised = 0;       ///< of them, traffic control's new standing places
+  int resaid = 0;        ///< missions in force said again (station.mission-resay)
   bool critical = false;
   int predicted_ignitions = -1;  ///< the forecast's; -1: no prediction
   Assignment assignment;  ///< the last solve (after the critical section)
@@ -201,6 +206,7 @@ private:
   std::unique_ptr<MissionAllocator> allocator_;
   const Forecast* forecast_ = nullptr;
   std::map<EntityId, agent::Mission> missions_;
+  std::set<EntityId> resaid_;  ///< brigades whose mission this cycle's plan says again
   std::map<EntityId, EntityId> start_of_;  ///< brigade -> where the scenario put it
   std::vector<EntityId> brigade_ids_;
   std::optional<int> first_sense_cycle_;
