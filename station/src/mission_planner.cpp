@@ -167,6 +167,7 @@ void MissionPlanner::end_missions() {
     if (cycle > m.until_cycle) return true;        // its time is up: free (the brigade drops it too)
     return !believed_burning(beliefs_, m.target);  // out: the brigade's target-out rule
   });
+  std::erase_if(said_, [&](const auto& entry) { return !missions_.contains(entry.first); });
   allocator_->observe(brigades_);
 }
 
@@ -269,12 +270,16 @@ std::vector<agent::Mission> MissionPlanner::plan() {
     last_.candidates = allocation.candidates;
     last_.critical = allocation.critical;
     if (allocation.assignment) last_.assignment = std::move(*allocation.assignment);
-    for (const agent::Mission& m : allocation.missions) missions_[m.brigade] = m;
+    for (const agent::Mission& m : allocation.missions) {
+      missions_[m.brigade] = m;
+      said_[m.brigade] = {cycle, 0};
+    }
     out = std::move(allocation.missions);
   }
   if (allocator_->controls_traffic()) {
     const auto advice = control_traffic(closures);
     last_.advised = static_cast<int>(advice.size());
+    for (const agent::Mission& m : advice) said_[m.brigade].cycle = cycle;
     out.insert(out.end(), advice.begin(), advice.end());
   }
   last_.missions = static_cast<int>(out.size());
@@ -283,17 +288,19 @@ std::vector<agent::Mission> MissionPlanner::plan() {
     std::set<EntityId> said_now;
     for (const agent::Mission& m : out) said_now.insert(m.brigade);
     for (const auto& [id, m] : missions_) {
-      if (said_now.contains(id)) continue;
+      const auto said = said_.find(id);
+      if (said_now.contains(id) || said == said_.end() || said->second.resays >= kMaxResays) continue;
       const auto view = brigades_.find(id);
       if (view == brigades_.end()) continue;
       const BrigadeView& v = view->second;
-      // Heard after the mission reached it (said at until - mission_cycles, heard the cycle
-      // after), naming another building, and not away for water or a refuge: it never got it.
-      const int said = m.until_cycle - config_.mission_cycles;
-      if (v.heard_cycle <= said || v.target == m.target) continue;
+      // Heard after it was last said (a report of that cycle was made before it arrived), naming
+      // another building, and not away for water or a refuge: it never got it. At most
+      // kMaxResays times: a brigade that dropped it (its target-out rule) ignores each copy.
+      if (v.heard_cycle <= said->second.cycle || v.target == m.target) continue;
       if (v.activity == agent::Activity::kRefilling || v.activity == agent::Activity::kToRefuge) continue;
       out.push_back(m);
-      resaid_.insert(id);
+      resaid_[id] = said->second;
+      said->second = {cycle, said->second.resays + 1};
     }
     last_.resaid = static_cast<int>(resaid_.size());
   }
@@ -302,9 +309,15 @@ std::vector<agent::Mission> MissionPlanner::plan() {
 
 void MissionPlanner::unsent(const std::vector<agent::Mission>& missions) {
   for (const agent::Mission& m : missions) {
-    if (resaid_.contains(m.brigade)) continue;  // said before: it stays in force unsaid again
+    if (const auto resaid = resaid_.find(m.brigade); resaid != resaid_.end()) {
+      said_[m.brigade] = resaid->second;  // not said again after all; it stays in force
+      continue;
+    }
     const auto it = missions_.find(m.brigade);
-    if (it != missions_.end() && it->second == m) missions_.erase(it);
+    if (it != missions_.end() && it->second == m) {
+      missions_.erase(it);
+      said_.erase(m.brigade);
+    }
   }
 }
 

@@ -18,17 +18,21 @@
 namespace fais::station {
 
 StationCommand to_command(EntityId me, int cycle, const std::vector<agent::Mission>& missions, const agent::Channels& channels,
-                          bool subscribe) {
+                          bool subscribe, std::size_t new_missions) {
   StationCommand out{agent::rest_command(me, cycle, "station"), {}};
-  std::vector<agent::Record> records(missions.begin(), missions.end());
-  // Last, and every cycle: that the station is there. Brigades that hear nothing from it for a
-  // while assign themselves (brigade.hpp, local_assignment).
+  const std::size_t presence = std::min(new_missions, missions.size());
+  std::vector<agent::Record> records(missions.begin(), missions.begin() + static_cast<std::ptrdiff_t>(presence));
+  // After the new missions, and every cycle: that the station is there. Brigades that hear
+  // nothing from it for a while assign themselves (brigade.hpp, local_assignment); copies said
+  // again come after it, so they never crowd it out.
   records.emplace_back(agent::AgentReport{me, me, 0, 10000, 0, agent::Activity::kIdle, kNoEntity, cycle});
+  records.insert(records.end(), missions.begin() + static_cast<std::ptrdiff_t>(presence), missions.end());
   // A centre's voice is dropped by the kernel (rcrs-model.md 4): missions go by radio only.
   agent::Channels radio_only = channels;
   radio_only.voice.channel = -1;
   for (const std::size_t i : agent::say(out.command, records, radio_only, subscribe)) {
-    if (i < missions.size()) out.unsent.push_back(missions[i]);
+    if (i < presence) out.unsent.push_back(missions[i]);
+    if (i > presence) out.unsent.push_back(missions[i - 1]);
   }
   return out;
 }
@@ -159,7 +163,8 @@ void StationNode::run() {
     const double cpu0 = agent::thread_cpu_ms();
     const auto missions = station.think(sense);
     const double cpu_ms = agent::thread_cpu_ms() - cpu0;
-    auto command = to_command(s.link.me, sense.cycle, missions, s.channels, sense.cycle <= agent::kSubscribeUntilCycle);
+    auto command = to_command(s.link.me, sense.cycle, missions, s.channels, sense.cycle <= agent::kSubscribeUntilCycle,
+                              static_cast<std::size_t>(std::max(0, station.last_cycle().missions)));
     station.unsent(command.unsent);
     s.link.session->send(command.command);
     const auto& c = station.last_cycle();

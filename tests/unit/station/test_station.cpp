@@ -125,15 +125,43 @@ TEST_CASE("mission re-say (a switch, off by default): a mission in force is said
   REQUIRE(targets(missions) == std::map<EntityId, EntityId>{{501, 203}});
   CHECK(missions.front().until_cycle == 15);  // the same mission, not a new one
   CHECK(station.last_cycle().resaid == 1);
-  // Over the radio budget it is not said, yet stays in force (a new mission would be dropped).
-  station.unsent(missions);
-  CHECK(station.missions().count(501) == 1);
-  // Refilling, it is away on purpose: not said again.
-  const AgentReport refilling{501, 104, 0, 10000, 0, Activity::kRefilling, fais::kNoEntity, 7};
-  CHECK(station.think(station_hears(7, {}, {obeys, refilling})).empty());
-  // Not heard since it was said: nothing tells that it was lost.
-  const AgentReport old{501, 104, 15000, 10000, 0, Activity::kIdle, fais::kNoEntity, 5};
-  CHECK(station.think(station_hears(8, {}, {obeys, old})).empty());
+  CHECK(station.last_cycle().missions == 0);  // no new mission among them
+  SECTION("over the radio budget it is not said, yet stays in force, and is said at the next chance") {
+    station.unsent(missions);
+    CHECK(station.missions().count(501) == 1);
+    const AgentReport still{501, 104, 15000, 10000, 0, Activity::kIdle, fais::kNoEntity, 7};
+    CHECK(targets(station.think(station_hears(7, {}, {obeys, still}))) == std::map<EntityId, EntityId>{{501, 203}});
+  }
+  SECTION("said again, it waits for a report made after that: the next cycle's is older") {
+    const AgentReport before{501, 104, 15000, 10000, 0, Activity::kIdle, fais::kNoEntity, 6};
+    CHECK(station.think(station_hears(7, {}, {obeys, before})).empty());
+    // Still lost (reports of 7 and 8 name nothing): said once more, then never again.
+    const AgentReport lost7{501, 104, 15000, 10000, 0, Activity::kIdle, fais::kNoEntity, 7};
+    CHECK(targets(station.think(station_hears(8, {}, {obeys, lost7}))) == std::map<EntityId, EntityId>{{501, 203}});
+    for (int cycle = 9; cycle <= 12; ++cycle) {
+      const AgentReport lost_again{501, 104, 15000, 10000, 0, Activity::kIdle, fais::kNoEntity, cycle - 1};
+      CHECK(station.think(station_hears(cycle, {}, {obeys, lost_again})).empty());
+    }
+  }
+  SECTION("refilling, it is away on purpose: not said again") {
+    const AgentReport refilling{501, 104, 0, 10000, 0, Activity::kRefilling, fais::kNoEntity, 7};
+    CHECK(station.think(station_hears(7, {}, {obeys, refilling})).empty());
+  }
+}
+
+TEST_CASE("mission re-say: a brigade not heard since its mission was said is not said it again", "[station][mission]") {
+  const fais::World world = street_with_brigades();
+  const fais::RoadGraph graph(world.map);
+  StationConfig c = config(0, 10);
+  c.resay = true;
+  Station station(world, graph, kStation, c);
+  const std::vector<Record> fires = {FireReport{201, 1, 200, 5}, FireReport{203, 1, 200, 5}};
+  REQUIRE(targets(station.think(station_hears(5, fires))) == std::map<EntityId, EntityId>{{500, 201}, {501, 203}});
+  // Both last heard at cycle 5, the cycle the missions were said: nothing tells they were lost.
+  for (int cycle = 6; cycle <= 8; ++cycle) {
+    const auto missions = station.think(station_hears(cycle, {}, {}));
+    CHECK(missions.empty());
+  }
 }
 
 TEST_CASE("the critical section sends every free brigade to the best building, then the assignment spreads them", "[station][critical]") {

@@ -56,6 +56,34 @@ TEST_CASE("the station says its missions by radio, most valuable first, its own 
   CHECK(std::get<AgentReport>(all.back()).agent == 900);
 }
 
+TEST_CASE("the station's command: its new missions, then its own state, then missions said again, and what the budget cuts is handed back",
+          "[station][node]") {
+  std::vector<Mission> missions;
+  for (int i = 0; i < 6; ++i) missions.push_back(Mission{500 + i, 2000 + i, fais::kNoEntity, 20});
+  fais::agent::Channels channels;
+  channels.radio = {1, {4096, 1, 4096}};
+  // The first two new, four said again.
+  const auto roomy = fais::station::to_command(900, 7, missions, channels, false, 2);
+  CHECK(roomy.unsent.empty());
+  REQUIRE(roomy.command.say().size() == 1);
+  const auto all = fais::agent::decode(roomy.command.say()[0].payload()).records;
+  REQUIRE(all.size() == missions.size() + 1);
+  CHECK(all[0] == Record{missions[0]});
+  CHECK(all[1] == Record{missions[1]});
+  REQUIRE(std::holds_alternative<AgentReport>(all[2]));
+  CHECK(std::get<AgentReport>(all[2]).agent == 900);
+  for (std::size_t i = 2; i < missions.size(); ++i) CHECK(all[i + 1] == Record{missions[i]});
+  // A budget for about three records: the new ones and the station's state go, the copies are cut.
+  const std::vector<Record> first_three(all.begin(), all.begin() + 3);
+  const std::size_t three = fais::agent::encode(first_three).size();
+  channels.radio = {1, {three, 1, three}};
+  const auto tight = fais::station::to_command(900, 7, missions, channels, false, 2);
+  const auto said = fais::agent::decode(tight.command.say()[0].payload()).records;
+  REQUIRE(said.size() == 3);
+  CHECK(std::get<AgentReport>(said[2]).agent == 900);
+  CHECK(tight.unsent == std::vector<Mission>(missions.begin() + 2, missions.end()));
+}
+
 TEST_CASE("the radio share: a running station keeps fais.station.radio-share, the brigades split the rest, and without one every agent "
           "gets the same",
           "[station][node][radio]") {

@@ -60,9 +60,12 @@ public:
   };
   Reach bfs_reach(EntityId from, const ArcMask& blocked = {}) const;
   /// The same search, stopped once every node of `targets` is found: their entries are bfs_reach's
-  /// (a node's hops and metres are fixed when the search first meets it), every other entry is
-  /// -1 whether reachable or not. The domains ask only for the known fires: on NY1 (107 brigades,
-  /// most near the first fires) a whole-map search per free brigade was a quarter of the station.
+  /// (a node's hops and metres are fixed when the search first meets it). Other entries are
+  /// bfs_reach's where the search met them before it stopped, else -1 whether reachable or not;
+  /// with no targets every entry is -1. Targets outside the graph are ignored. The domains ask
+  /// only for the known fires: on NY1 (107 brigades, most near the first fires) a whole-map
+  /// search per free brigade was a quarter of the station. One fire it cannot reach makes it
+  /// search all it can reach, as bfs_reach does.
   Reach bfs_reach_until(EntityId from, std::span<const Node> targets, const ArcMask& blocked = {}) const;
   /// Shortest path by length (Dijkstra), or nullopt when unreachable.
   std::optional<Path> shortest_path(EntityId from, EntityId to, const ArcMask& blocked = {}) const;

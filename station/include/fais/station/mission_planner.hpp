@@ -206,7 +206,14 @@ private:
   std::unique_ptr<MissionAllocator> allocator_;
   const Forecast* forecast_ = nullptr;
   std::map<EntityId, agent::Mission> missions_;
-  std::set<EntityId> resaid_;  ///< brigades whose mission this cycle's plan says again
+  /// When each mission in force was last said, and how often again (station.mission-resay).
+  struct Said {
+    int cycle = -1;
+    int resays = 0;
+  };
+  static constexpr int kMaxResays = 2;
+  std::map<EntityId, Said> said_;
+  std::map<EntityId, Said> resaid_;  ///< brigades this cycle's plan says again, with what said_ held before
   std::map<EntityId, EntityId> start_of_;  ///< brigade -> where the scenario put it
   std::vector<EntityId> brigade_ids_;
   std::optional<int> first_sense_cycle_;

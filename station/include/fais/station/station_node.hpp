@@ -25,10 +25,11 @@ struct StationCommand {
   std::vector<agent::Mission> unsent;  ///< missions that did not fit the budget
 };
 
-/// The station's command in `cycle`: `missions` said most valuable first, then the station's own
-/// state (so brigades know it is there); `subscribe` asks for the radio channel.
+/// The station's command in `cycle`: the first `new_missions` of `missions` (all by default) said
+/// most valuable first, then the station's own state (so brigades know it is there), then the
+/// rest (missions in force said again: station.mission-resay); `subscribe` asks for the radio channel.
 StationCommand to_command(EntityId me, int cycle, const std::vector<agent::Mission>& missions, const agent::Channels& channels,
-                          bool subscribe);
+                          bool subscribe, std::size_t new_missions = static_cast<std::size_t>(-1));
 
 /// What `station` is asked on its command line.
 struct StationNodeOptions {
