@@ -55,14 +55,14 @@ TEST_CASE("a decision becomes its command, its feedback radio first and the rest
 TEST_CASE("ThinkTimes: the median, the 99th percentile by nearest rank, and the worst cycle", "[unit][brigade_node]") {
   fais::agent::ThinkTimes sut;
   REQUIRE(sut.to_json()["p99"] == 0.0);
-  // 200 cycles of 1 ms, then two of 5 and one preempted cycle of 101 ms.
-  for (int c = 1; c <= 200; ++c) sut.add(1.0, c);
-  sut.add(5.0, 201);
-  sut.add(101.0, 202);
-  sut.add(5.0, 203);
-  const auto json = sut.to_json();
-  REQUIRE(json["median"] == 1.0);
-  REQUIRE(json["p99"] == 5.0);  // rank ceil(0.99 x 203) = 201 of 203: the two slowest are beyond it
-  REQUIRE(json["max"] == 101.0);
-  REQUIRE(json["max_cycle"] == 202);
+  sut.add(3.0, 1);
+  REQUIRE(sut.p99() == 3.0);  // one cycle: its own
+  // Cycles of 1, 2, ..., 200 ms in a shuffled order, the slowest at cycle 27.
+  fais::agent::ThinkTimes times;
+  for (int c = 1; c <= 200; ++c) times.add(static_cast<double>((c * 37) % 200 + 1), c);
+  const auto json = times.to_json();
+  REQUIRE(json["median"] == 101.0);  // the upper median of 200
+  REQUIRE(json["p99"] == 198.0);     // rank ceil(0.99 x 200) = 198
+  REQUIRE(json["max"] == 200.0);
+  REQUIRE(json["max_cycle"] == 27);  // 27 x 37 = 999 = 4 x 200 + 199
 }

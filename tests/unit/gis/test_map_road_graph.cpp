@@ -224,6 +224,9 @@ TEST_CASE("RoadGraph bfs_hops on every bundled map agrees with an independent BF
   }
 }
 
+/// The last node of a graph: a target somewhere in the map.
+RoadGraph::Node targets_of_map_end(const RoadGraph& graph) { return static_cast<RoadGraph::Node>(graph.node_count() - 1); }
+
 TEST_CASE("RoadGraph bfs_reach_until answers at its targets as bfs_reach does, and searches no farther",
           "[unit][gis][road_graph]") {
   for (const fais_test::BundledMapFacts& m : kBundledMaps) {
@@ -263,11 +266,17 @@ TEST_CASE("RoadGraph bfs_reach_until answers at its targets as bfs_reach does, a
         }
       }
     }
-    // One target near the start: the search ends long before the map does.
-    const RoadGraph::Node near = *sut.node_of(start);
-    const RoadGraph::Reach one = sut.bfs_reach_until(start, std::vector<RoadGraph::Node>{near});
-    REQUIRE(std::count_if(one.hops.begin(), one.hops.end(), [](int h) { return h >= 0; }) < 50);
-    REQUIRE(sut.bfs_reach_until(start, {}).hops[near] == -1);  // no targets: no search
+    // The start its only target: met at once, nothing else searched.
+    const RoadGraph::Node here = *sut.node_of(start);
+    const RoadGraph::Reach one = sut.bfs_reach_until(start, std::vector<RoadGraph::Node>{here});
+    REQUIRE(std::count_if(one.hops.begin(), one.hops.end(), [](int h) { return h >= 0; }) == 1);
+    REQUIRE(one.hops[here] == 0);
+    REQUIRE(one.metres[here] == 0);
+    REQUIRE(sut.bfs_reach_until(start, {}).hops[here] == -1);  // no targets: no search
+    // A target outside the graph is ignored: with another it is as if alone.
+    const RoadGraph::Node far = targets_of_map_end(sut);
+    const std::vector<RoadGraph::Node> with_stray = {far, static_cast<RoadGraph::Node>(sut.node_count() + 5)};
+    REQUIRE(sut.bfs_reach_until(start, with_stray).hops == sut.bfs_reach_until(start, std::vector<RoadGraph::Node>{far}).hops);
   }
 }
 
