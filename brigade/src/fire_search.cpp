@@ -13,6 +13,9 @@ FireSearch::FireSearch(const World& world, EntityId me, SearchConfig config) : w
   const BrigadeSector sector = brigade_sector(world, me);
   sector_of_building_ = sector.of_building;
   my_sector_ = sector.mine;
+  // Made now, before the first sense, not at the first clue: on the suite it was the slowest
+  // cycle of a brigade's run (Berlin2 seed 103: 21.8 ms at cycle 27; NY1 10.8 ms).
+  if (config_.clue_temperature_c > 0) near_buildings();
 }
 
 bool FireSearch::draws_me(const agent::AgentWorld& beliefs, EntityId fire) const {

@@ -59,7 +59,7 @@ private:
   SearchConfig config_;
   std::vector<int> sector_of_building_;  ///< in map.buildings order
   /// Per building (map order), the buildings within clue_radius of it, itself included; made
-  /// at the first clue.
+  /// when the search is (clues on).
   const std::vector<std::vector<std::size_t>>& near_buildings() const;
   mutable std::vector<std::vector<std::size_t>> near_;
   int my_sector_ = 0;
