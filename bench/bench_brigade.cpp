@@ -104,7 +104,7 @@ int bench_brigade(const std::filesystem::path& maps, bool keep) {
     std::printf("%-6s %8d %6d | %9.3f %9.3f %9.3f %6d | %9.3f %9.3f | %8.4f\n", c.map, c.brigades, c.cycles, median(medians),
                 percentile(medians, 0.95), worst, worst_cycle, median(wall_medians), wall_worst, r["score"].value("building_damage_score", 0.0));
     std::printf("         the same clock on a fixed ~0.3 ms loop meanwhile: median %.3f, p99 %.3f, worst %.1f ms over %zu loops\n",
-                floor.to_json()["median"].get<double>(), floor.p99(), floor.worst_ms, floor.ms.size());
+                agent::median_of(floor.ms), floor.p99(), floor.worst_ms, floor.ms.size());
     std::fflush(stdout);
     if (keep) {
       std::printf("         record %s\n", folder.c_str());

@@ -10,6 +10,28 @@ namespace {
 constexpr RoadGraph::Node kNone = std::numeric_limits<RoadGraph::Node>::max();
 
 bool blocked_arc(const RoadGraph::ArcMask& mask, RoadGraph::ArcIndex i) { return i < mask.size() && mask[i]; }
+
+/// bfs_reach's search from `start` into `reach` (all -1): hops and the BFS path's metres to each
+/// node met. With `wanted`, it stops once the `left` wanted nodes are all met; a node's entries
+/// are fixed when it is first met, so they are the whole search's.
+void search_from(RoadGraph::Node start, const std::vector<RoadGraph::ArcIndex>& first_arc, const std::vector<RoadGraph::Arc>& arcs,
+                 const RoadGraph::ArcMask& blocked, const std::vector<bool>* wanted, std::size_t left, RoadGraph::Reach& reach) {
+  std::vector<RoadGraph::Node> queue{start};
+  reach.hops[start] = 0;
+  reach.metres[start] = 0;
+  if (wanted != nullptr && (*wanted)[start]) --left;
+  for (std::size_t head = 0; head < queue.size() && (wanted == nullptr || left > 0); ++head) {
+    const RoadGraph::Node n = queue[head];
+    for (RoadGraph::ArcIndex i = first_arc[n]; i < first_arc[n + 1]; ++i) {
+      const RoadGraph::Node m = arcs[i].to;
+      if (reach.hops[m] >= 0 || blocked_arc(blocked, i)) continue;
+      reach.hops[m] = reach.hops[n] + 1;
+      reach.metres[m] = reach.metres[n] + arcs[i].length_mm / 1000.0;
+      if (wanted != nullptr && (*wanted)[m]) --left;
+      queue.push_back(m);
+    }
+  }
+}
 }  // namespace
 
 RoadGraph::RoadGraph(const Map& map) {
@@ -95,21 +117,7 @@ RoadGraph::Reach RoadGraph::bfs_reach(EntityId from, const ArcMask& blocked) con
   Reach reach;
   reach.hops.assign(ids_.size(), -1);
   reach.metres.assign(ids_.size(), -1.0);
-  const auto s = node_of(from);
-  if (!s) return reach;
-  std::vector<Node> queue{*s};
-  reach.hops[*s] = 0;
-  reach.metres[*s] = 0;
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const Node n = queue[head];
-    for (ArcIndex i = first_arc_[n]; i < first_arc_[n + 1]; ++i) {
-      const Node m = arcs_[i].to;
-      if (reach.hops[m] >= 0 || blocked_arc(blocked, i)) continue;
-      reach.hops[m] = reach.hops[n] + 1;
-      reach.metres[m] = reach.metres[n] + arcs_[i].length_mm / 1000.0;
-      queue.push_back(m);
-    }
-  }
+  if (const auto s = node_of(from)) search_from(*s, first_arc_, arcs_, blocked, nullptr, 0, reach);
   return reach;
 }
 
@@ -128,22 +136,7 @@ RoadGraph::Reach RoadGraph::bfs_reach_until(EntityId from, std::span<const Node>
       ++left;
     }
   }
-  std::vector<Node> queue{*s};
-  reach.hops[*s] = 0;
-  reach.metres[*s] = 0;
-  if (wanted[*s]) --left;
-  // Expanded in bfs_reach's order, so each node met is met with bfs_reach's hops and metres.
-  for (std::size_t head = 0; head < queue.size() && left > 0; ++head) {
-    const Node n = queue[head];
-    for (ArcIndex i = first_arc_[n]; i < first_arc_[n + 1]; ++i) {
-      const Node m = arcs_[i].to;
-      if (reach.hops[m] >= 0 || blocked_arc(blocked, i)) continue;
-      reach.hops[m] = reach.hops[n] + 1;
-      reach.metres[m] = reach.metres[n] + arcs_[i].length_mm / 1000.0;
-      if (wanted[m]) --left;
-      queue.push_back(m);
-    }
-  }
+  search_from(*s, first_arc_, arcs_, blocked, &wanted, left, reach);
   return reach;
 }
 
