@@ -110,6 +110,10 @@ Decision FaisPolicy::choose() {
   const auto hops = moves_.roads().hops_from(self.position, beliefs().cycle());
   // Only the nearest few fires are asked: a fire farther than these has its own nearer brigades.
   constexpr std::size_t kFiresAsked = 20;
+  const auto draws_me = [&](EntityId fire) {
+    const int brigades = config_.search.per_fire_need && planner_ ? std::max(config_.search.per_fire, planner_->need_of(fire)) : 0;
+    return search_->draws_me(beliefs(), fire, brigades);
+  };
   if (target && config_.local_yield && station_absent_ && planner_ && search_) {
     // Its own mission gives way to a fire it may take that is in range or nearer than the mission's.
     const auto hops_to = [&](EntityId b) -> int {
@@ -123,7 +127,7 @@ Decision FaisPolicy::choose() {
           if (fire == *target) return false;
           if (moves_.in_range(fire)) return true;
           const int h = hops_to(fire);
-          return h >= 0 && (mission_hops < 0 || h < mission_hops) && search_->draws_me(beliefs(), fire);
+          return h >= 0 && (mission_hops < 0 || h < mission_hops) && draws_me(fire);
         },
         kFiresAsked);
     if (nearer) {
@@ -134,7 +138,7 @@ Decision FaisPolicy::choose() {
   }
   if (!target && search_) {
     // Searching (fire_search.hpp): a fire in range, or one that draws it; else look around.
-    target = moves_.nearest_fire(hops, [&](EntityId fire) { return moves_.in_range(fire) || search_->draws_me(beliefs(), fire); }, kFiresAsked);
+    target = moves_.nearest_fire(hops, [&](EntityId fire) { return moves_.in_range(fire) || draws_me(fire); }, kFiresAsked);
     if (!target) {
       if (const auto goal = search_->goal(beliefs(), moves_.graph(), hops)) return moves_.go_to(Plan::kWander, *goal, kNoEntity);
     }
@@ -149,6 +153,15 @@ Decision FaisPolicy::choose() {
     if (stand != kNoEntity) return moves_.go_to(plan, stand, *target);
     // Not where it stands: it is out of range here (agents stop at an area's centre, where they
     // arrive, but may stand anywhere on an area they were placed or stopped in).
+    if (config_.stand_in_sight && config_.sight_range_mm < config_.extinguish_range_mm) {
+      std::vector<EntityId> in_sight = moves_.roads_within(*target, config_.sight_range_mm);
+      std::erase(in_sight, self.position);
+      Decision d = moves_.go_to_nearest(plan, in_sight);
+      if (d.action == Decision::Action::kMove) {
+        d.target = *target;
+        return d;
+      }
+    }
     std::vector<EntityId> stands = moves_.roads_in_range(*target);
     std::erase(stands, self.position);
     Decision d = moves_.go_to_nearest(plan, stands);

@@ -18,9 +18,10 @@ FireSearch::FireSearch(const World& world, EntityId me, SearchConfig config) : w
   if (config_.clue_temperature_c > 0) near_buildings();
 }
 
-bool FireSearch::draws_me(const agent::AgentWorld& beliefs, EntityId fire) const {
+bool FireSearch::draws_me(const agent::AgentWorld& beliefs, EntityId fire, int brigades) const {
   const Building* b = world_.map.building(fire);
   if (b == nullptr) return false;
+  const int draws = brigades > 0 ? brigades : config_.per_fire;
   const double mine = distance_mm(beliefs.self().location, b->centroid);
   int nearer = 0;
   for (const auto& [id, report] : beliefs.agents()) {
@@ -30,7 +31,7 @@ bool FireSearch::draws_me(const agent::AgentWorld& beliefs, EntityId fire) const
     const double theirs = distance_mm(at->centroid, b->centroid);
     // Ties go to the lower id, so two brigades at one place do not both stay away.
     if (theirs < mine || (theirs == mine && id < me_)) {
-      if (++nearer >= config_.per_fire) return false;
+      if (++nearer >= draws) return false;
     }
   }
   return true;

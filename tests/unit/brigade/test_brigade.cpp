@@ -287,6 +287,47 @@ TEST_CASE("no-visible-fire: in range of a building it cannot see, on someone els
   CHECK(brigade.rule_counts().at("no-visible-fire") == 1);
 }
 
+TEST_CASE("stand-in-sight (a switch, off): it walks to a road from which it can see its fire, not to the edge of its reach",
+          "[brigade][decision]") {
+  fais::World world = grid_world();
+  fais::RoadGraph graph{world.map};
+  BrigadeConfig c = config();
+  c.extinguish_range_mm = 30'000;  // from 101 (25.5 m from 200's centre) it may spray
+  c.sight_range_mm = 20'000;       // but sees 200 only from 102 or 105 (15.8 m)
+  Fixture f;
+  Sense s = f.at(4, 100);
+  s.heard.push_back(from_station({FireReport{200, 1, 250, 4}}));
+  SECTION("off: the nearest road within reach") {
+    Brigade brigade{world, graph, kMe, c};
+    const Decision d = brigade.think(s);
+    CHECK(d.action == Action::kMove);
+    CHECK(d.path == std::vector<EntityId>{100, 101});
+    CHECK(d.target == 200);
+  }
+  SECTION("on: the nearest road within sight") {
+    c.stand_in_sight = true;
+    Brigade brigade{world, graph, kMe, c};
+    Decision d = brigade.think(s);
+    CHECK(d.action == Action::kMove);
+    CHECK(d.path == std::vector<EntityId>{100, 101, 102});
+    CHECK(d.target == 200);
+    // Stopped short in 101 (in reach) with fresh news, it sprays from there rather than walk on.
+    Sense short_of = f.at(5, 101);
+    short_of.heard.push_back(from_station({FireReport{200, 1, 260, 5}}));
+    d = brigade.think(short_of);
+    CHECK(d.action == Action::kExtinguish);
+    CHECK(d.target == 200);
+  }
+  SECTION("on, with no road within sight of the fire: within reach after all") {
+    c.stand_in_sight = true;
+    c.sight_range_mm = 10'000;  // no road's centre is within 10 m of 200's
+    Brigade brigade{world, graph, kMe, c};
+    const Decision d = brigade.think(s);
+    CHECK(d.action == Action::kMove);
+    CHECK(d.path == std::vector<EntityId>{100, 101});
+  }
+}
+
 TEST_CASE("relay-fires: fires it heard of lately and does not see are said after its own news, freshest first, off by default",
           "[brigade][feedback]") {
   fais::World world = grid_world();

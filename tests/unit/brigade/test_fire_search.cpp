@@ -67,6 +67,7 @@ TEST_CASE("search: a known fire draws only the per-fire brigades nearest it, amo
   beliefs.apply(idle_at(500, 100, 38), 500);
   CHECK_FALSE(one.draws_me(beliefs, 200));  // 500 is nearer
   CHECK(two.draws_me(beliefs, 200));        // the second nearest
+  CHECK(one.draws_me(beliefs, 200, 2));     // a fire that draws two (per-fire-need)
   CHECK(one.draws_me(beliefs, 203));        // 501 is nearer
   // 202 is as far from both: the lower id takes it.
   CHECK_FALSE(one.draws_me(beliefs, 202));

@@ -75,6 +75,13 @@ struct BrigadeConfig {
   /// its water on infernos, where it does least, while young fires grew; the rcr2019 suite's
   /// tuning seeds left less damage with it (README, "Search").
   bool infernos_last = true;
+  /// `fais.brigade.stand-in-sight`: walking to its own target, it makes for the nearest road
+  /// within line of sight of the building (perception.los.max-distance), not merely within the
+  /// hose's reach (fire.extinguish.max-distance, farther on 8 of the 10 maps), and only if none
+  /// is reachable for one within reach. From the edge of reach it cannot see its fire or the
+  /// neighbours it ignites; it sprays on others' news, which the no-visible-fire rule trusts
+  /// for 2 cycles before it walks closer anyway. Off: the nearest road within reach.
+  bool stand_in_sight = false;
   /// `fais.brigade.planner`: bfs (the paper: fewest hops) or shortest (by length).
   RoadKnowledge::Planner planner = RoadKnowledge::Planner::kBfs;
   /// `fais.brigade.station-silence`: the station counts absent when nothing from it decoded for

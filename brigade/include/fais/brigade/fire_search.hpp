@@ -36,6 +36,9 @@ struct SearchConfig {
   double clue_temperature_c = 20;
   int clue_radius_mm = 50000;  ///< `fais.brigade.search.clue-radius` (metres in the file)
   int clue_recheck = 10;       ///< `fais.brigade.search.clue-recheck`
+  /// `fais.brigade.search.per-fire-need`: a fire draws as many as the station's need for it
+  /// (floor area and fieryness, station.need.*), at least per_fire. Off: per_fire for every fire.
+  bool per_fire_need = false;
 };
 
 class FireSearch {
@@ -43,8 +46,9 @@ public:
   FireSearch(const World& world, EntityId me, SearchConfig config);
 
   /// Whether this brigade, standing at `self` on no mission, should take known fire `fire`
-  /// itself: fewer than per_fire of the brigades it knows (free or not) are nearer that fire.
-  bool draws_me(const agent::AgentWorld& beliefs, EntityId fire) const;
+  /// itself: fewer than `brigades` (0: per_fire) of the brigades it knows (free or not) are
+  /// nearer that fire.
+  bool draws_me(const agent::AgentWorld& beliefs, EntityId fire, int brigades = 0) const;
   /// The building to look at next; none when nothing it can reach is stale.
   std::optional<EntityId> goal(const agent::AgentWorld& beliefs, const RoadGraph& graph, const std::vector<int>& hops) const;
   /// The building to look at for a heat clue that draws it; none without such a clue.
