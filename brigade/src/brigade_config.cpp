@@ -32,6 +32,7 @@ BrigadeConfig BrigadeConfig::from(const Config& map_config, const Config& statio
   c.infernos_last = config.get_bool("fais.brigade.infernos-last", c.infernos_last);
   c.repeat_out = config.get_bool("fais.brigade.repeat-out", c.repeat_out);
   c.stand_in_sight = config.get_bool("fais.brigade.stand-in-sight", c.stand_in_sight);
+  c.stand_in_sight_slack = std::max<int>(-1, static_cast<int>(config.get_int("fais.brigade.stand-in-sight.slack", c.stand_in_sight_slack)));
   c.search.on = config.get_bool("fais.brigade.search", c.search.on);
   c.search.per_fire = std::max<int>(1, static_cast<int>(config.get_int("fais.brigade.search.per-fire", c.search.per_fire)));
   c.search.per_fire_need = config.get_bool("fais.brigade.search.per-fire-need", c.search.per_fire_need);
@@ -69,7 +70,7 @@ BrigadeConfig BrigadeConfig::from(const Config& map_config, const Config& statio
 std::vector<std::string> brigade_keys() {
   std::vector<std::string> keys = {"fais.brigade.urge.critical-damage", "fais.brigade.urge.critical-hp",
                                    "fais.brigade.urge.hydrant-leave-fraction", "fais.brigade.feedback-interval",
-                                   "fais.brigade.relay-fires", "fais.brigade.repeat-out", "fais.brigade.planner", "fais.brigade.infernos-last", "fais.brigade.stand-in-sight",
+                                   "fais.brigade.relay-fires", "fais.brigade.repeat-out", "fais.brigade.planner", "fais.brigade.infernos-last", "fais.brigade.stand-in-sight", "fais.brigade.stand-in-sight.slack",
                                    "fais.brigade.search", "fais.brigade.search.per-fire", "fais.brigade.search.per-fire-need", "fais.brigade.search.revisit",
                                    "fais.brigade.search.clue-temperature", "fais.brigade.search.clue-radius", "fais.brigade.search.clue-recheck",
                                    "fais.brigade.collision-detection", "fais.brigade.collision.strikes",

@@ -153,18 +153,17 @@ Decision FaisPolicy::choose() {
     if (stand != kNoEntity) return moves_.go_to(plan, stand, *target);
     // Not where it stands: it is out of range here (agents stop at an area's centre, where they
     // arrive, but may stand anywhere on an area they were placed or stopped in).
-    if (config_.stand_in_sight && config_.sight_range_mm < config_.extinguish_range_mm) {
-      std::vector<EntityId> in_sight = moves_.roads_within(*target, config_.sight_range_mm);
-      std::erase(in_sight, self.position);
-      Decision d = moves_.go_to_nearest(plan, in_sight);
-      if (d.action == Decision::Action::kMove) {
-        d.target = *target;
-        return d;
-      }
-    }
     std::vector<EntityId> stands = moves_.roads_in_range(*target);
     std::erase(stands, self.position);
     Decision d = moves_.go_to_nearest(plan, stands);
+    if (config_.stand_in_sight && config_.sight_range_mm < config_.extinguish_range_mm) {
+      std::vector<EntityId> in_sight = moves_.roads_within(*target, config_.sight_range_mm);
+      std::erase(in_sight, self.position);
+      Decision seeing = moves_.go_to_nearest(plan, in_sight);
+      const bool near_enough = config_.stand_in_sight_slack < 0 || d.action != Decision::Action::kMove ||
+                               seeing.path.size() <= d.path.size() + static_cast<std::size_t>(config_.stand_in_sight_slack);
+      if (seeing.action == Decision::Action::kMove && near_enough) d = std::move(seeing);
+    }
     d.target = *target;
     return d;
   }

@@ -318,6 +318,15 @@ TEST_CASE("stand-in-sight (a switch, off): it walks to a road from which it can 
     CHECK(d.action == Action::kExtinguish);
     CHECK(d.target == 200);
   }
+  SECTION("on, with a slack: in sight only if that way is at most so many areas longer") {
+    c.stand_in_sight = true;
+    c.stand_in_sight_slack = 0;  // 102 is one area beyond 101
+    Brigade strict{world, graph, kMe, c};
+    CHECK(strict.think(s).path == std::vector<EntityId>{100, 101});
+    c.stand_in_sight_slack = 1;
+    Brigade lenient{world, graph, kMe, c};
+    CHECK(lenient.think(s).path == std::vector<EntityId>{100, 101, 102});
+  }
   SECTION("on, with no road within sight of the fire: within reach after all") {
     c.stand_in_sight = true;
     c.sight_range_mm = 10'000;  // no road's centre is within 10 m of 200's

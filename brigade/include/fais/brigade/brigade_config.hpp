@@ -82,6 +82,9 @@ struct BrigadeConfig {
   /// neighbours it ignites; it sprays on others' news, which the no-visible-fire rule trusts
   /// for 2 cycles before it walks closer anyway. Off: the nearest road within reach.
   bool stand_in_sight = false;
+  /// `fais.brigade.stand-in-sight.slack`: only if the way to a road in sight is at most this
+  /// many areas longer than the way to the nearest road within reach; -1: however much longer.
+  int stand_in_sight_slack = -1;
   /// `fais.brigade.planner`: bfs (the paper: fewest hops) or shortest (by length).
   RoadKnowledge::Planner planner = RoadKnowledge::Planner::kBfs;
   /// `fais.brigade.station-silence`: the station counts absent when nothing from it decoded for
