@@ -52,6 +52,7 @@ BrigadeConfig BrigadeConfig::from(const Config& map_config, const Config& statio
     if (!config.get_bool("fais.brigade.rule." + std::string(rule.name), true)) c.rules_off.insert(std::string(rule.name));
   }
   c.stale_shot_cycles = std::max<int>(0, static_cast<int>(config.get_int("fais.brigade.rule.stale-shot-cycles", c.stale_shot_cycles)));
+  c.mop_up_temperature_c = std::max(0.0, config.get_double("fais.brigade.rule.mop-up-temperature", c.mop_up_temperature_c));
   // The same valuation and assignment as the station's: brigades that take over agree with it.
   c.local_missions = station::MissionConfig::from(map_config, station_config);
   c.local_missions.infernos_last = c.infernos_last || c.local_missions.infernos_last;
@@ -75,7 +76,7 @@ std::vector<std::string> brigade_keys() {
                                    "fais.brigade.search.clue-temperature", "fais.brigade.search.clue-radius", "fais.brigade.search.clue-recheck",
                                    "fais.brigade.collision-detection", "fais.brigade.collision.strikes",
                                    "fais.brigade.collision.block-cycles", "fais.brigade.local-assignment", "fais.brigade.local-mission-cycles", "fais.brigade.local-yield", "fais.brigade.hydrant-held-cycles",
-                                   "fais.brigade.station-silence", "fais.brigade.road-forget", "fais.brigade.rule.stale-shot-cycles"};
+                                   "fais.brigade.station-silence", "fais.brigade.road-forget", "fais.brigade.rule.stale-shot-cycles", "fais.brigade.rule.mop-up-temperature"};
   for (const CoreRule& rule : core_rules()) keys.push_back("fais.brigade.rule." + std::string(rule.name));
   return keys;
 }

@@ -8,7 +8,7 @@
 namespace fais::brigade {
 namespace {
 
-const std::array<CoreRule, 3> kRules = {{
+const std::array<CoreRule, 4> kRules = {{
     {"trapped",
      "no path to anything it wants: every way out is closed or was removed by collision detection",
      [](const CoreRuleContext& c) { return c.decision.no_path; },
@@ -48,6 +48,24 @@ const std::array<CoreRule, 3> kRules = {{
        if (closer.action != Decision::Action::kMove) return;
        closer.rules = c.decision.rules;
        c.decision = closer;
+     }},
+    {"mop-up",
+     "the building it sprayed last cycle is out (fieryness 5-7) but it sees it still at least mop-up-temperature warm: "
+     "heat from its burning neighbours brings such a building back over the ignition point (47, rcrs-model.md 1.3), and "
+     "water lying in it keeps cooling it (1.6)",
+     [](const CoreRuleContext& c) {
+       const double warm = c.policy.config().mop_up_temperature_c;
+       const EntityId last = c.policy.last_shot();
+       if (warm <= 0 || last == kNoEntity || c.decision.action == Decision::Action::kExtinguish) return false;
+       if (c.policy.beliefs().self().water_l <= 0 || !c.policy.in_range(last)) return false;
+       const agent::BuildingBelief* b = c.policy.beliefs().building(last);
+       return b != nullptr && b->seen_by_me && b->seen_cycle == c.policy.beliefs().cycle() && b->fieryness >= 5 && b->fieryness <= 7 &&
+              b->temperature_c >= warm;
+     },
+     [](CoreRuleContext& c) {
+       Decision again = c.policy.shoot(c.decision.plan, c.policy.last_shot());
+       again.rules = c.decision.rules;
+       c.decision = again;
      }},
 }};
 

@@ -56,6 +56,7 @@ Decision FaisPolicy::decide(const agent::Sense& sense, Moves&) {
     }
   }
   last_path_ = decision.action == Decision::Action::kMove ? decision.path : std::vector<EntityId>{};
+  last_shot_ = decision.action == Decision::Action::kExtinguish ? decision.target : kNoEntity;
   refilled_last_ = decision.action == Decision::Action::kRest && decision.plan == Plan::kRefill;
   return decision;
 }

@@ -337,6 +337,40 @@ TEST_CASE("stand-in-sight (a switch, off): it walks to a road from which it can 
   }
 }
 
+TEST_CASE("mop-up (off by default): it sprays the building it sprayed last cycle again while it sees it put out but warm",
+          "[brigade][core]") {
+  fais::World world = grid_world();
+  fais::RoadGraph graph{world.map};
+  BrigadeConfig c = config();
+  Fixture f;
+  Sense burning = f.at(5, 102);
+  burning.buildings.push_back({200, 1, 300});
+  const auto put_out_at = [&](int cycle, double temperature) {
+    Sense s = f.at(cycle, 102);
+    s.buildings.push_back({200, 5, temperature});
+    return s;
+  };
+  SECTION("off: a building put out is left") {
+    Brigade brigade{world, graph, kMe, c};
+    REQUIRE(brigade.think(burning).action == Action::kExtinguish);
+    const Decision d = brigade.think(put_out_at(6, 40));
+    CHECK(d.action != Action::kExtinguish);
+    CHECK(d.rules.empty());
+  }
+  SECTION("on at 30 degrees: sprayed again while at least that warm, then left") {
+    c.mop_up_temperature_c = 30;
+    Brigade brigade{world, graph, kMe, c};
+    REQUIRE(brigade.think(burning).action == Action::kExtinguish);
+    Decision d = brigade.think(put_out_at(6, 40));
+    CHECK(d.action == Action::kExtinguish);
+    CHECK(d.target == 200);
+    CHECK(d.rules == std::vector<std::string>{"mop-up"});
+    d = brigade.think(put_out_at(7, 29));
+    CHECK(d.action != Action::kExtinguish);
+    CHECK(brigade.rule_counts().at("mop-up") == 1);
+  }
+}
+
 TEST_CASE("relay-fires: fires it heard of lately and does not see are said after its own news, freshest first, off by default",
           "[brigade][feedback]") {
   fais::World world = grid_world();

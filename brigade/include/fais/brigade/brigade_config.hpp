@@ -98,6 +98,9 @@ struct BrigadeConfig {
   std::set<std::string> rules_off;
   /// `fais.brigade.rule.stale-shot-cycles`: the no-visible-fire rule's age of someone else's news.
   int stale_shot_cycles = 2;
+  /// `fais.brigade.rule.mop-up-temperature`: the mop-up rule sprays the building it sprayed
+  /// last cycle again while it sees it put out but at least this warm (degrees); 0: off.
+  double mop_up_temperature_c = 0;
   /// Its own planner's settings: the station's (station/station.cfg), its infernos-last rule.
   station::MissionConfig local_missions;
   /// B3 MRL-Hull's constants (the material ones from the map's resq-fire keys).

@@ -45,6 +45,11 @@ public:
   void drop_mission() { dropped_ = mission(); }
   /// The mission it follows: the station's, or its own assignment's when the station is absent.
   std::optional<agent::Mission> mission() const;
+  /// The building it sprayed last cycle (kNoEntity: it did not spray).
+  EntityId last_shot() const { return last_shot_; }
+  /// A shot at `target` of what it may spray, with `plan`.
+  Decision shoot(Plan plan, EntityId target) const { return moves_.shoot(plan, target); }
+  bool in_range(EntityId building) const { return moves_.in_range(building); }
 
 private:
   Moves& moves_;
@@ -53,6 +58,7 @@ private:
   bool has_station_;                 ///< the scenario has a fire station
   CollisionDetector collisions_;
   std::vector<EntityId> last_path_;  ///< the move sent last cycle
+  EntityId last_shot_ = kNoEntity;   ///< the building sprayed last cycle
   std::map<std::string, int> rule_counts_;
   std::optional<agent::Mission> dropped_;  ///< a mission the core layer dropped
   /// The station's planner over its own beliefs and roads, run when there is no station.
