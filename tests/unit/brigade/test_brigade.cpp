@@ -33,6 +33,15 @@ BrigadeConfig config() {
   return c;
 }
 
+/// The hose reaching farther than sight: from 101 (25.5 m from 200's centre) it may spray 200,
+/// but it sees 200 only from 102 or 105 (15.8 m).
+BrigadeConfig reach_beyond_sight() {
+  BrigadeConfig c = config();
+  c.extinguish_range_mm = 30'000;
+  c.sight_range_mm = 20'000;
+  return c;
+}
+
 struct Fixture {
   fais::World world = grid_world();
   fais::RoadGraph graph{world.map};
@@ -263,9 +272,7 @@ TEST_CASE("no-visible-fire: in range of a building it cannot see, on someone els
           "[brigade][core]") {
   fais::World world = grid_world();
   fais::RoadGraph graph{world.map};
-  BrigadeConfig c = config();
-  c.extinguish_range_mm = 30'000;  // from 101 (25.5 m from 200's centre) it may spray
-  c.sight_range_mm = 20'000;       // but sees 200 only from 102 or 105 (15.8 m)
+  BrigadeConfig c = reach_beyond_sight();
   Brigade brigade{world, graph, kMe, c};
   Fixture f;
   Sense s = f.at(4, 101);
@@ -291,9 +298,7 @@ TEST_CASE("stand-in-sight (a switch, off): it walks to a road from which it can 
           "[brigade][decision]") {
   fais::World world = grid_world();
   fais::RoadGraph graph{world.map};
-  BrigadeConfig c = config();
-  c.extinguish_range_mm = 30'000;  // from 101 (25.5 m from 200's centre) it may spray
-  c.sight_range_mm = 20'000;       // but sees 200 only from 102 or 105 (15.8 m)
+  BrigadeConfig c = reach_beyond_sight();
   Fixture f;
   Sense s = f.at(4, 100);
   s.heard.push_back(from_station({FireReport{200, 1, 250, 4}}));
